@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.18)
+project(cfddem LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# ---- dependencies: Debian packages only (scripts/setup installs them) -------------------------
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+find_path(HDF5_PARALLEL_INCLUDE_DIR hdf5.h PATHS /usr/include/hdf5/openmpi NO_DEFAULT_PATH REQUIRED)
+find_library(HDF5_PARALLEL_LIBRARY hdf5_openmpi REQUIRED)
+find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH REQUIRED)
+find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
+
+enable_testing()
+
+# ---- cfd/: the gas solver library (knows nothing of LIGGGHTS) ---------------------------------
+file(GLOB CFD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cfd/*.cpp ${CMAKE_SOURCE_DIR}/cfd/*/*.cpp)
+add_library(cfd STATIC ${CFD_SOURCES})
+target_include_directories(cfd PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_PARALLEL_INCLUDE_DIR})
+target_link_libraries(cfd PUBLIC MPI::MPI_CXX tomlplusplus::tomlplusplus ${HDF5_PARALLEL_LIBRARY})
+
+# ---- liggghts_fixes/: LIGGGHTS fix styles (know only the gas-field interface) -----------------
+if(EXISTS ${CMAKE_SOURCE_DIR}/liggghts_fixes/CMakeLists.txt)
+  add_subdirectory(liggghts_fixes)
+endif()
+
+# ---- coupling/ and the driver -----------------------------------------------------------------
+if(EXISTS ${CMAKE_SOURCE_DIR}/coupling/CMakeLists.txt)
+  add_subdirectory(coupling)
+endif()
+add_subdirectory(driver)
+
+# ---- tests and benchmarks ---------------------------------------------------------------------
+add_subdirectory(tests)
+add_subdirectory(bench)

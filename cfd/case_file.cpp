@@ -1,0 +1,236 @@
+#include "cfd/case_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace cfd {
+
+namespace {
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    default: return "date/time";
+  }
+}
+
+// Splits "a.b[2].c" style keys on '.' (array indices stay attached to their component).
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream stream(key);
+  std::string part;
+  while (std::getline(stream, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+toml::table parse_or_throw(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& error) {
+    std::ostringstream message;
+    message << name << ":" << error.source().begin.line << ":" << error.source().begin.column
+            << ": TOML syntax error: " << error.description();
+    throw CaseError(message.str());
+  }
+}
+
+}  // namespace
+
+CaseFile::CaseFile(toml::table table, std::string name)
+    : root_(std::move(table)), name_(std::move(name)) {}
+
+CaseFile::CaseFile(const std::string& path) : name_(path) {
+  std::ifstream file(path);
+  if (!file) throw CaseError(path + ": cannot open case file");
+  std::stringstream text;
+  text << file.rdbuf();
+  root_ = parse_or_throw(text.str(), path);
+}
+
+CaseFile CaseFile::from_string(const std::string& toml_text, const std::string& name) {
+  return CaseFile(parse_or_throw(toml_text, name), name);
+}
+
+std::string CaseFile::directory() const {
+  const auto slash = name_.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : name_.substr(0, slash);
+}
+
+void CaseFile::set_override(const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw CaseError("--set " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, equals);
+  const std::string value = assignment.substr(equals + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed.insert_or_assign("v", value);  // a bare word: take it as a string
+  }
+  const auto parts = split_key(key);
+  toml::table* table = &root_;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    toml::node* child = table->get(parts[k]);
+    if (child == nullptr) {
+      table->insert_or_assign(parts[k], toml::table{});
+      child = table->get(parts[k]);
+    }
+    if (!child->is_table())
+      throw CaseError("--set " + assignment + ": '" + parts[k] + "' is not a table");
+    table = child->as_table();
+  }
+  table->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+const toml::node* CaseFile::find(const std::string& key) const {
+  const toml::node* node = root_.at_path(key).node();
+  if (node != nullptr) {
+    // Mark the key and all its parents as read.
+    std::string prefix;
+    for (const auto& part : split_key(key)) {
+      const std::string base = part.substr(0, part.find('['));  // "porosity[0]" -> "porosity"
+      used_.insert(prefix.empty() ? base : prefix + "." + base);
+      prefix = prefix.empty() ? part : prefix + "." + part;
+      used_.insert(prefix);
+    }
+  }
+  return node;
+}
+
+const toml::node& CaseFile::require(const std::string& key) const {
+  const toml::node* node = find(key);
+  if (node == nullptr) fail(key, "missing (required)");
+  return *node;
+}
+
+void CaseFile::fail(const std::string& key, const std::string& what) const {
+  throw CaseError(name_ + ": key '" + key + "': " + what);
+}
+
+bool CaseFile::has(const std::string& key) const { return root_.at_path(key).node() != nullptr; }
+
+double CaseFile::get_double(const std::string& key) const {
+  const toml::node& node = require(key);
+  if (auto value = node.value_exact<double>()) {
+    if (!std::isfinite(*value)) fail(key, "must be a finite number");
+    return *value;
+  }
+  if (auto value = node.value_exact<int64_t>()) return static_cast<double>(*value);
+  fail(key, "expected a number, got " + type_name(node));
+}
+
+double CaseFile::get_double(const std::string& key, double fallback) const {
+  return has(key) ? get_double(key) : fallback;
+}
+
+long CaseFile::get_int(const std::string& key) const {
+  const toml::node& node = require(key);
+  if (auto value = node.value_exact<int64_t>()) return static_cast<long>(*value);
+  fail(key, "expected an integer, got " + type_name(node));
+}
+
+long CaseFile::get_int(const std::string& key, long fallback) const {
+  return has(key) ? get_int(key) : fallback;
+}
+
+std::string CaseFile::get_string(const std::string& key) const {
+  const toml::node& node = require(key);
+  if (auto value = node.value_exact<std::string>()) return *value;
+  fail(key, "expected a string, got " + type_name(node));
+}
+
+std::string CaseFile::get_string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? get_string(key) : fallback;
+}
+
+bool CaseFile::get_bool(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const toml::node& node = require(key);
+  if (auto value = node.value_exact<bool>()) return *value;
+  fail(key, "expected true or false, got " + type_name(node));
+}
+
+std::vector<double> CaseFile::get_double_array(const std::string& key) const {
+  const toml::node& node = require(key);
+  const toml::array* array = node.as_array();
+  if (array == nullptr) fail(key, "expected an array of numbers, got " + type_name(node));
+  std::vector<double> values;
+  for (const auto& element : *array) {
+    if (auto value = element.value<double>())
+      values.push_back(*value);
+    else
+      fail(key, "expected an array of numbers, found a " + type_name(element));
+  }
+  return values;
+}
+
+std::vector<std::string> CaseFile::table_keys(const std::string& key) const {
+  std::vector<std::string> keys;
+  const toml::node* node = find(key);
+  if (node == nullptr) return keys;
+  if (!node->is_table()) fail(key, "expected a table, got " + type_name(*node));
+  for (const auto& entry : *node->as_table()) keys.emplace_back(entry.first.str());
+  return keys;
+}
+
+size_t CaseFile::array_size(const std::string& key) const {
+  const toml::node* node = find(key);
+  if (node == nullptr) return 0;
+  const toml::array* array = node->as_array();
+  if (array == nullptr || !array->is_array_of_tables())
+    fail(key, "expected an array of tables ([[" + key + "]]), got " + type_name(*node));
+  return array->size();
+}
+
+double CaseFile::get_positive(const std::string& key) const {
+  const double value = get_double(key);
+  if (!(value > 0.0)) fail(key, "must be > 0, got " + std::to_string(value));
+  return value;
+}
+
+double CaseFile::get_positive(const std::string& key, double fallback) const {
+  return has(key) ? get_positive(key) : fallback;
+}
+
+std::string CaseFile::get_choice(const std::string& key, const std::vector<std::string>& allowed,
+                                 const std::string& fallback) const {
+  const std::string value = get_string(key, fallback);
+  for (const auto& option : allowed)
+    if (value == option) return value;
+  std::string list;
+  for (const auto& option : allowed) list += (list.empty() ? "" : ", ") + option;
+  fail(key, "unknown value '" + value + "' (expected one of: " + list + ")");
+}
+
+void CaseFile::collect_unused(const toml::node& node, const std::string& prefix,
+                              std::vector<std::string>& unused) const {
+  if (const toml::table* table = node.as_table()) {
+    for (const auto& [name, child] : *table) {
+      const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+      if (used_.count(key) == 0)
+        unused.push_back(key);
+      else
+        collect_unused(child, key, unused);
+    }
+  } else if (const toml::array* array = node.as_array(); array && array->is_array_of_tables()) {
+    for (size_t k = 0; k < array->size(); ++k)
+      collect_unused(*array->get(k), prefix + "[" + std::to_string(k) + "]", unused);
+  }
+}
+
+void CaseFile::reject_unused_keys() const {
+  std::vector<std::string> unused;
+  collect_unused(root_, "", unused);
+  if (!unused.empty())
+    throw CaseError(name_ + ": unknown key '" + unused.front() +
+                    "' (misspelt, or not used by this kind of run)");
+}
+
+}  // namespace cfd

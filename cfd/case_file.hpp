@@ -1,0 +1,75 @@
+#pragma once
+// A TOML case file that knows which keys were read, so that a misspelt or unknown key is an error
+// instead of being silently ignored. Every error names the file and the dotted key.
+
+#include <array>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace cfd {
+
+/// Any problem with the user's input: the message names the file and the key.
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CaseFile {
+ public:
+  /// Parses `path`; throws CaseError on a missing file or a TOML syntax error (with line/column).
+  explicit CaseFile(const std::string& path);
+  /// For tests and programmatic cases: parses TOML text, `name` is used in messages.
+  static CaseFile from_string(const std::string& toml_text, const std::string& name);
+
+  /// Applies `--set key=value`: `value` is read as a TOML value (number, string, array, ...);
+  /// a bare word that is not valid TOML is taken as a string.
+  void set_override(const std::string& assignment);
+
+  const std::string& name() const { return name_; }
+  /// Directory of the case file, for resolving relative paths inside it.
+  std::string directory() const;
+
+  bool has(const std::string& key) const;
+  double get_double(const std::string& key) const;
+  double get_double(const std::string& key, double fallback) const;
+  long get_int(const std::string& key) const;
+  long get_int(const std::string& key, long fallback) const;
+  std::string get_string(const std::string& key) const;
+  std::string get_string(const std::string& key, const std::string& fallback) const;
+  bool get_bool(const std::string& key, bool fallback) const;
+  std::vector<double> get_double_array(const std::string& key) const;
+
+  /// Names of the entries of table `key` (empty if absent); e.g. the probe names.
+  std::vector<std::string> table_keys(const std::string& key) const;
+  /// Number of tables in the array-of-tables `key` (`[[porosity]]`), 0 if absent.
+  size_t array_size(const std::string& key) const;
+
+  /// Convenience checks that throw a CaseError naming the key.
+  double get_positive(const std::string& key) const;
+  double get_positive(const std::string& key, double fallback) const;
+  /// `value` must be one of `allowed`.
+  std::string get_choice(const std::string& key, const std::vector<std::string>& allowed,
+                         const std::string& fallback) const;
+
+  /// Throws a CaseError naming the first key present in the file that no one read.
+  void reject_unused_keys() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  CaseFile(toml::table table, std::string name);
+  const toml::node* find(const std::string& key) const;
+  const toml::node& require(const std::string& key) const;
+  void collect_unused(const toml::node& node, const std::string& prefix,
+                      std::vector<std::string>& unused) const;
+
+  toml::table root_;
+  std::string name_;
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace cfd

@@ -1,0 +1,187 @@
+#include "cfd/gas_case.hpp"
+
+#include <cmath>
+
+#include "cfd/shock_relations.hpp"
+
+namespace cfd {
+
+double PorosityBox::alpha_at(double x, double y) const {
+  // Indicator of the box, smoothed by tanh over edge_width in each direction.
+  auto inside = [this](double s, double lo, double hi) {
+    if (edge_width <= 0.0) return (s >= lo && s <= hi) ? 1.0 : 0.0;
+    return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) * (1.0 + std::tanh((hi - s) / edge_width));
+  };
+  return 1.0 - (1.0 - alpha_g) * inside(x, x_min, x_max) * inside(y, y_min, y_max);
+}
+
+double GasCase::alpha_g_at(double x, double y) const {
+  double alpha = 1.0;
+  for (const auto& box : porosity) alpha *= box.alpha_at(x, y);
+  return alpha;
+}
+
+GasModel read_gas_model(const CaseFile& file) {
+  const std::string model =
+      file.get_choice("gas.model", {"calorically_perfect", "thermally_perfect"}, "calorically_perfect");
+  if (model == "thermally_perfect") {
+    if (file.has("gas.gamma") || file.has("gas.R"))
+      file.fail(file.has("gas.gamma") ? "gas.gamma" : "gas.R",
+                "only a calorically perfect gas takes gamma and R (thermally perfect air has its own)");
+    return ThermallyPerfectAir{};
+  }
+  CaloricallyPerfectGas gas;
+  gas.gamma = file.get_double("gas.gamma", 1.4);
+  gas.R = file.get_positive("gas.R", 287.05);
+  if (!(gas.gamma > 1.0)) file.fail("gas.gamma", "must be > 1");
+  return gas;
+}
+
+GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const GasModel& gas) {
+  if (!file.has(key)) file.fail(key, "missing (required): a state table {p, T, u, v} or {rho, p, ...}");
+  const double R = std::visit([](const auto& g) { return g.gas_constant(); }, gas);
+  const bool has_rho = file.has(key + ".rho"), has_p = file.has(key + ".p"), has_T = file.has(key + ".T");
+  if (has_rho + has_p + has_T != 2)
+    file.fail(key, "give exactly two of rho, p and T");
+  GasPrimitive state;
+  const double rho = has_rho ? file.get_positive(key + ".rho") : 0.0;
+  const double p = has_p ? file.get_positive(key + ".p") : 0.0;
+  const double T = has_T ? file.get_positive(key + ".T") : 0.0;
+  state.rho = has_rho ? rho : p / (R * T);
+  state.p = has_p ? p : rho * R * T;
+  state.u = file.get_double(key + ".u", 0.0);
+  state.v = file.get_double(key + ".v", 0.0);
+  return state;
+}
+
+namespace {
+
+Grid read_grid(const CaseFile& file) {
+  Grid grid;
+  grid.nx = static_cast<int>(file.get_int("grid.nx"));
+  grid.ny = static_cast<int>(file.get_int("grid.ny", 1));
+  if (grid.nx < 1) file.fail("grid.nx", "must be >= 1, got " + std::to_string(grid.nx));
+  if (grid.ny < 1) file.fail("grid.ny", "must be >= 1, got " + std::to_string(grid.ny));
+  grid.x_min = file.get_double("grid.x_min");
+  grid.x_max = file.get_double("grid.x_max");
+  grid.y_min = file.get_double("grid.y_min", 0.0);
+  grid.y_max = file.get_double("grid.y_max", grid.y_min + (grid.x_max - grid.x_min) / grid.nx);
+  if (!(grid.x_max > grid.x_min)) file.fail("grid.x_max", "must be > grid.x_min");
+  if (!(grid.y_max > grid.y_min)) file.fail("grid.y_max", "must be > grid.y_min");
+  return grid;
+}
+
+Numerics read_numerics(const CaseFile& file) {
+  Numerics numerics;
+  const std::string flux = file.get_choice("numerics.flux", {"slau2", "hllc", "rusanov"}, "slau2");
+  numerics.flux = flux == "slau2" ? FluxScheme::slau2 : flux == "hllc" ? FluxScheme::hllc : FluxScheme::rusanov;
+  const std::string reconstruction =
+      file.get_choice("numerics.reconstruction", {"muscl", "first_order"}, "muscl");
+  const std::string limiter = file.get_choice("numerics.limiter", {"minmod", "van_leer"}, "minmod");
+  numerics.reconstruction = reconstruction == "first_order" ? Reconstruction::first_order
+                            : limiter == "minmod"           ? Reconstruction::muscl_minmod
+                                                            : Reconstruction::muscl_van_leer;
+  numerics.kappa = file.get_double("numerics.kappa", 1.0 / 3.0);
+  if (!(numerics.kappa >= -1.0 && numerics.kappa < 1.0))
+    file.fail("numerics.kappa", "must be in [-1, 1)");
+  const std::string time = file.get_choice("numerics.time_integrator", {"rk3", "euler"}, "rk3");
+  numerics.time_integrator = time == "rk3" ? TimeIntegrator::rk3 : TimeIntegrator::euler;
+  numerics.cfl = file.get_double("numerics.cfl", 0.5);
+  if (!(numerics.cfl > 0.0 && numerics.cfl <= 1.0))
+    file.fail("numerics.cfl", "must be in (0, 1], got " + std::to_string(numerics.cfl));
+  return numerics;
+}
+
+// A shock of Mach `mach` into the ambient state, moving towards +x (or -x if `leftward`).
+GasPrimitive post_shock_primitive(const GasModel& gas, double mach, double p1, double T1, bool leftward) {
+  return std::visit(
+      [&](const auto& g) {
+        const NormalShock shock = moving_normal_shock(g, mach, p1, T1);
+        return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0, shock.post.p};
+      },
+      gas);
+}
+
+double read_mach(const CaseFile& file, const std::string& key) {
+  const double mach = file.get_double(key);
+  if (!(mach > 1.0)) file.fail(key, "a shock needs Mach > 1, got " + std::to_string(mach));
+  return mach;
+}
+
+BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& gas) {
+  const std::string key = std::string("boundary.") + side_name(side);
+  const std::string type = file.get_choice(key + ".type", {"wall", "inflow", "shock_inflow", "outflow", "periodic"}, "wall");
+  BoundaryCondition bc;
+  if (type == "wall") bc.type = BoundaryType::wall;
+  if (type == "outflow") bc.type = BoundaryType::outflow;
+  if (type == "periodic") bc.type = BoundaryType::periodic;
+  if (type == "inflow") {
+    bc.type = BoundaryType::inflow;
+    bc.state = read_gas_state(file, key + ".state", gas);
+  }
+  if (type == "shock_inflow") {
+    if (side != kXMin && side != kXMax) file.fail(key + ".type", "shock_inflow is for the x sides");
+    bc.type = BoundaryType::inflow;
+    bc.state = post_shock_primitive(gas, read_mach(file, key + ".mach"),
+                                    file.get_positive(key + ".p_ambient"),
+                                    file.get_positive(key + ".T_ambient"), side == kXMax);
+  }
+  return bc;
+}
+
+std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file, const GasModel& gas) {
+  const std::string type = file.get_choice("initial.type", {"uniform", "riemann", "shock"}, "uniform");
+  if (type == "uniform") {
+    const GasPrimitive state = read_gas_state(file, "initial.state", gas);
+    return [state](double, double) { return state; };
+  }
+  if (type == "riemann") {
+    const GasPrimitive left = read_gas_state(file, "initial.left", gas);
+    const GasPrimitive right = read_gas_state(file, "initial.right", gas);
+    const double x_split = file.get_double("initial.x_split");
+    return [=](double x, double) { return x < x_split ? left : right; };
+  }
+  // A shock moving towards +x through gas at rest: post-shock state behind it (x < x_shock).
+  const double mach = read_mach(file, "initial.mach");
+  const double x_shock = file.get_double("initial.x_shock");
+  const GasPrimitive ambient = read_gas_state(file, "initial.ambient", gas);
+  if (ambient.u != 0.0 || ambient.v != 0.0) file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
+  const double T1 = ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
+  const GasPrimitive post = post_shock_primitive(gas, mach, ambient.p, T1, false);
+  return [=](double x, double) { return x < x_shock ? post : ambient; };
+}
+
+}  // namespace
+
+GasCase read_gas_case(const CaseFile& file) {
+  GasCase gas_case;
+  GasSolverConfig& config = gas_case.solver;
+  config.grid = read_grid(file);
+  config.gas = read_gas_model(file);
+  config.numerics = read_numerics(file);
+  for (int side = 0; side < 4; ++side) config.boundary[side] = read_boundary(file, side, config.gas);
+  for (int axis = 0; axis < 2; ++axis)
+    if ((config.boundary[2 * axis].type == BoundaryType::periodic) !=
+        (config.boundary[2 * axis + 1].type == BoundaryType::periodic))
+      file.fail(std::string("boundary.") + side_name(2 * axis + 1) + ".type",
+                "periodic must be set on both opposite sides");
+  gas_case.initial_state = read_initial_state(file, config.gas);
+  for (size_t k = 0; k < file.array_size("porosity"); ++k) {
+    const std::string key = "porosity[" + std::to_string(k) + "]";
+    PorosityBox box;
+    box.x_min = file.get_double(key + ".x_min");
+    box.x_max = file.get_double(key + ".x_max");
+    box.y_min = file.get_double(key + ".y_min", config.grid.y_min);
+    box.y_max = file.get_double(key + ".y_max", config.grid.y_max);
+    box.alpha_g = file.get_double(key + ".alpha_g");
+    box.edge_width = file.get_double(key + ".edge_width", 0.0);
+    if (!(box.alpha_g > 0.0 && box.alpha_g <= 1.0)) file.fail(key + ".alpha_g", "must be in (0, 1]");
+    if (!(box.x_max > box.x_min)) file.fail(key + ".x_max", "must be > x_min");
+    if (!(box.y_max > box.y_min)) file.fail(key + ".y_max", "must be > y_min");
+    if (box.edge_width < 0.0) file.fail(key + ".edge_width", "must be >= 0");
+    gas_case.porosity.push_back(box);
+  }
+  return gas_case;
+}
+
+}  // namespace cfd

@@ -1,0 +1,428 @@
+#include "cfd/gas_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cfd/flux/face_state.hpp"
+#include "cfd/flux/hllc.hpp"
+#include "cfd/flux/rusanov.hpp"
+#include "cfd/flux/slau2.hpp"
+#include "cfd/reconstruction.hpp"
+
+namespace cfd {
+
+namespace {
+
+constexpr int G = kGhostLayers;
+
+struct Slau2 {
+  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+    return slau2_flux(l, r, nx, ny);
+  }
+};
+struct Hllc {
+  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+    return hllc_flux(l, r, nx, ny);
+  }
+};
+struct Rusanov {
+  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+    return rusanov_flux(l, r, nx, ny);
+  }
+};
+
+/// Closes a face state with the gas model: T = p / (rho R), then c(T) and H = h(T) + |V|^2/2.
+template <class Gas>
+inline FaceState face_state(const Gas& gas, double rho, double u, double v, double p) {
+  const double T = p / (rho * gas.gas_constant());
+  return FaceState{rho, u, v, p, gas.sound_speed(T), gas.enthalpy(T) + 0.5 * (u * u + v * v)};
+}
+
+double wall_seconds() { return MPI_Wtime(); }
+
+}  // namespace
+
+const char* side_name(int side) {
+  static const char* names[] = {"x_min", "x_max", "y_min", "y_max"};
+  return names[side];
+}
+
+GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm) : config_(std::move(config)), comm_(comm) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &ranks_);
+  const Grid& grid = config_.grid;
+  if (grid.nx < 1 || grid.ny < 1) throw std::invalid_argument("grid needs nx >= 1 and ny >= 1");
+  slab_ = Slab::of_rank(grid, rank_, ranks_);
+  const bool periodic_x = config_.boundary[kXMin].type == BoundaryType::periodic;
+  if (periodic_x != (config_.boundary[kXMax].type == BoundaryType::periodic) ||
+      (config_.boundary[kYMin].type == BoundaryType::periodic) !=
+          (config_.boundary[kYMax].type == BoundaryType::periodic))
+    throw std::invalid_argument("a periodic boundary must be set on both opposite sides");
+  // Periodic x wraps through the halo exchange, with itself on a single rank.
+  if (rank_ > 0 || periodic_x) left_rank_ = (rank_ - 1 + ranks_) % ranks_;
+  if (rank_ < ranks_ - 1 || periodic_x) right_rank_ = (rank_ + 1) % ranks_;
+
+  row_stride_ = slab_.nx_local + 2 * G;
+  cells_with_ghosts_ = row_stride_ * (grid.ny + 2 * G);
+  for (auto* field : {&rho_, &u_, &v_, &p_, &T_, &source_mx_, &source_my_, &source_e_,
+                      &alpha_g_rate_})
+    field->assign(cells_with_ghosts_, 0.0);
+  alpha_g_.assign(cells_with_ghosts_, 1.0);
+  for (int k = 0; k < 4; ++k) {
+    conserved_[k].assign(cells_with_ghosts_, 0.0);
+    residual_[k].assign(cells_with_ghosts_, 0.0);
+  }
+  halo_send_.resize(5 * G * (grid.ny + 2 * G));
+  halo_recv_.resize(halo_send_.size());
+  kernel_ = select_kernel();
+}
+
+long GasSolver::stages_per_step() const {
+  return config_.numerics.time_integrator == TimeIntegrator::rk3 ? 3 : 1;
+}
+
+void GasSolver::set_alpha_g(const std::function<double(double, double)>& alpha_g) {
+  const Grid& grid = config_.grid;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < slab_.nx_local; ++i) {
+      const double value = alpha_g(grid.x_centre(slab_.i_begin + i), grid.y_centre(j));
+      if (!(value > 0.0 && value <= 1.0)) {
+        std::ostringstream message;
+        message << "alpha_g = " << value << " at (" << grid.x_centre(slab_.i_begin + i) << ", "
+                << grid.y_centre(j) << ") is outside (0, 1]";
+        throw std::invalid_argument(message.str());
+      }
+      alpha_g_[index(i, j)] = value;
+    }
+}
+
+void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& state) {
+  const Grid& grid = config_.grid;
+  std::visit(
+      [&](const auto& gas) {
+        for (int j = 0; j < grid.ny; ++j)
+          for (int i = 0; i < slab_.nx_local; ++i) {
+            const int c = index(i, j);
+            const GasPrimitive s = state(grid.x_centre(slab_.i_begin + i), grid.y_centre(j));
+            if (!(s.rho > 0.0 && s.p > 0.0 && std::isfinite(s.u) && std::isfinite(s.v)))
+              throw std::invalid_argument("initial state needs rho > 0, p > 0 and finite velocity");
+            const double T = s.p / (s.rho * gas.gas_constant());
+            const double a = alpha_g_[c];
+            rho_[c] = s.rho, u_[c] = s.u, v_[c] = s.v, p_[c] = s.p, T_[c] = T;
+            conserved_[0][c] = a * s.rho;
+            conserved_[1][c] = a * s.rho * s.u;
+            conserved_[2][c] = a * s.rho * s.v;
+            conserved_[3][c] =
+                a * s.rho * (gas.internal_energy(T) + 0.5 * (s.u * s.u + s.v * s.v));
+          }
+      },
+      config_.gas);
+  exchange_halos();
+  fill_physical_boundaries();
+}
+
+double GasSolver::stable_time_step() const {
+  const Grid& grid = config_.grid;
+  const double inv_dx = 1.0 / grid.dx(), inv_dy = grid.is_1d() ? 0.0 : 1.0 / grid.dy();
+  double max_rate = 0.0;
+  std::visit(
+      [&](const auto& gas) {
+        for (int j = 0; j < grid.ny; ++j)
+          for (int i = 0; i < slab_.nx_local; ++i) {
+            const int c = index(i, j);
+            const double sound = gas.sound_speed(T_[c]);
+            max_rate = std::max(max_rate, (std::abs(u_[c]) + sound) * inv_dx +
+                                              (std::abs(v_[c]) + sound) * inv_dy);
+          }
+      },
+      config_.gas);
+  MPI_Allreduce(MPI_IN_PLACE, &max_rate, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return config_.numerics.cfl / max_rate;
+}
+
+void GasSolver::advance(double dt) {
+  step_start_time_ = time_;
+  conserved_start_ = conserved_;
+  alpha_g_start_ = alpha_g_;
+  const int nxl = slab_.nx_local, ny = config_.grid.ny;
+
+  // Shu-Osher TVD RK3: U <- a U_start + b (U + dt R(U)); Euler is its first stage alone.
+  struct Stage {
+    double a, b, time_fraction;
+  };
+  static constexpr Stage kRk3[] = {{0.0, 1.0, 0.0}, {0.75, 0.25, 1.0}, {1.0 / 3.0, 2.0 / 3.0, 0.5}};
+  const int stages = static_cast<int>(stages_per_step());
+  for (int s = 0; s < stages; ++s) {
+    const Stage& stage = kRk3[s];
+    const double stage_time = step_start_time_ + stage.time_fraction * dt;
+    if (s > 0) update_primitives(stage_time);
+    residual();
+    const double t0 = wall_seconds();
+    for (int k = 0; k < 4; ++k) {
+      double* q = conserved_[k].data();
+      const double* q0 = conserved_start_[k].data();
+      const double* r = residual_[k].data();
+      for (int j = 0; j < ny; ++j)
+        for (int c = index(0, j), end = c + nxl; c < end; ++c)
+          q[c] = stage.a * q0[c] + stage.b * (q[c] + dt * r[c]);
+    }
+    timers_.update += wall_seconds() - t0;
+  }
+  time_ = step_start_time_ + dt;
+  ++steps_;
+  update_primitives(time_);
+}
+
+void GasSolver::update_primitives(double stage_time) {
+  const double t0 = wall_seconds();
+  const Grid& grid = config_.grid;
+  const int nxl = slab_.nx_local;
+  const double since_start = stage_time - step_start_time_;
+  std::string failure;
+  std::visit(
+      [&](const auto& gas) {
+        const double R = gas.gas_constant();
+        for (int j = 0; j < grid.ny; ++j)
+          for (int i = 0; i < nxl; ++i) {
+            const int c = index(i, j);
+            // alpha_g moves linearly over the step at its prescribed rate.
+            const double alpha = alpha_g_start_[c] + since_start * alpha_g_rate_[c];
+            alpha_g_[c] = alpha;
+            const double rho = conserved_[0][c] / alpha;
+            const double u = conserved_[1][c] / conserved_[0][c];
+            const double v = conserved_[2][c] / conserved_[0][c];
+            const double e = conserved_[3][c] / conserved_[0][c] - 0.5 * (u * u + v * v);
+            const double T = gas.temperature_from_internal_energy(e, T_[c]);
+            const double p = rho * R * T;
+            if (!(rho > 0.0 && p > 0.0 && std::isfinite(p) && std::isfinite(u) &&
+                  std::isfinite(v)) && failure.empty()) {
+              std::ostringstream message;
+              message << "unphysical gas state at t = " << stage_time << " s in cell (i = "
+                      << slab_.i_begin + i << ", j = " << j << ") at x = "
+                      << grid.x_centre(slab_.i_begin + i) << " m, y = " << grid.y_centre(j)
+                      << " m: rho = " << rho << " kg/m^3, u = " << u << " m/s, v = " << v
+                      << " m/s, p = " << p << " Pa, T = " << T << " K, alpha_g = " << alpha;
+              failure = message.str();
+            }
+            rho_[c] = rho, u_[c] = u, v_[c] = v, p_[c] = p, T_[c] = T;
+          }
+      },
+      config_.gas);
+  throw_if_any_rank_failed(failure);
+  timers_.primitives += wall_seconds() - t0;
+  exchange_halos();
+  fill_physical_boundaries();
+}
+
+void GasSolver::throw_if_any_rank_failed(const std::string& failure) const {
+  // Collective, so every rank stops at the same point with the same message and none hangs.
+  int first_failed = failure.empty() ? ranks_ : rank_;
+  MPI_Allreduce(MPI_IN_PLACE, &first_failed, 1, MPI_INT, MPI_MIN, comm_);
+  if (first_failed == ranks_) return;
+  int length = static_cast<int>(failure.size());
+  MPI_Bcast(&length, 1, MPI_INT, first_failed, comm_);
+  std::string message = rank_ == first_failed ? failure : std::string(length, ' ');
+  MPI_Bcast(message.data(), length, MPI_CHAR, first_failed, comm_);
+  throw UnphysicalState(message);
+}
+
+void GasSolver::exchange_halos() {
+  if (left_rank_ == MPI_PROC_NULL && right_rank_ == MPI_PROC_NULL) return;
+  const double t0 = wall_seconds();
+  const int rows = config_.grid.ny + 2 * G, nxl = slab_.nx_local;
+  std::array<std::vector<double>*, 5> fields = {&rho_, &u_, &v_, &p_, &alpha_g_};
+  const int count = static_cast<int>(halo_send_.size());
+  // Two shifts: owned columns next to each edge go to the neighbour's ghost columns.
+  for (int direction = 0; direction < 2; ++direction) {
+    const bool to_right = direction == 0;
+    const int send_first = to_right ? nxl - G : 0;   // owned columns sent
+    const int recv_first = to_right ? -G : nxl;      // ghost columns received
+    const int dest = to_right ? right_rank_ : left_rank_;
+    const int source = to_right ? left_rank_ : right_rank_;
+    int n = 0;
+    for (auto* field : fields)
+      for (int j = -G; j < rows - G; ++j)
+        for (int k = 0; k < G; ++k) halo_send_[n++] = (*field)[index(send_first + k, j)];
+    MPI_Sendrecv(halo_send_.data(), count, MPI_DOUBLE, dest, direction, halo_recv_.data(), count,
+                 MPI_DOUBLE, source, direction, comm_, MPI_STATUS_IGNORE);
+    if (source == MPI_PROC_NULL) continue;
+    n = 0;
+    for (auto* field : fields)
+      for (int j = -G; j < rows - G; ++j)
+        for (int k = 0; k < G; ++k) (*field)[index(recv_first + k, j)] = halo_recv_[n++];
+  }
+  timers_.halo += wall_seconds() - t0;
+}
+
+void GasSolver::fill_physical_boundaries() {
+  const int nxl = slab_.nx_local, ny = config_.grid.ny;
+  std::array<std::vector<double>*, 5> fields = {&rho_, &u_, &v_, &p_, &alpha_g_};
+  // Ghost cell g takes its value from the interior: `mirror` is its image across the boundary
+  // (or, for periodic sides, the wrapped cell), `edge` the interior cell next to the boundary.
+  auto fill = [&](const BoundaryCondition& bc, int g, int mirror, int edge, std::vector<double>& normal_velocity) {
+    switch (bc.type) {
+      case BoundaryType::wall:
+        for (auto* f : fields) (*f)[g] = (*f)[mirror];
+        normal_velocity[g] = -normal_velocity[mirror];
+        break;
+      case BoundaryType::outflow:
+        for (auto* f : fields) (*f)[g] = (*f)[edge];
+        break;
+      case BoundaryType::inflow:
+        rho_[g] = bc.state.rho, u_[g] = bc.state.u, v_[g] = bc.state.v, p_[g] = bc.state.p;
+        alpha_g_[g] = alpha_g_[edge];
+        break;
+      case BoundaryType::periodic:
+        for (auto* f : fields) (*f)[g] = (*f)[mirror];
+        break;
+    }
+  };
+  const auto& bc = config_.boundary;
+  // x sides: only on the outer slabs; periodic x is done by the halo exchange (also on one rank).
+  if (left_rank_ == MPI_PROC_NULL)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < G; ++k) fill(bc[kXMin], index(-1 - k, j), index(k, j), index(0, j), u_);
+  if (right_rank_ == MPI_PROC_NULL)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < G; ++k)
+        fill(bc[kXMax], index(nxl + k, j), index(nxl - 1 - k, j), index(nxl - 1, j), u_);
+  // y sides on every slab, across the x ghost columns too so that corners are defined.
+  const bool periodic_y = bc[kYMin].type == BoundaryType::periodic;
+  auto wrap = [ny](int j) { return ((j % ny) + ny) % ny; };
+  for (int i = -G; i < nxl + G; ++i)
+    for (int k = 0; k < G; ++k) {
+      const int inside = std::min(k, ny - 1);  // a 1-D run has a single row to mirror
+      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0), v_);
+      fill(bc[kYMax], index(i, ny + k), index(i, periodic_y ? wrap(ny + k) : ny - 1 - inside),
+           index(i, ny - 1), v_);
+    }
+}
+
+void GasSolver::residual() {
+  const double t0 = wall_seconds();
+  (this->*kernel_)();
+  // Non-conservative and external sources: -p d(alpha_g)/dt + s_gp + q_gp, and f_gp.
+  const int nxl = slab_.nx_local, ny = config_.grid.ny;
+  for (int j = 0; j < ny; ++j)
+    for (int c = index(0, j), end = c + nxl; c < end; ++c) {
+      residual_[1][c] += source_mx_[c];
+      residual_[2][c] += source_my_[c];
+      residual_[3][c] += source_e_[c] - p_[c] * alpha_g_rate_[c];
+    }
+  timers_.fluxes += wall_seconds() - t0;
+}
+
+// The finite-volume residual R = -(1/V) sum_faces alpha_f (F - p_cell n) |face|, with the flux F
+// from the reconstructed face states. Subtracting the cell's own pressure is the discrete
+// alpha_g grad p: with uniform p and no flow every F equals p n exactly, so R = 0 exactly over any
+// alpha_g. For uniform alpha_g the p_cell terms cancel and the scheme is conservative.
+template <class Gas, class FluxFunction, class Reconstructor>
+void GasSolver::residual_kernel() {
+  const Gas& gas = std::get<Gas>(config_.gas);
+  const FluxFunction flux_function{};
+  Reconstructor reconstructor{};
+  if constexpr (std::is_same_v<Reconstructor, MusclMinmod>) reconstructor.kappa = config_.numerics.kappa;
+  const int nxl = slab_.nx_local, ny = config_.grid.ny;
+  const double inv_dx = 1.0 / config_.grid.dx(), inv_dy = 1.0 / config_.grid.dy();
+  const double* rho = rho_.data();
+  const double* u = u_.data();
+  const double* v = v_.data();
+  const double* p = p_.data();
+  const double* alpha = alpha_g_.data();
+  double* r_mass = residual_[0].data();
+  double* r_mx = residual_[1].data();
+  double* r_my = residual_[2].data();
+  double* r_e = residual_[3].data();
+  for (int k = 0; k < 4; ++k) std::fill(residual_[k].begin(), residual_[k].end(), 0.0);
+
+  // One face between cells cl (left/below) and cr; `stride` steps across the face.
+  auto face_flux = [&](int cl, int cr, int stride, double nx, double ny_) {
+    auto left_value = [&](const double* q) {
+      return q[cl] + reconstructor.increment(q[cl] - q[cl - stride], q[cr] - q[cl]);
+    };
+    auto right_value = [&](const double* q) {
+      return q[cr] - reconstructor.increment(q[cr + stride] - q[cr], q[cr] - q[cl]);
+    };
+    const FaceState left = face_state(gas, left_value(rho), left_value(u), left_value(v), left_value(p));
+    const FaceState right =
+        face_state(gas, right_value(rho), right_value(u), right_value(v), right_value(p));
+    return flux_function(left, right, nx, ny_);
+  };
+
+  // x-faces: face i sits between local cells i-1 and i.
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nxl; ++i) {
+      const int cl = index(i - 1, j), cr = cl + 1;
+      const Flux f = face_flux(cl, cr, 1, 1.0, 0.0);
+      const double area = 0.5 * (alpha[cl] + alpha[cr]) * inv_dx;
+      if (i > 0) {  // outflow of the left cell
+        r_mass[cl] -= area * f.mass;
+        r_mx[cl] -= area * (f.mom_x - p[cl]);
+        r_my[cl] -= area * f.mom_y;
+        r_e[cl] -= area * f.energy;
+      }
+      if (i < nxl) {  // inflow of the right cell
+        r_mass[cr] += area * f.mass;
+        r_mx[cr] += area * (f.mom_x - p[cr]);
+        r_my[cr] += area * f.mom_y;
+        r_e[cr] += area * f.energy;
+      }
+    }
+  if (config_.grid.is_1d()) return;
+  // y-faces: face j sits between cells j-1 and j.
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nxl; ++i) {
+      const int cl = index(i, j - 1), cr = cl + row_stride_;
+      const Flux f = face_flux(cl, cr, row_stride_, 0.0, 1.0);
+      const double area = 0.5 * (alpha[cl] + alpha[cr]) * inv_dy;
+      if (j > 0) {
+        r_mass[cl] -= area * f.mass;
+        r_mx[cl] -= area * f.mom_x;
+        r_my[cl] -= area * (f.mom_y - p[cl]);
+        r_e[cl] -= area * f.energy;
+      }
+      if (j < ny) {
+        r_mass[cr] += area * f.mass;
+        r_mx[cr] += area * f.mom_x;
+        r_my[cr] += area * (f.mom_y - p[cr]);
+        r_e[cr] += area * f.energy;
+      }
+    }
+}
+
+GasSolver::ResidualKernel GasSolver::select_kernel() const {
+  // All (gas, flux, reconstruction) combinations are compiled; the case file picks one by name.
+  auto with_reconstruction = [this](auto gas_tag, auto flux_tag) -> ResidualKernel {
+    using Gas = decltype(gas_tag);
+    using FluxFunction = decltype(flux_tag);
+    switch (config_.numerics.reconstruction) {
+      case Reconstruction::first_order: return &GasSolver::residual_kernel<Gas, FluxFunction, FirstOrder>;
+      case Reconstruction::muscl_minmod: return &GasSolver::residual_kernel<Gas, FluxFunction, MusclMinmod>;
+      case Reconstruction::muscl_van_leer: return &GasSolver::residual_kernel<Gas, FluxFunction, MusclVanLeer>;
+    }
+    return nullptr;
+  };
+  auto with_flux = [&](auto gas_tag) -> ResidualKernel {
+    switch (config_.numerics.flux) {
+      case FluxScheme::slau2: return with_reconstruction(gas_tag, Slau2{});
+      case FluxScheme::hllc: return with_reconstruction(gas_tag, Hllc{});
+      case FluxScheme::rusanov: return with_reconstruction(gas_tag, Rusanov{});
+    }
+    return nullptr;
+  };
+  return std::visit([&](const auto& gas) { return with_flux(std::decay_t<decltype(gas)>{}); },
+                    config_.gas);
+}
+
+ConservedTotals GasSolver::conserved_totals() const {
+  double sums[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < config_.grid.ny; ++j)
+      for (int c = index(0, j), end = c + slab_.nx_local; c < end; ++c) sums[k] += conserved_[k][c];
+  MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, comm_);
+  const double volume = config_.grid.cell_volume();
+  return ConservedTotals{sums[0] * volume, sums[1] * volume, sums[2] * volume, sums[3] * volume};
+}
+
+}  // namespace cfd

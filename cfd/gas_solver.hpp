@@ -1,0 +1,152 @@
+#pragma once
+// Finite-volume solver of the 2-D Euler equations with a gas volume fraction alpha_g
+// (Sugiyama et al., eqs. 1-3):
+//   d(a rho)/dt   + div(a rho u)          = 0
+//   d(a rho u)/dt + div(a rho u u) + a grad p = f_gp
+//   d(a rho E)/dt + div(a (rho E + p) u)  = -p d(a)/dt + s_gp + q_gp
+// Conservative variables are stored per unit cell volume; the pressure term a grad p is built from
+// the same interface pressures as the flux (see residual()), so gas at rest with uniform p stays at
+// rest over any alpha_g field. The grid is split into x-slabs, one per MPI rank.
+
+#include <mpi.h>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "cfd/gas_model.hpp"
+#include "cfd/grid.hpp"
+
+namespace cfd {
+
+using GasModel = std::variant<CaloricallyPerfectGas, ThermallyPerfectAir>;
+
+/// A gas state by its primitive variables (SI).
+struct GasPrimitive {
+  double rho = 0.0, u = 0.0, v = 0.0, p = 0.0;
+};
+
+enum class BoundaryType { wall, inflow, outflow, periodic };
+/// Sides in the order x_min, x_max, y_min, y_max.
+enum Side { kXMin = 0, kXMax = 1, kYMin = 2, kYMax = 3 };
+const char* side_name(int side);
+
+/// wall: adiabatic slip wall (mirror); inflow: ghost cells hold `state`; outflow: zero gradient;
+/// periodic: wraps to the opposite side (must be set on both).
+struct BoundaryCondition {
+  BoundaryType type = BoundaryType::wall;
+  GasPrimitive state;
+};
+
+enum class FluxScheme { slau2, hllc, rusanov };
+enum class Reconstruction { first_order, muscl_minmod, muscl_van_leer };
+enum class TimeIntegrator { euler, rk3 };
+
+struct Numerics {
+  FluxScheme flux = FluxScheme::slau2;
+  Reconstruction reconstruction = Reconstruction::muscl_minmod;
+  double kappa = 1.0 / 3.0;  // MUSCL-minmod kappa
+  TimeIntegrator time_integrator = TimeIntegrator::rk3;
+  double cfl = 0.5;
+};
+
+struct GasSolverConfig {
+  Grid grid;
+  GasModel gas = CaloricallyPerfectGas{};
+  Numerics numerics;
+  std::array<BoundaryCondition, 4> boundary;
+};
+
+/// Thrown when a cell's state becomes unphysical; the message gives time, cell and state.
+class UnphysicalState : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Sums over the whole domain (all ranks) of the conserved variables times cell volume.
+struct ConservedTotals {
+  double mass = 0.0, momentum_x = 0.0, momentum_y = 0.0, energy = 0.0;
+};
+
+/// Wall seconds spent in the solver's phases.
+struct GasTimers {
+  double primitives = 0.0, halo = 0.0, fluxes = 0.0, update = 0.0;
+};
+
+class GasSolver {
+ public:
+  GasSolver(GasSolverConfig config, MPI_Comm comm);
+
+  /// Sets alpha_g(x, y) at cell centres (default 1). Call before set_state.
+  void set_alpha_g(const std::function<double(double x, double y)>& alpha_g);
+  /// Sets the gas state from a function of the cell centre; conservative variables use alpha_g.
+  void set_state(const std::function<GasPrimitive(double x, double y)>& state);
+
+  /// Largest stable step from the CFL condition (same on every rank).
+  double stable_time_step() const;
+  /// One full time step of length dt (all Runge-Kutta stages); alpha_g moves with its rate.
+  void advance(double dt);
+
+  // ---- what the coupling (and the outputs) read and write -----------------------------------
+  const Grid& grid() const { return config_.grid; }
+  const Slab& slab() const { return slab_; }
+  const GasSolverConfig& config() const { return config_; }
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  long stages_per_step() const;
+
+  /// Index of local cell (i, j) (i local, j global, both may be ghosts) in the field arrays.
+  int index(int i, int j) const { return (j + kGhostLayers) * row_stride_ + (i + kGhostLayers); }
+  int row_stride() const { return row_stride_; }
+  /// Primitive fields with ghost cells (after the last step), indexed by index(i, j).
+  const std::vector<double>& rho() const { return rho_; }
+  const std::vector<double>& u() const { return u_; }
+  const std::vector<double>& v() const { return v_; }
+  const std::vector<double>& p() const { return p_; }
+  const std::vector<double>& T() const { return T_; }
+  const std::vector<double>& alpha_g() const { return alpha_g_; }
+  /// Writable: d(alpha_g)/dt per cell (indexed by index(i, j)), held over the next step.
+  std::vector<double>& alpha_g_rate() { return alpha_g_rate_; }
+  /// Writable sources per unit volume over the next step: f_gp (x, y) and s_gp + q_gp.
+  std::vector<double>& momentum_source_x() { return source_mx_; }
+  std::vector<double>& momentum_source_y() { return source_my_; }
+  std::vector<double>& energy_source() { return source_e_; }
+
+  ConservedTotals conserved_totals() const;
+  const GasTimers& timers() const { return timers_; }
+  const GasModel& gas() const { return config_.gas; }
+
+ private:
+  using ResidualKernel = void (GasSolver::*)();
+  template <class Gas, class FluxFunction, class Reconstructor>
+  void residual_kernel();
+  ResidualKernel select_kernel() const;
+
+  void update_primitives(double stage_time);
+  void throw_if_any_rank_failed(const std::string& failure) const;
+  void exchange_halos();
+  void fill_physical_boundaries();
+  void residual();
+
+  GasSolverConfig config_;
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1, left_rank_ = MPI_PROC_NULL, right_rank_ = MPI_PROC_NULL;
+  Slab slab_;
+  int row_stride_ = 0, cells_with_ghosts_ = 0;
+  double time_ = 0.0, step_start_time_ = 0.0;
+  long steps_ = 0;
+  ResidualKernel kernel_;
+
+  std::array<std::vector<double>, 4> conserved_, conserved_start_, residual_;
+  std::vector<double> rho_, u_, v_, p_, T_, alpha_g_, alpha_g_start_, alpha_g_rate_;
+  std::vector<double> source_mx_, source_my_, source_e_;
+  std::vector<double> halo_send_, halo_recv_;
+  mutable GasTimers timers_;
+};
+
+}  // namespace cfd

@@ -1,0 +1,178 @@
+#include "cfd/output.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace cfd {
+
+namespace {
+
+constexpr const char* kFieldNames[] = {"rho", "u", "v", "p", "T", "alpha_g"};
+
+std::array<const std::vector<double>*, 6> field_arrays(const GasSolver& solver) {
+  return {&solver.rho(), &solver.u(), &solver.v(), &solver.p(), &solver.T(), &solver.alpha_g()};
+}
+
+std::FILE* open_on_root(const GasSolver& solver, const std::string& path) {
+  if (solver.rank() != 0) return nullptr;
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  return file;
+}
+
+}  // namespace
+
+ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
+                             const std::string& path)
+    : probes_(std::move(probes)) {
+  const Grid& grid = solver.grid();
+  for (const auto& probe : probes_) {
+    if (probe.x < grid.x_min || probe.x > grid.x_max || probe.y < grid.y_min || probe.y > grid.y_max)
+      throw std::invalid_argument("probe '" + probe.name + "' at (" + std::to_string(probe.x) + ", " +
+                                  std::to_string(probe.y) + ") lies outside the domain");
+    const int i = std::min(grid.nx - 1, static_cast<int>((probe.x - grid.x_min) / grid.dx()));
+    const int j = std::min(grid.ny - 1, static_cast<int>((probe.y - grid.y_min) / grid.dy()));
+    local_cell_.push_back(solver.slab().owns_column(i) ? solver.index(i - solver.slab().i_begin, j) : -1);
+  }
+  values_.resize(6 * probes_.size());
+  file_ = open_on_root(solver, path);
+  if (file_ != nullptr) {
+    std::fprintf(file_, "t");
+    for (const auto& probe : probes_)
+      for (const char* field : {"p", "T", "u", "v", "rho", "alpha_g"})
+        std::fprintf(file_, ",%s_%s", probe.name.c_str(), field);
+    std::fprintf(file_, "\n");
+  }
+}
+
+ProbeRecorder::~ProbeRecorder() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void ProbeRecorder::record(const GasSolver& solver) {
+  std::fill(values_.begin(), values_.end(), 0.0);
+  const std::array<const std::vector<double>*, 6> fields = {&solver.p(), &solver.T(), &solver.u(),
+                                                            &solver.v(), &solver.rho(), &solver.alpha_g()};
+  for (size_t k = 0; k < probes_.size(); ++k)
+    if (local_cell_[k] >= 0)
+      for (int f = 0; f < 6; ++f) values_[6 * k + f] = (*fields[f])[local_cell_[k]];
+  // Exactly one rank owns each probe, so a sum gathers them.
+  MPI_Reduce(solver.rank() == 0 ? MPI_IN_PLACE : values_.data(), values_.data(),
+             static_cast<int>(values_.size()), MPI_DOUBLE, MPI_SUM, 0, solver.comm());
+  if (file_ == nullptr) return;
+  std::fprintf(file_, "%.10e", solver.time());
+  for (double value : values_) std::fprintf(file_, ",%.10e", value);
+  std::fprintf(file_, "\n");
+  std::fflush(file_);
+}
+
+void write_centerline(const GasSolver& solver, const std::string& path) {
+  const Grid& grid = solver.grid();
+  const Slab& slab = solver.slab();
+  const int j = std::min(grid.ny - 1, static_cast<int>(0.5 * grid.ny));  // nearest mid-height
+  constexpr int kColumns = 7;
+  std::vector<double> local(kColumns * slab.nx_local);
+  const auto fields = field_arrays(solver);
+  for (int i = 0; i < slab.nx_local; ++i) {
+    const int c = solver.index(i, j);
+    local[kColumns * i] = grid.x_centre(slab.i_begin + i);
+    for (int f = 0; f < 6; ++f) local[kColumns * i + 1 + f] = (*fields[f])[c];
+  }
+  std::vector<int> counts(solver.ranks()), offsets(solver.ranks());
+  for (int r = 0; r < solver.ranks(); ++r) {
+    const Slab other = Slab::of_rank(grid, r, solver.ranks());
+    counts[r] = kColumns * other.nx_local;
+    offsets[r] = kColumns * other.i_begin;
+  }
+  std::vector<double> all(solver.rank() == 0 ? kColumns * grid.nx : 0);
+  MPI_Gatherv(local.data(), static_cast<int>(local.size()), MPI_DOUBLE, all.data(), counts.data(),
+              offsets.data(), MPI_DOUBLE, 0, solver.comm());
+  std::FILE* file = open_on_root(solver, path);
+  if (file == nullptr) return;
+  // Columns are (x, rho, u, v, p, T, alpha_g) as stored above.
+  std::fprintf(file, "x,rho,u,v,p,T,alpha_g\n");
+  for (int i = 0; i < grid.nx; ++i) {
+    for (int k = 0; k < kColumns; ++k)
+      std::fprintf(file, k == 0 ? "%.10e" : ",%.10e", all[kColumns * i + k]);
+    std::fprintf(file, "\n");
+  }
+  std::fclose(file);
+}
+
+void FieldWriter::write(const GasSolver& solver) {
+  const Grid& grid = solver.grid();
+  const Slab& slab = solver.slab();
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%04d.h5", snapshots());
+  const std::string path = directory_ + "/" + name;
+
+  hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(access, solver.comm(), MPI_INFO_NULL);
+  hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+  H5Pclose(access);
+  if (file < 0) throw std::runtime_error(path + ": cannot create HDF5 file");
+
+  // Datasets are [ny][nx], x fastest; each rank writes its slab of columns.
+  const hsize_t global[2] = {static_cast<hsize_t>(grid.ny), static_cast<hsize_t>(grid.nx)};
+  const hsize_t count[2] = {static_cast<hsize_t>(grid.ny), static_cast<hsize_t>(slab.nx_local)};
+  const hsize_t start[2] = {0, static_cast<hsize_t>(slab.i_begin)};
+  hid_t file_space = H5Screate_simple(2, global, nullptr);
+  hid_t memory_space = H5Screate_simple(2, count, nullptr);
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
+  H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
+  std::vector<double> buffer(count[0] * count[1]);
+  const auto fields = field_arrays(solver);
+  for (int f = 0; f < 6; ++f) {
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < slab.nx_local; ++i)
+        buffer[static_cast<size_t>(j) * slab.nx_local + i] = (*fields[f])[solver.index(i, j)];
+    hid_t dataset = H5Dcreate2(file, kFieldNames[f], H5T_NATIVE_DOUBLE, file_space, H5P_DEFAULT,
+                               H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, transfer, buffer.data());
+    H5Dclose(dataset);
+  }
+  const double time = solver.time();
+  hid_t scalar = H5Screate(H5S_SCALAR);
+  hid_t attribute = H5Acreate2(file, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_DOUBLE, &time);
+  H5Aclose(attribute);
+  H5Sclose(scalar);
+  H5Pclose(transfer);
+  H5Sclose(memory_space);
+  H5Sclose(file_space);
+  H5Fclose(file);
+
+  times_.push_back(time);
+  if (solver.rank() == 0) write_xdmf(grid);
+}
+
+void FieldWriter::write_xdmf(const Grid& grid) const {
+  const std::string path = directory_ + "/fields.xdmf";
+  std::ofstream xdmf(path);
+  if (!xdmf) throw std::runtime_error(path + ": cannot open for writing");
+  xdmf.precision(12);
+  xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+       << "<Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (size_t s = 0; s < times_.size(); ++s) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fields_%04zu.h5", s);
+    xdmf << "<Grid Name=\"step\" GridType=\"Uniform\">\n<Time Value=\"" << times_[s] << "\"/>\n"
+         << "<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << grid.ny + 1 << " "
+         << grid.nx + 1 << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDY\">\n"
+         << "<DataItem Dimensions=\"2\" Format=\"XML\">" << grid.y_min << " " << grid.x_min
+         << "</DataItem>\n<DataItem Dimensions=\"2\" Format=\"XML\">" << grid.dy() << " "
+         << grid.dx() << "</DataItem>\n</Geometry>\n";
+    for (const char* field : kFieldNames)
+      xdmf << "<Attribute Name=\"" << field << "\" Center=\"Cell\"><DataItem Dimensions=\""
+           << grid.ny << " " << grid.nx << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+           << name << ":/" << field << "</DataItem></Attribute>\n";
+    xdmf << "</Grid>\n";
+  }
+  xdmf << "</Grid>\n</Domain>\n</Xdmf>\n";
+}
+
+}  // namespace cfd

@@ -1,0 +1,6 @@
+add_executable(cfddem main.cpp run_settings.cpp summary.cpp)
+target_link_libraries(cfddem PRIVATE cfd)
+if(TARGET coupling)
+  target_link_libraries(cfddem PRIVATE coupling)
+endif()
+set_target_properties(cfddem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

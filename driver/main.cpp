@@ -1,0 +1,218 @@
+// cfddem: runs a case file. Usage: cfddem CASE.toml [--set key=value]... [--out DIR]
+// Exit codes: 0 done, 1 bad input (message names the file and key), 3 the run went unphysical
+// (message names time, cell and state; outputs written so far are kept and closed).
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfd/case_file.hpp"
+#include "cfd/gas_case.hpp"
+#include "cfd/gas_solver.hpp"
+#include "cfd/output.hpp"
+#include "driver/run_settings.hpp"
+#include "driver/summary.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 1;
+constexpr int kExitUnphysical = 3;
+
+struct CommandLine {
+  std::string case_path, out_dir;
+  std::vector<std::string> overrides;
+};
+
+const char* kUsage =
+    "usage: cfddem CASE.toml [--set key=value]... [--out DIR]\n"
+    "  --set key=value   override any case-file key, e.g. --set grid.nx=400\n"
+    "  --out DIR         write the outputs to DIR (default: output.dir or results/CASE)\n";
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine line;
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if ((arg == "--set" || arg == "--out") && k + 1 >= argc)
+      throw cfd::CaseError(std::string("command line: ") + arg + " needs a value\n" + kUsage);
+    if (arg == "--set")
+      line.overrides.emplace_back(argv[++k]);
+    else if (arg == "--out")
+      line.out_dir = argv[++k];
+    else if (arg == "-h" || arg == "--help")
+      throw cfd::CaseError(kUsage);
+    else if (!arg.empty() && arg[0] == '-')
+      throw cfd::CaseError("command line: unknown option '" + arg + "'\n" + kUsage);
+    else if (line.case_path.empty())
+      line.case_path = arg;
+    else
+      throw cfd::CaseError("command line: more than one case file ('" + line.case_path + "', '" + arg + "')");
+  }
+  if (line.case_path.empty()) throw cfd::CaseError(std::string("command line: no case file\n") + kUsage);
+  return line;
+}
+
+std::string format_seconds(double seconds) {
+  char text[32];
+  if (seconds < 120.0)
+    std::snprintf(text, sizeof text, "%.1f s", seconds);
+  else
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  return text;
+}
+
+/// One gas-only run: set-up, time loop, outputs.
+class GasRun {
+ public:
+  GasRun(const cfd::GasCase& gas_case, driver::RunSettings settings, MPI_Comm comm)
+      : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
+    solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
+    solver_.set_state(gas_case.initial_state);
+    if (solver_.rank() == 0) std::filesystem::create_directories(settings_.output_dir);
+    MPI_Barrier(comm);
+    probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
+    fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
+    totals_start_ = solver_.conserved_totals();
+  }
+
+  /// Runs to t_end; returns the failure message if the gas went unphysical (empty if not).
+  std::string run() {
+    const double wall_start = MPI_Wtime();
+    write_outputs(true);
+    double last_progress = wall_start, next_probe = settings_.probe_interval,
+           next_field = settings_.field_interval;
+    std::string failure;
+    try {
+      while (solver_.time() < settings_.t_end * (1.0 - 1e-14) &&
+             (settings_.max_steps == 0 || solver_.steps() < settings_.max_steps)) {
+        double dt = std::min(solver_.stable_time_step(), settings_.t_end - solver_.time());
+        if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
+        const double t0 = MPI_Wtime();
+        solver_.advance(dt);
+        gas_seconds_ += MPI_Wtime() - t0;
+        last_dt_ = dt;
+        const double t1 = MPI_Wtime();
+        if (solver_.time() >= next_probe * (1.0 - 1e-12)) {
+          probes_->record(solver_);
+          next_probe += settings_.probe_interval;
+        }
+        if (settings_.field_interval > 0.0 && solver_.time() >= next_field * (1.0 - 1e-12)) {
+          fields_->write(solver_);
+          next_field += settings_.field_interval;
+        }
+        output_seconds_ += MPI_Wtime() - t1;
+        if (MPI_Wtime() - last_progress >= settings_.progress_interval) {
+          print_progress(MPI_Wtime() - wall_start);
+          last_progress = MPI_Wtime();
+        }
+      }
+    } catch (const cfd::UnphysicalState& error) {
+      failure = error.what();
+    }
+    wall_seconds_ = MPI_Wtime() - wall_start;
+    if (failure.empty()) {
+      write_outputs(false);
+      print_progress(wall_seconds_);
+    }
+    write_summary(failure);
+    return failure;
+  }
+
+ private:
+  std::string path(const std::string& name) const { return settings_.output_dir + "/" + name; }
+
+  void write_outputs(bool at_start) {
+    const double t0 = MPI_Wtime();
+    if (at_start) probes_->record(solver_);
+    if (at_start || settings_.field_interval == 0.0) fields_->write(solver_);
+    if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
+    output_seconds_ += MPI_Wtime() - t0;
+  }
+
+  void print_progress(double wall) const {
+    if (solver_.rank() != 0) return;
+    const double fraction = solver_.time() / settings_.t_end;
+    const double eta = fraction > 0.0 ? wall * (1.0 - fraction) / fraction : 0.0;
+    std::printf("t = %.6e s (%5.1f %%)  step %ld  dt = %.3e s  wall %s  ETA %s\n", solver_.time(),
+                100.0 * fraction, solver_.steps(), last_dt_, format_seconds(wall).c_str(),
+                format_seconds(eta).c_str());
+    std::fflush(stdout);
+  }
+
+  void write_summary(const std::string& failure) {
+    const cfd::ConservedTotals end = solver_.conserved_totals();
+    if (solver_.rank() != 0) return;
+    const cfd::Grid& grid = solver_.grid();
+    const double cells = static_cast<double>(grid.nx) * grid.ny;
+    const cfd::GasTimers& timers = solver_.timers();
+    driver::JsonSummary summary;
+    summary.add("status", failure.empty() ? std::string("completed") : "unphysical: " + failure);
+    summary.add("wall_seconds", wall_seconds_);
+    summary.add("cfd_steps", solver_.steps());
+    summary.add("cells", static_cast<long>(cells));
+    summary.add("ranks", static_cast<long>(solver_.ranks()));
+    summary.add("t_end", solver_.time());
+    summary.add("cell_updates_per_second",
+                cells * static_cast<double>(solver_.steps() * solver_.stages_per_step()) /
+                    std::max(gas_seconds_, 1e-300));
+    auto add_totals = [&](const std::string& when, const cfd::ConservedTotals& totals) {
+      summary.add("gas_mass_" + when, totals.mass);
+      summary.add("gas_momentum_x_" + when, totals.momentum_x);
+      summary.add("gas_momentum_y_" + when, totals.momentum_y);
+      summary.add("gas_energy_" + when, totals.energy);
+    };
+    add_totals("start", totals_start_);
+    add_totals("end", end);
+    summary.add("wall_seconds_by_phase",
+                {{"gas", gas_seconds_},
+                 {"gas_primitives", timers.primitives},
+                 {"gas_halo_exchange", timers.halo},
+                 {"gas_fluxes", timers.fluxes},
+                 {"gas_update", timers.update},
+                 {"output", output_seconds_}});
+    summary.write(path("summary.json"));
+  }
+
+  driver::RunSettings settings_;
+  cfd::GasSolver solver_;
+  std::unique_ptr<cfd::ProbeRecorder> probes_;
+  std::unique_ptr<cfd::FieldWriter> fields_;
+  cfd::ConservedTotals totals_start_;
+  double gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0, last_dt_ = 0.0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int exit_code = 0;
+  try {
+    const CommandLine line = parse_command_line(argc, argv);
+    cfd::CaseFile file(line.case_path);
+    for (const auto& assignment : line.overrides) file.set_override(assignment);
+    const cfd::GasCase gas_case = cfd::read_gas_case(file);
+    driver::RunSettings settings = driver::read_run_settings(file, line.out_dir);
+    file.reject_unused_keys();
+    GasRun run(gas_case, settings, MPI_COMM_WORLD);
+    const std::string failure = run.run();
+    if (!failure.empty()) {
+      if (rank == 0)
+        std::cerr << "cfddem: stopped: " << failure << "\n(outputs so far are in "
+                  << settings.output_dir << ")\n";
+      exit_code = kExitUnphysical;
+    }
+  } catch (const std::exception& error) {
+    // Input errors are found identically on every rank, so one message and a clean exit.
+    if (rank == 0) std::cerr << "cfddem: error: " << error.what() << "\n";
+    exit_code = kExitBadInput;
+  }
+  MPI_Finalize();
+  return exit_code;
+}

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# Every tests/cfd/test_*.cpp is one GoogleTest executable linked against the gas library.
+file(GLOB CFD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfd/test_*.cpp)
+foreach(src ${CFD_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE cfd GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fixes/CMakeLists.txt)
+  add_subdirectory(fixes)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/driver/CMakeLists.txt)
+  add_subdirectory(driver)
+endif()
