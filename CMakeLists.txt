@@ -7,7 +7,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# The code is built where it runs (setup.sh, CI), so tune for this CPU unless told otherwise.
+option(CFDDEM_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(CFDDEM_NATIVE)
+  string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # ---- dependencies: Debian packages only (scripts/setup installs them) -------------------------

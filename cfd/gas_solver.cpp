@@ -8,6 +8,7 @@
 #include "cfd/flux/hllc.hpp"
 #include "cfd/flux/rusanov.hpp"
 #include "cfd/flux/slau2.hpp"
+#include "cfd/inline.hpp"
 #include "cfd/reconstruction.hpp"
 
 namespace cfd {
@@ -17,29 +18,37 @@ namespace {
 constexpr int G = kGhostLayers;
 
 struct Slau2 {
-  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+  CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
     return slau2_flux(l, r, nx, ny);
   }
 };
 struct Hllc {
-  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+  CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
     return hllc_flux(l, r, nx, ny);
   }
 };
 struct Rusanov {
-  Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
+  CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
     return rusanov_flux(l, r, nx, ny);
   }
 };
 
 /// Closes a face state with the gas model: T = p / (rho R), then c(T) and H = h(T) + |V|^2/2.
 template <class Gas>
-inline FaceState face_state(const Gas& gas, double rho, double u, double v, double p) {
+CFD_INLINE FaceState face_state(const Gas& gas, double rho, double u, double v, double p) {
   const double T = p / (rho * gas.gas_constant());
   return FaceState{rho, u, v, p, gas.sound_speed(T), gas.enthalpy(T) + 0.5 * (u * u + v * v)};
 }
 
 double wall_seconds() { return MPI_Wtime(); }
+
+template <class Reconstructor>
+Reconstructor make_reconstructor(const Numerics& numerics) {
+  if constexpr (std::is_same_v<Reconstructor, MusclMinmod>)
+    return MusclMinmod(numerics.kappa);
+  else
+    return Reconstructor{};
+}
 
 }  // namespace
 
@@ -74,6 +83,7 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm) : config_(std::move(
     residual_[k].assign(cells_with_ghosts_, 0.0);
   }
   halo_send_.resize(5 * G * (grid.ny + 2 * G));
+  face_line_.resize(slab_.nx_local + 1);
   halo_recv_.resize(halo_send_.size());
   kernel_ = select_kernel();
 }
@@ -317,78 +327,83 @@ void GasSolver::residual() {
 // from the reconstructed face states. Subtracting the cell's own pressure is the discrete
 // alpha_g grad p: with uniform p and no flow every F equals p n exactly, so R = 0 exactly over any
 // alpha_g. For uniform alpha_g the p_cell terms cancel and the scheme is conservative.
+// Each line of faces is done in three tight loops (reconstruct, flux, accumulate) over
+// contiguous buffers, which the compiler vectorises; there are no per-face calls.
 template <class Gas, class FluxFunction, class Reconstructor>
 void GasSolver::residual_kernel() {
   const Gas& gas = std::get<Gas>(config_.gas);
   const FluxFunction flux_function{};
-  Reconstructor reconstructor{};
-  if constexpr (std::is_same_v<Reconstructor, MusclMinmod>) reconstructor.kappa = config_.numerics.kappa;
+  const Reconstructor reconstructor = make_reconstructor<Reconstructor>(config_.numerics);
   const int nxl = slab_.nx_local, ny = config_.grid.ny;
-  const double inv_dx = 1.0 / config_.grid.dx(), inv_dy = 1.0 / config_.grid.dy();
-  const double* rho = rho_.data();
-  const double* u = u_.data();
-  const double* v = v_.data();
-  const double* p = p_.data();
-  const double* alpha = alpha_g_.data();
+  for (int k = 0; k < 4; ++k) std::fill(residual_[k].begin(), residual_[k].end(), 0.0);
   double* r_mass = residual_[0].data();
   double* r_mx = residual_[1].data();
   double* r_my = residual_[2].data();
   double* r_e = residual_[3].data();
-  for (int k = 0; k < 4; ++k) std::fill(residual_[k].begin(), residual_[k].end(), 0.0);
+  const double* p = p_.data();
+  const double* alpha = alpha_g_.data();
+  FaceLine& line = face_line_;
 
-  // One face between cells cl (left/below) and cr; `stride` steps across the face.
-  auto face_flux = [&](int cl, int cr, int stride, double nx, double ny_) {
-    auto left_value = [&](const double* q) {
-      return q[cl] + reconstructor.increment(q[cl] - q[cl - stride], q[cr] - q[cl]);
-    };
-    auto right_value = [&](const double* q) {
-      return q[cr] - reconstructor.increment(q[cr + stride] - q[cr], q[cr] - q[cl]);
-    };
-    const FaceState left = face_state(gas, left_value(rho), left_value(u), left_value(v), left_value(p));
-    const FaceState right =
-        face_state(gas, right_value(rho), right_value(u), right_value(v), right_value(p));
-    return flux_function(left, right, nx, ny_);
+  // Fluxes through the n faces of a line; face f lies between cells first + f and
+  // first + f + stride. Results land in line.flux_* scaled by alpha_f / h.
+  auto line_fluxes = [&](int first, int stride, int n, double nx, double ny_, double inv_h) {
+    const std::array<const double*, 4> primitive = {rho_.data(), u_.data(), v_.data(), p_.data()};
+    for (int q = 0; q < 4; ++q)
+      reconstruct_line(reconstructor, primitive[q] + first, stride, n, line.left[q].data(),
+                       line.right[q].data());
+    for (int f = 0; f < n; ++f) {
+      const FaceState left =
+          face_state(gas, line.left[0][f], line.left[1][f], line.left[2][f], line.left[3][f]);
+      const FaceState right =
+          face_state(gas, line.right[0][f], line.right[1][f], line.right[2][f], line.right[3][f]);
+      const Flux flux = flux_function(left, right, nx, ny_);
+      const int cl = first + f;
+      const double weight = 0.5 * (alpha[cl] + alpha[cl + stride]) * inv_h;
+      line.flux[0][f] = weight * flux.mass;
+      line.flux[1][f] = weight * flux.mom_x;
+      line.flux[2][f] = weight * flux.mom_y;
+      line.flux[3][f] = weight * flux.energy;
+      line.weight[f] = weight;
+    }
   };
 
-  // x-faces: face i sits between local cells i-1 and i.
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nxl; ++i) {
-      const int cl = index(i - 1, j), cr = cl + 1;
-      const Flux f = face_flux(cl, cr, 1, 1.0, 0.0);
-      const double area = 0.5 * (alpha[cl] + alpha[cr]) * inv_dx;
-      if (i > 0) {  // outflow of the left cell
-        r_mass[cl] -= area * f.mass;
-        r_mx[cl] -= area * (f.mom_x - p[cl]);
-        r_my[cl] -= area * f.mom_y;
-        r_e[cl] -= area * f.energy;
-      }
-      if (i < nxl) {  // inflow of the right cell
-        r_mass[cr] += area * f.mass;
-        r_mx[cr] += area * (f.mom_x - p[cr]);
-        r_my[cr] += area * f.mom_y;
-        r_e[cr] += area * f.energy;
-      }
-    }
-  if (config_.grid.is_1d()) return;
-  // y-faces: face j sits between cells j-1 and j.
-  for (int j = 0; j <= ny; ++j)
+  // x-faces of row j: face f between local cells f - 1 and f, f = 0..nxl.
+  const double inv_dx = 1.0 / config_.grid.dx();
+  for (int j = 0; j < ny; ++j) {
+    const int first = index(-1, j);
+    line_fluxes(first, 1, nxl + 1, 1.0, 0.0, inv_dx);
     for (int i = 0; i < nxl; ++i) {
-      const int cl = index(i, j - 1), cr = cl + row_stride_;
-      const Flux f = face_flux(cl, cr, row_stride_, 0.0, 1.0);
-      const double area = 0.5 * (alpha[cl] + alpha[cr]) * inv_dy;
-      if (j > 0) {
-        r_mass[cl] -= area * f.mass;
-        r_mx[cl] -= area * f.mom_x;
-        r_my[cl] -= area * (f.mom_y - p[cl]);
-        r_e[cl] -= area * f.energy;
-      }
-      if (j < ny) {
-        r_mass[cr] += area * f.mass;
-        r_mx[cr] += area * f.mom_x;
-        r_my[cr] += area * (f.mom_y - p[cr]);
-        r_e[cr] += area * f.energy;
-      }
+      const int c = first + 1 + i;  // cell i: face i on its left, face i + 1 on its right
+      r_mass[c] = line.flux[0][i] - line.flux[0][i + 1];
+      r_mx[c] = (line.flux[1][i] - line.weight[i] * p[c]) -
+                (line.flux[1][i + 1] - line.weight[i + 1] * p[c]);
+      r_my[c] = line.flux[2][i] - line.flux[2][i + 1];
+      r_e[c] = line.flux[3][i] - line.flux[3][i + 1];
     }
+  }
+  if (config_.grid.is_1d()) return;
+  // y-faces: face row j between rows j - 1 and j, j = 0..ny; each face row feeds two cell rows.
+  const double inv_dy = 1.0 / config_.grid.dy();
+  for (int j = 0; j <= ny; ++j) {
+    const int first = index(0, j - 1);
+    line_fluxes(first, row_stride_, nxl, 0.0, 1.0, inv_dy);
+    if (j > 0)  // outflow of the row below
+      for (int i = 0; i < nxl; ++i) {
+        const int c = first + i;
+        r_mass[c] -= line.flux[0][i];
+        r_mx[c] -= line.flux[1][i];
+        r_my[c] -= line.flux[2][i] - line.weight[i] * p[c];
+        r_e[c] -= line.flux[3][i];
+      }
+    if (j < ny)  // inflow of the row above
+      for (int i = 0; i < nxl; ++i) {
+        const int c = first + row_stride_ + i;
+        r_mass[c] += line.flux[0][i];
+        r_mx[c] += line.flux[1][i];
+        r_my[c] += line.flux[2][i] - line.weight[i] * p[c];
+        r_e[c] += line.flux[3][i];
+      }
+  }
 }
 
 GasSolver::ResidualKernel GasSolver::select_kernel() const {

@@ -75,6 +75,17 @@ struct GasTimers {
   double primitives = 0.0, halo = 0.0, fluxes = 0.0, update = 0.0;
 };
 
+/// Scratch buffers for one line of faces: reconstructed primitives (rho, u, v, p) on each side,
+/// the four flux components and the face weights alpha_f / h.
+struct FaceLine {
+  std::array<std::vector<double>, 4> left, right, flux;
+  std::vector<double> weight;
+  void resize(int n) {
+    for (int q = 0; q < 4; ++q) left[q].resize(n), right[q].resize(n), flux[q].resize(n);
+    weight.resize(n);
+  }
+};
+
 class GasSolver {
  public:
   GasSolver(GasSolverConfig config, MPI_Comm comm);
@@ -146,6 +157,7 @@ class GasSolver {
   std::vector<double> rho_, u_, v_, p_, T_, alpha_g_, alpha_g_start_, alpha_g_rate_;
   std::vector<double> source_mx_, source_my_, source_e_;
   std::vector<double> halo_send_, halo_recv_;
+  FaceLine face_line_;
   mutable GasTimers timers_;
 };
 

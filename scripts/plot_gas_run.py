@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Plots of a gas run from its own output files: probe pressures and the final centre line.
+
+usage: plot_gas_run.py RESULTS_DIR   (writes probes_pressure.png and centerline.png there)
+"""
+import csv
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def main(results):
+    results = Path(results)
+    probes = read_csv(results / "probes.csv")
+    names = sorted({key[: -len("_p")] for key in probes if key.endswith("_p")})
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name in names:
+        ax.plot(probes["t"] * 1e3, probes[name + "_p"] / 1e3, label=name)
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("p [kPa]")
+    ax.set_title("Probe pressures")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(results / "probes_pressure.png", dpi=120)
+
+    line = read_csv(results / "final_centerline.csv")
+    fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
+    for ax, (key, label) in zip(axes.flat, [("p", "p [Pa]"), ("rho", "rho [kg/m3]"),
+                                            ("u", "u [m/s]"), ("alpha_g", "alpha_g")]):
+        ax.plot(line["x"], line[key])
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("x [m]")
+    fig.suptitle("Centre line at the end of the run")
+    fig.tight_layout()
+    fig.savefig(results / "centerline.png", dpi=120)
+    print(f"plots written to {results}/probes_pressure.png and centerline.png")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Quick start, command 2: install, build and run the whole test suite through ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+cd build
+ctest --output-on-failure --timeout 600 "$@"
