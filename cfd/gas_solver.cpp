@@ -107,6 +107,15 @@ void GasSolver::set_alpha_g(const std::function<double(double, double)>& alpha_g
     }
 }
 
+void GasSolver::set_alpha_g(const std::vector<double>& alpha_g) {
+  const Grid& grid = config_.grid;
+  set_alpha_g([&](double x, double y) {
+    const int i = static_cast<int>(std::floor((x - grid.x_min) / grid.dx())) - slab_.i_begin;
+    const int j = static_cast<int>(std::floor((y - grid.y_min) / grid.dy()));
+    return alpha_g[index(i, j)];
+  });
+}
+
 void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& state) {
   const Grid& grid = config_.grid;
   std::visit(
@@ -428,6 +437,50 @@ GasSolver::ResidualKernel GasSolver::select_kernel() const {
   };
   return std::visit([&](const auto& gas) { return with_flux(std::decay_t<decltype(gas)>{}); },
                     config_.gas);
+}
+
+void GasSolver::fold_ghost_deposits(std::vector<double>& field) const {
+  const int nxl = slab_.nx_local, ny = config_.grid.ny, rows = ny + 2 * G;
+  const bool periodic_y = config_.boundary[kYMin].type == BoundaryType::periodic;
+  // y ghosts first (local to every rank), over all columns including the x ghosts.
+  for (int i = -G; i < nxl + G; ++i)
+    for (int k = 0; k < G; ++k) {
+      double& below = field[index(i, -1 - k)];
+      double& above = field[index(i, ny + k)];
+      field[index(i, periodic_y ? ((ny - 1 - k) % ny + ny) % ny : 0)] += below;
+      field[index(i, periodic_y ? k % ny : ny - 1)] += above;
+      below = above = 0.0;
+    }
+  // x ghosts: to the neighbour's edge columns, or folded onto our own edge at a physical side.
+  std::vector<double> send(static_cast<size_t>(G) * rows), receive(send.size());
+  for (int direction = 0; direction < 2; ++direction) {
+    const bool to_right = direction == 0;
+    const int ghost_first = to_right ? nxl : -G;
+    const int dest = to_right ? right_rank_ : left_rank_;
+    const int source = to_right ? left_rank_ : right_rank_;
+    if (dest == MPI_PROC_NULL) {
+      const int edge = to_right ? nxl - 1 : 0;
+      for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < G; ++k) {
+          field[index(edge, j)] += field[index(ghost_first + k, j)];
+          field[index(ghost_first + k, j)] = 0.0;
+        }
+    }
+    int n = 0;
+    for (int j = -G; j < rows - G; ++j)
+      for (int k = 0; k < G; ++k) send[n++] = dest == MPI_PROC_NULL ? 0.0 : field[index(ghost_first + k, j)];
+    MPI_Sendrecv(send.data(), n, MPI_DOUBLE, dest, 10 + direction, receive.data(), n, MPI_DOUBLE,
+                 source, 10 + direction, comm_, MPI_STATUS_IGNORE);
+    if (dest != MPI_PROC_NULL)
+      for (int j = -G; j < rows - G; ++j)
+        for (int k = 0; k < G; ++k) field[index(ghost_first + k, j)] = 0.0;
+    if (source == MPI_PROC_NULL) continue;
+    // What the left neighbour put in its right ghosts lands on our first columns, and vice versa.
+    const int owned_first = to_right ? 0 : nxl - G;
+    n = 0;
+    for (int j = -G; j < rows - G; ++j)
+      for (int k = 0; k < G; ++k) field[index(owned_first + k, j)] += receive[n++];
+  }
 }
 
 ConservedTotals GasSolver::conserved_totals() const {

@@ -92,6 +92,8 @@ class GasSolver {
 
   /// Sets alpha_g(x, y) at cell centres (default 1). Call before set_state.
   void set_alpha_g(const std::function<double(double x, double y)>& alpha_g);
+  /// Sets alpha_g from a field indexed like the solver's (owned cells are read).
+  void set_alpha_g(const std::vector<double>& alpha_g);
   /// Sets the gas state from a function of the cell centre; conservative variables use alpha_g.
   void set_state(const std::function<GasPrimitive(double x, double y)>& state);
 
@@ -127,6 +129,12 @@ class GasSolver {
   std::vector<double>& momentum_source_x() { return source_mx_; }
   std::vector<double>& momentum_source_y() { return source_my_; }
   std::vector<double>& energy_source() { return source_e_; }
+
+  /// Reverse halo exchange for cell-based deposits: adds what was deposited into ghost cells to
+  /// the owning cells (the neighbour rank's, or across a periodic side) and, at physical
+  /// boundaries, to the nearest interior cell; then zeroes the ghosts. The sum over owned cells
+  /// of all ranks equals the sum deposited, exactly up to round-off.
+  void fold_ghost_deposits(std::vector<double>& field) const;
 
   ConservedTotals conserved_totals() const;
   const GasTimers& timers() const { return timers_; }

@@ -1,4 +1,5 @@
-// cfddem: runs a case file. Usage: cfddem CASE.toml [--set key=value]... [--out DIR]
+// cfddem: runs a case file, gas-only or coupled with LIGGGHTS when it has a [dem] section.
+// Usage: cfddem CASE.toml [--set key=value]... [--out DIR]
 // Exit codes: 0 done, 1 bad input (message names the file and key), 3 the run went unphysical
 // (message names time, cell and state; outputs written so far are kept and closed).
 
@@ -16,6 +17,7 @@
 #include "cfd/gas_case.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/output.hpp"
+#include "coupling/dem_coupling.hpp"
 #include "driver/run_settings.hpp"
 #include "driver/summary.hpp"
 
@@ -66,18 +68,41 @@ std::string format_seconds(double seconds) {
   return text;
 }
 
-/// One gas-only run: set-up, time loop, outputs.
-class GasRun {
+/// One run: set-up, time loop, outputs. With a DemCoupling the step is the coupled one of
+/// coupling/dem_coupling.hpp (DEM sub-cycle, deposit, gas step); without, a plain gas step.
+class Run {
  public:
-  GasRun(const cfd::GasCase& gas_case, driver::RunSettings settings, MPI_Comm comm)
+  Run(const cfd::GasCase& gas_case, driver::RunSettings settings, const coupling::DemSettings* dem,
+      MPI_Comm comm)
       : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
-    solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
-    solver_.set_state(gas_case.initial_state);
     if (solver_.rank() == 0) std::filesystem::create_directories(settings_.output_dir);
     MPI_Barrier(comm);
+    const double t0 = MPI_Wtime();
+    if (dem != nullptr) {
+      if (!gas_case.porosity.empty())
+        throw cfd::CaseError("[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the parcels");
+      dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
+      solver_.set_alpha_g(dem_->parcel_alpha_g());
+      particle_interval_ = dem->particle_interval;
+      particles_ = std::fopen(path("particles.csv").c_str(), "w");
+      if (solver_.rank() == 0 && particles_ == nullptr)
+        throw std::runtime_error(path("particles.csv") + ": cannot open for writing");
+      if (solver_.rank() != 0) std::fclose(particles_), particles_ = nullptr;
+      if (particles_ != nullptr)
+        std::fprintf(particles_, "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,re_mean\n");
+    } else {
+      solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
+    }
+    solver_.set_state(gas_case.initial_state);
     probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
     fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
     totals_start_ = solver_.conserved_totals();
+    if (dem_) particles_start_ = dem_->statistics();
+    setup_seconds_ = MPI_Wtime() - t0;
+  }
+
+  ~Run() {
+    if (particles_ != nullptr) std::fclose(particles_);
   }
 
   /// Runs to t_end; returns the failure message if the gas went unphysical (empty if not).
@@ -85,13 +110,13 @@ class GasRun {
     const double wall_start = MPI_Wtime();
     write_outputs(true);
     double last_progress = wall_start, next_probe = settings_.probe_interval,
-           next_field = settings_.field_interval;
+           next_field = settings_.field_interval, next_particles = particle_interval_;
     std::string failure;
     try {
-      while (solver_.time() < settings_.t_end * (1.0 - 1e-14) &&
-             (settings_.max_steps == 0 || solver_.steps() < settings_.max_steps)) {
+      while (!finished()) {
         double dt = std::min(solver_.stable_time_step(), settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
+        if (dem_) dt = advance_parcels(dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;
@@ -100,6 +125,10 @@ class GasRun {
         if (solver_.time() >= next_probe * (1.0 - 1e-12)) {
           probes_->record(solver_);
           next_probe += settings_.probe_interval;
+        }
+        if (dem_ && solver_.time() >= next_particles * (1.0 - 1e-12)) {
+          record_particles();
+          next_particles += particle_interval_;
         }
         if (settings_.field_interval > 0.0 && solver_.time() >= next_field * (1.0 - 1e-12)) {
           fields_->write(solver_);
@@ -126,9 +155,40 @@ class GasRun {
  private:
   std::string path(const std::string& name) const { return settings_.output_dir + "/" + name; }
 
+  bool finished() const {
+    if (settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps) return true;
+    // A coupled run moves in whole DEM steps: it is done when less than half of one is left.
+    const double tolerance = dem_ ? 0.5 * dem_->dem_time_step() : 1e-14 * settings_.t_end;
+    return settings_.t_end - solver_.time() <= tolerance;
+  }
+
+  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_cfl / dt_dem),
+  // and returns the gas step N dt_dem that keeps both clocks together.
+  double advance_parcels(double dt_gas_limit) {
+    const double dt_dem = dem_->dem_time_step();
+    const double remaining = settings_.t_end - solver_.time();
+    if (dt_dem > dt_gas_limit * (1.0 + 1e-12) && remaining > dt_dem)
+      throw std::runtime_error("the LIGGGHTS timestep " + std::to_string(dt_dem) +
+                               " s exceeds the gas step allowed by the CFL condition, " +
+                               std::to_string(dt_gas_limit) + " s: reduce it in the script");
+    const int substeps = std::max(1, static_cast<int>(std::floor(dt_gas_limit / dt_dem * (1.0 + 1e-12))));
+    dem_->advance_parcels_and_deposit(substeps);
+    return substeps * dt_dem;
+  }
+
+  void record_particles() {
+    const coupling::ParticleStatistics s = dem_->statistics();
+    if (particles_ == nullptr) return;
+    std::fprintf(particles_, "%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n",
+                 solver_.time(), s.parcels, s.upf, s.dpf, s.u_mean, s.T_mean, s.drag_x_mean,
+                 s.pgrad_x_mean, s.contact_x_mean, s.heat_mean, s.re_mean);
+    std::fflush(particles_);
+  }
+
   void write_outputs(bool at_start) {
     const double t0 = MPI_Wtime();
     if (at_start) probes_->record(solver_);
+    if (at_start && dem_) record_particles();
     if (at_start || settings_.field_interval == 0.0) fields_->write(solver_);
     if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
     output_seconds_ += MPI_Wtime() - t0;
@@ -137,7 +197,7 @@ class GasRun {
   void print_progress(double wall) const {
     if (solver_.rank() != 0) return;
     const double fraction = solver_.time() / settings_.t_end;
-    const double eta = fraction > 0.0 ? wall * (1.0 - fraction) / fraction : 0.0;
+    const double eta = fraction > 0.0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;
     std::printf("t = %.6e s (%5.1f %%)  step %ld  dt = %.3e s  wall %s  ETA %s\n", solver_.time(),
                 100.0 * fraction, solver_.steps(), last_dt_, format_seconds(wall).c_str(),
                 format_seconds(eta).c_str());
@@ -146,6 +206,10 @@ class GasRun {
 
   void write_summary(const std::string& failure) {
     const cfd::ConservedTotals end = solver_.conserved_totals();
+    coupling::ParticleStatistics particles_end;
+    if (dem_) particles_end = dem_->statistics();
+    coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
+    MPI_Allreduce(MPI_IN_PLACE, &exchange, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
     if (solver_.rank() != 0) return;
     const cfd::Grid& grid = solver_.grid();
     const double cells = static_cast<double>(grid.nx) * grid.ny;
@@ -168,22 +232,51 @@ class GasRun {
     };
     add_totals("start", totals_start_);
     add_totals("end", end);
+    const coupling::CouplingTimers coupling_timers = dem_ ? dem_->timers() : coupling::CouplingTimers{};
+    if (dem_) {
+      summary.add("dem_steps", dem_->dem_steps());
+      summary.add("dem_time_step", dem_->dem_time_step());
+      summary.add("parcels_start", particles_start_.parcels);
+      summary.add("parcels", particles_end.parcels);
+      summary.add("parcel_steps_per_second",
+                  static_cast<double>(particles_end.parcels) * static_cast<double>(dem_->dem_steps()) /
+                      std::max(coupling_timers.dem, 1e-300));
+      summary.add("particle_momentum_x_start", particles_start_.momentum_x);
+      summary.add("particle_momentum_x_end", particles_end.momentum_x);
+      summary.add("particle_momentum_y_start", particles_start_.momentum_y);
+      summary.add("particle_momentum_y_end", particles_end.momentum_y);
+      summary.add("particle_kinetic_energy_start", particles_start_.kinetic_energy);
+      summary.add("particle_kinetic_energy_end", particles_end.kinetic_energy);
+      summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
+      summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
+      summary.add("exchange_drag_work", exchange.drag_work);
+      summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
+      summary.add("exchange_heat", exchange.heat);
+    }
     summary.add("wall_seconds_by_phase",
-                {{"gas", gas_seconds_},
+                {{"setup", setup_seconds_},
+                 {"gas", gas_seconds_},
                  {"gas_primitives", timers.primitives},
                  {"gas_halo_exchange", timers.halo},
                  {"gas_fluxes", timers.fluxes},
                  {"gas_update", timers.update},
+                 {"dem", coupling_timers.dem},
+                 {"coupling", coupling_timers.coupling},
                  {"output", output_seconds_}});
     summary.write(path("summary.json"));
   }
 
   driver::RunSettings settings_;
   cfd::GasSolver solver_;
+  std::unique_ptr<coupling::DemCoupling> dem_;
   std::unique_ptr<cfd::ProbeRecorder> probes_;
   std::unique_ptr<cfd::FieldWriter> fields_;
+  std::FILE* particles_ = nullptr;
+  double particle_interval_ = 0.0;
   cfd::ConservedTotals totals_start_;
-  double gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0, last_dt_ = 0.0;
+  coupling::ParticleStatistics particles_start_;
+  double setup_seconds_ = 0.0, gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0,
+         last_dt_ = 0.0;
 };
 
 }  // namespace
@@ -199,8 +292,10 @@ int main(int argc, char** argv) {
     for (const auto& assignment : line.overrides) file.set_override(assignment);
     const cfd::GasCase gas_case = cfd::read_gas_case(file);
     driver::RunSettings settings = driver::read_run_settings(file, line.out_dir);
+    coupling::DemSettings dem;
+    const bool coupled = coupling::read_dem_settings(file, dem);
     file.reject_unused_keys();
-    GasRun run(gas_case, settings, MPI_COMM_WORLD);
+    Run run(gas_case, settings, coupled ? &dem : nullptr, MPI_COMM_WORLD);
     const std::string failure = run.run();
     if (!failure.empty()) {
       if (rank == 0)

@@ -1,0 +1,47 @@
+#include "coupling/cfd_gas_field.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "cfd/transport.hpp"
+
+namespace coupling {
+
+void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const {
+  const cfd::Grid& grid = solver_.grid();
+  std::visit(
+      [&](const auto& gas) {
+        CellStencil stencil;
+        for (int k = 0; k < n; ++k) {
+          const double px = std::clamp(x[3 * k], grid.x_min, grid.x_max);
+          const double py = std::clamp(x[3 * k + 1], grid.y_min, grid.y_max);
+          if (!stencils_.build(px, py, stencil)) {
+            std::ostringstream message;
+            message << "parcel at (" << x[3 * k] << ", " << x[3 * k + 1] << ") m is outside MPI rank "
+                    << solver_.rank() << "'s gas slab and halo: the LIGGGHTS decomposition must"
+                    << " match the gas slabs (use 'processors * 1 1' and the same x extent)";
+            throw std::runtime_error(message.str());
+          }
+          cfddem::GasAtPoint& g = out[k];
+          g.rho = stencil.value(solver_.rho().data());
+          g.u[0] = stencil.value(solver_.u().data());
+          g.u[1] = stencil.value(solver_.v().data());
+          g.u[2] = 0.0;
+          g.p = stencil.value(solver_.p().data());
+          stencil.gradient(solver_.p().data(), g.grad_p[0], g.grad_p[1]);
+          g.grad_p[2] = 0.0;
+          g.alpha_g = stencil.value(solver_.alpha_g().data());
+          // T from the interpolated rho and p keeps the gas equation of state exact at the parcel.
+          g.T = g.p / (g.rho * gas.gas_constant());
+          const cfd::AirTransport transport = cfd::air_transport(g.T);
+          g.mu = transport.viscosity;
+          g.kappa = transport.thermal_conductivity;
+          g.sound_speed = gas.sound_speed(g.T);
+          g.cp = gas.cp(g.T);
+        }
+      },
+      solver_.gas());
+}
+
+}  // namespace coupling

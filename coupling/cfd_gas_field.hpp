@@ -1,0 +1,26 @@
+#pragma once
+// The gas solver seen through the particle fixes' GasField interface: the gas state at parcel
+// positions, interpolated from the cell fields with the coupling's cell stencils, closed with the
+// solver's gas model and the air transport properties.
+
+#include "cfd/gas_solver.hpp"
+#include "coupling/cell_stencil.hpp"
+#include "liggghts_fixes/gas_field.h"
+
+namespace coupling {
+
+class CfdGasField : public cfddem::GasField {
+ public:
+  CfdGasField(const cfd::GasSolver& solver, Interpolation method)
+      : solver_(solver), stencils_(solver, method) {}
+  /// Points outside the domain are clamped onto it (a parcel that has just left still sees the
+  /// gas at the edge); a point beyond this rank's slab and halo is an error (std::runtime_error).
+  void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
+  const StencilBuilder& stencils() const { return stencils_; }
+
+ private:
+  const cfd::GasSolver& solver_;
+  StencilBuilder stencils_;
+};
+
+}  // namespace coupling

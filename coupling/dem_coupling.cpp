@@ -1,0 +1,324 @@
+#include "coupling/dem_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+// clang-format off
+#include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "fix_property_atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_gas_exchange.h"
+#include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/register_fixes.h"
+
+namespace coupling {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// LIGGGHTS reports script errors by printing to its screen file and calling exit(). So that the
+// user still sees the message, an exit handler copies LIGGGHTS' ERROR lines to stderr.
+std::string g_liggghts_screen;
+bool g_liggghts_active = false;
+
+void report_liggghts_errors_at_exit() {
+  if (!g_liggghts_active) return;
+  std::ifstream screen(g_liggghts_screen);
+  std::string line;
+  bool found = false;
+  while (std::getline(screen, line))
+    if (line.find("ERROR") != std::string::npos) {
+      std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
+      found = true;
+    }
+  if (found) std::cerr << "cfddem: (LIGGGHTS output is in " << g_liggghts_screen << ")\n";
+}
+
+double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
+
+}  // namespace
+
+bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
+  if (!file.has("dem")) return false;
+  const std::string script = file.get_string("dem.script");
+  settings.script = (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
+  if (!std::ifstream(settings.script)) file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
+  settings.interpolation =
+      file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell" ? Interpolation::cell
+                                                                                      : Interpolation::triangle;
+  settings.two_way = file.get_bool("dem.two_way", true);
+  settings.alpha_g_min = file.get_double("dem.alpha_g_min", settings.alpha_g_min);
+  if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0)) file.fail("dem.alpha_g_min", "must be in (0, 1)");
+  settings.particle_interval = file.get_double("dem.particle_interval", 0.0);
+  settings.dump_interval = file.get_double("dem.dump_interval", 0.0);
+  if (settings.particle_interval < 0.0) file.fail("dem.particle_interval", "must be >= 0");
+  if (settings.dump_interval < 0.0) file.fail("dem.dump_interval", "must be >= 0");
+  for (const auto& name : file.table_keys("dem.variables")) {
+    const std::string key = "dem.variables." + name;
+    // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
+    if (file.has(key) && file.get_string(key, "").empty()) {
+      std::ostringstream text;
+      text.precision(17);
+      text << file.get_double(key);
+      settings.variables[name] = text.str();
+    } else {
+      settings.variables[name] = file.get_string(key);
+    }
+  }
+  return true;
+}
+
+DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir)
+    : settings_(settings), solver_(solver), output_dir_(output_dir) {
+  g_liggghts_screen = output_dir_ + "/liggghts.screen";
+  std::vector<std::string> args = {"liggghts", "-log", output_dir_ + "/liggghts.log", "-screen", g_liggghts_screen};
+  for (const auto& [name, value] : settings_.variables) args.insert(args.end(), {"-var", name, value});
+  std::vector<char*> argv;
+  for (auto& arg : args) argv.push_back(arg.data());
+  static bool handler_installed = false;
+  if (!handler_installed) std::atexit(report_liggghts_errors_at_exit), handler_installed = true;
+  g_liggghts_active = true;
+
+  lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), solver_.comm());
+  register_cfddem_fix_styles(lmp_);
+  // Slabs in x, like the gas solver's, so that coupling stays rank-local plus halo.
+  if (solver_.ranks() > 1) lmp_->input->one("processors * 1 1");
+  lmp_->input->file(settings_.script.c_str());
+  if (lmp_->domain->box_exist == 0)
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script + "' did not create a simulation box");
+  find_fixes();
+  check_resolution();
+  field_ = std::make_unique<CfdGasField>(solver_, settings_.interpolation);
+  for (auto* fix : field_fixes_) fix->attach(field_.get());
+  deposits_.resize(solver_.rho().size());
+  volume_deposits_.resize(solver_.rho().size());
+  compute_alpha_g();
+  if (settings_.dump_interval > 0.0)
+    write_dump_every(std::max(1L, std::lround(settings_.dump_interval / dem_time_step())));
+}
+
+DemCoupling::~DemCoupling() {
+  delete lmp_;
+  g_liggghts_active = false;
+}
+
+double DemCoupling::dem_time_step() const { return lmp_->update->dt; }
+
+void DemCoupling::find_fixes() {
+  LAMMPS_NS::Modify* modify = lmp_->modify;
+  for (int k = 0; k < modify->nfix; ++k) {
+    LAMMPS_NS::Fix* fix = modify->fix[k];
+    const std::string style = fix->style, id = fix->id;
+    if (style == "gas/field/prescribed")
+      throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': fix " + id +
+                               " is gas/field/prescribed; a coupled run needs gas/field/external");
+    if (style == "gas/field/external") field_fixes_.push_back(cfddem::FixGasField::find(lmp_, id.c_str()));
+    cfddem::FixGasExchange** slot = style == "gas/drag"               ? &drag_
+                                    : style == "gas/pressure_gradient" ? &pressure_gradient_
+                                    : style == "gas/heat/gunn"         ? &heat_
+                                                                       : nullptr;
+    if (slot == nullptr) continue;
+    if (*slot != nullptr)
+      throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " + style + " fix");
+    *slot = cfddem::FixGasExchange::find(lmp_, id.c_str());
+  }
+  if (field_fixes_.empty())
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "' has no gas/field/external fix: the parcels cannot see the gas");
+}
+
+void DemCoupling::check_resolution() const {
+  double radius_max = 0.0;
+  for (int i = 0; i < lmp_->atom->nlocal; ++i) radius_max = std::max(radius_max, lmp_->atom->radius[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &radius_max, 1, MPI_DOUBLE, MPI_MAX, solver_.comm());
+  const cfd::Grid& grid = solver_.grid();
+  const double h = grid.is_1d() ? grid.dx() : std::min(grid.dx(), grid.dy());
+  // Unresolved particles (UDPM): a cell must be larger than a particle, sqrt(2) h > d_p.
+  if (std::sqrt(2.0) * h <= 2.0 * radius_max) {
+    std::ostringstream message;
+    message << "grid too fine for unresolved particles: sqrt(2) * cell size = " << std::sqrt(2.0) * h
+            << " m <= particle diameter " << 2.0 * radius_max
+            << " m (coarsen grid.nx/grid.ny or use smaller particles)";
+    throw std::runtime_error(message.str());
+  }
+}
+
+const std::vector<double>& DemCoupling::parcel_alpha_g() { return alpha_g_; }
+
+void DemCoupling::compute_alpha_g() {
+  const double t0 = MPI_Wtime();
+  volume_deposits_.clear();
+  const cfd::Grid& grid = solver_.grid();
+  LAMMPS_NS::Atom* atom = lmp_->atom;
+  CellStencil stencil;
+  if (settings_.two_way)
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const double* x = atom->x[i];
+      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
+      if (!field_->stencils().build(x[0], x[1], stencil)) continue;
+      volume_deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
+    }
+  solver_.fold_ghost_deposits(volume_deposits_.particle_volume);
+  alpha_g_.assign(solver_.rho().size(), 1.0);
+  const double cell_volume = grid.cell_volume();
+  long clamped = 0;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < solver_.slab().nx_local; ++i) {
+      const int c = solver_.index(i, j);
+      const double alpha = 1.0 - volume_deposits_.particle_volume[c] / cell_volume;
+      if (alpha < settings_.alpha_g_min) ++clamped;
+      alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
+    }
+  MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
+  if (clamped > 0 && solver_.rank() == 0)
+    std::fprintf(stderr, "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld cells, held at the limit\n",
+                 solver_.time(), settings_.alpha_g_min, clamped);
+  timers_.coupling += MPI_Wtime() - t0;
+}
+
+void DemCoupling::advance_parcels_and_deposit(int substeps) {
+  const double t0 = MPI_Wtime();
+  for (auto* fix : field_fixes_) fix->invalidate_cache();  // the gas has moved on since last call
+  // The first run sets LIGGGHTS up (neighbour lists, fix set-up); later ones continue it.
+  const std::string command =
+      "run " + std::to_string(substeps) + (dem_steps_ == 0 ? " post no" : " pre no post no");
+  lmp_->input->one(command.c_str());
+  dem_steps_ += substeps;
+  timers_.dem += MPI_Wtime() - t0;
+  deposit(substeps * dem_time_step());
+}
+
+void DemCoupling::deposit(double dt_cfd) {
+  const double t0 = MPI_Wtime();
+  const cfd::Grid& grid = solver_.grid();
+  LAMMPS_NS::Atom* atom = lmp_->atom;
+  const double dt_dem = dem_time_step();
+  const double steps = std::round(dt_cfd / dt_dem);
+  deposits_.clear();
+  CellStencil stencil;
+  ExchangeTotals step_totals;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    // Sums over the sub-steps of n_z x (per-step force, work, heat): the mean over the gas step
+    // is the sum / steps, the transferred impulse or energy the sum x dt_dem.
+    double fx = 0.0, fy = 0.0, power = 0.0;
+    if (drag_ != nullptr) {
+      const double* e = drag_->exchange_row(i);
+      fx = e[0], fy = e[1], power = e[3];
+      step_totals.drag_impulse_x += e[0] * dt_dem;
+      step_totals.drag_impulse_y += e[1] * dt_dem;
+      step_totals.drag_work += e[3] * dt_dem;
+    }
+    if (pressure_gradient_ != nullptr) step_totals.pressure_gradient_work += pressure_gradient_->exchange_row(i)[3] * dt_dem;
+    if (heat_ != nullptr) {
+      const double q = heat_->exchange_row(i)[0];
+      power += q;
+      step_totals.heat += q * dt_dem;
+    }
+    const double* x = atom->x[i];
+    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max ||
+        !field_->stencils().build(x[0], x[1], stencil))
+      continue;
+    // The gas loses what the parcels gained.
+    deposits_.add(stencil, 0.0, -fx / steps, -fy / steps, -power / steps);
+  }
+  for (auto* fix : {drag_, pressure_gradient_, heat_})
+    if (fix != nullptr) fix->reset_exchange();
+  totals_.drag_impulse_x += step_totals.drag_impulse_x;
+  totals_.drag_impulse_y += step_totals.drag_impulse_y;
+  totals_.drag_work += step_totals.drag_work;
+  totals_.heat += step_totals.heat;
+  totals_.pressure_gradient_work += step_totals.pressure_gradient_work;
+  if (settings_.two_way) {
+    deposits_.fold(solver_);
+    const double inv_volume = 1.0 / grid.cell_volume();
+    const std::vector<double> alpha_old = solver_.alpha_g();
+    std::vector<double>& mx = solver_.momentum_source_x();
+    std::vector<double>& my = solver_.momentum_source_y();
+    std::vector<double>& energy = solver_.energy_source();
+    std::vector<double>& alpha_rate = solver_.alpha_g_rate();
+    timers_.coupling += MPI_Wtime() - t0;
+    compute_alpha_g();
+    const double t1 = MPI_Wtime();
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < solver_.slab().nx_local; ++i) {
+        const int c = solver_.index(i, j);
+        mx[c] = deposits_.force_x[c] * inv_volume;
+        my[c] = deposits_.force_y[c] * inv_volume;
+        energy[c] = deposits_.power[c] * inv_volume;
+        alpha_rate[c] = (alpha_g_[c] - alpha_old[c]) / dt_cfd;
+      }
+    timers_.coupling += MPI_Wtime() - t1;
+    return;
+  }
+  timers_.coupling += MPI_Wtime() - t0;
+}
+
+ParticleStatistics DemCoupling::statistics() const {
+  LAMMPS_NS::Atom* atom = lmp_->atom;
+  LAMMPS_NS::Fix* temperature =
+      lmp_->modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, "cfddem", false);
+  const double* T_p = temperature ? static_cast<LAMMPS_NS::FixPropertyAtom*>(temperature)->vector_atom : nullptr;
+  // n_z-weighted sums, so that means are per real particle.
+  enum { kWeight, kU, kT, kDrag, kPgrad, kContact, kHeat, kRe, kPx, kPy, kKe, kCount };
+  double sums[kCount] = {};
+  double upf = std::numeric_limits<double>::max(), dpf = -upf;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double nz = field_fixes_[0]->nz(i), m = atom->rmass[i];
+    const double* v = atom->v[i];
+    const double drag_x = drag_ ? drag_->array_atom[i][0] : 0.0;
+    const double pgrad_x = pressure_gradient_ ? pressure_gradient_->array_atom[i][0] : 0.0;
+    sums[kWeight] += nz;
+    sums[kU] += nz * v[0];
+    sums[kT] += nz * (T_p ? T_p[i] : std::numeric_limits<double>::quiet_NaN());
+    sums[kDrag] += nz * drag_x;
+    sums[kPgrad] += nz * pgrad_x;
+    // What the parcel felt in x besides the gas forces: contacts (gravity acts along y).
+    sums[kContact] += nz * (atom->f[i][0] - drag_x - pgrad_x);
+    sums[kHeat] += nz * (heat_ ? heat_->array_atom[i][0] : 0.0);
+    sums[kRe] += nz * (drag_ ? drag_->array_atom[i][3] : 0.0);
+    sums[kPx] += nz * m * v[0];
+    sums[kPy] += nz * m * v[1];
+    sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    upf = std::min(upf, atom->x[i][0]);
+    dpf = std::max(dpf, atom->x[i][0]);
+  }
+  long parcels = atom->nlocal;
+  MPI_Comm comm = solver_.comm();
+  MPI_Allreduce(MPI_IN_PLACE, sums, kCount, MPI_DOUBLE, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &parcels, 1, MPI_LONG, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &upf, 1, MPI_DOUBLE, MPI_MIN, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &dpf, 1, MPI_DOUBLE, MPI_MAX, comm);
+  ParticleStatistics s;
+  s.parcels = parcels;
+  const double w = sums[kWeight] > 0.0 ? 1.0 / sums[kWeight] : std::numeric_limits<double>::quiet_NaN();
+  s.upf = upf, s.dpf = dpf;
+  s.u_mean = sums[kU] * w, s.T_mean = sums[kT] * w, s.drag_x_mean = sums[kDrag] * w;
+  s.pgrad_x_mean = sums[kPgrad] * w, s.contact_x_mean = sums[kContact] * w;
+  s.heat_mean = sums[kHeat] * w, s.re_mean = sums[kRe] * w;
+  s.momentum_x = sums[kPx], s.momentum_y = sums[kPy], s.kinetic_energy = sums[kKe];
+  return s;
+}
+
+void DemCoupling::write_dump_every(long dem_steps) {
+  std::string command = "dump cfddem_parcels all custom " + std::to_string(dem_steps) + " " + output_dir_ +
+                        "/parcels_*.dump id type x y z vx vy vz radius";
+  if (heat_ != nullptr) command += " f_Temp";
+  lmp_->input->one(command.c_str());
+}
+
+}  // namespace coupling

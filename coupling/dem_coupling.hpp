@@ -1,0 +1,108 @@
+#pragma once
+// Two-way coupling of the gas solver with LIGGGHTS (DESIGN.md section 3, eqs. 24-27).
+//
+// One coupled step of length dt_cfd = N dt_dem (docs/coupling.md has the diagram):
+//   1. DEM: N LIGGGHTS steps; the gas/* fixes sample the gas at time t through CfdGasField and
+//      accumulate n_z x (force, force . u_p, heat) per parcel.
+//   2. Deposit: f_gp = -(drag impulse)/dt_cfd, s_gp = -(drag work)/dt_cfd, q_gp = -heat/dt_cfd per
+//      cell with the interpolation weights; alpha_g(t + dt_cfd) from the parcels' new positions.
+//   3. Gas: one step dt_cfd with those sources and alpha_g moving linearly to its new value.
+// Both clocks end at t + dt_cfd exactly. The pressure-gradient force needs no deposit: its
+// reaction is the alpha_g grad p term of the gas momentum equation.
+
+#include <mpi.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfd/case_file.hpp"
+#include "cfd/gas_solver.hpp"
+#include "coupling/cfd_gas_field.hpp"
+#include "coupling/parcel_deposition.hpp"
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+namespace cfddem {
+class FixGasExchange;
+class FixGasField;
+}  // namespace cfddem
+
+namespace coupling {
+
+struct DemSettings {
+  std::string script;                           // LIGGGHTS input, path resolved from the case file
+  Interpolation interpolation = Interpolation::triangle;
+  bool two_way = true;                          // false: gas -> parcels only
+  double alpha_g_min = 0.36;                    // close-packing floor of alpha_g (alpha_p <= 0.64)
+  double particle_interval = 0.0;               // s between particles.csv lines; 0 = every step
+  double dump_interval = 0.0;                   // s between LIGGGHTS parcel dumps; 0 = none
+  std::map<std::string, std::string> variables; // passed to the script as -var NAME VALUE
+};
+
+/// Reads [dem]; returns false if the case has none (a gas-only run).
+bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings);
+
+/// Per-real-particle means over all parcels (particles.csv columns).
+struct ParticleStatistics {
+  long parcels = 0;
+  double upf = 0.0, dpf = 0.0;  // smallest / largest parcel x
+  double u_mean = 0.0, T_mean = 0.0, drag_x_mean = 0.0, pgrad_x_mean = 0.0, contact_x_mean = 0.0,
+         heat_mean = 0.0, re_mean = 0.0;
+  double momentum_x = 0.0, momentum_y = 0.0;  // sum of n_z m_p v over parcels (per unit depth)
+  double kinetic_energy = 0.0;                // sum of n_z m_p |v|^2 / 2 (per unit depth)
+};
+
+/// Exchange totals since the start of the run (per unit depth, SI): what the gas gave up.
+struct ExchangeTotals {
+  double drag_impulse_x = 0.0, drag_impulse_y = 0.0, drag_work = 0.0, heat = 0.0,
+         pressure_gradient_work = 0.0;
+};
+
+struct CouplingTimers {
+  double dem = 0.0, coupling = 0.0;
+};
+
+class DemCoupling {
+ public:
+  DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir);
+  ~DemCoupling();
+  DemCoupling(const DemCoupling&) = delete;
+  DemCoupling& operator=(const DemCoupling&) = delete;
+
+  double dem_time_step() const;
+  /// alpha_g from the parcels as they are now, per cell (indexed like the solver's fields); 1
+  /// everywhere in one-way coupling.
+  const std::vector<double>& parcel_alpha_g();
+  /// Steps 1 and 2 above; the caller then advances the gas by substeps * dem_time_step().
+  void advance_parcels_and_deposit(int substeps);
+  ParticleStatistics statistics() const;
+  const ExchangeTotals& exchange_totals() const { return totals_; }
+  long dem_steps() const { return dem_steps_; }
+  const CouplingTimers& timers() const { return timers_; }
+  /// Parcel dumps through LIGGGHTS' own dump command (sets it up on first call).
+  void write_dump_every(long dem_steps);
+
+ private:
+  void find_fixes();
+  void check_resolution() const;
+  void deposit(double dt_cfd);
+  void compute_alpha_g();
+
+  DemSettings settings_;
+  cfd::GasSolver& solver_;
+  std::string output_dir_;
+  LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+  std::unique_ptr<CfdGasField> field_;
+  std::vector<cfddem::FixGasField*> field_fixes_;
+  cfddem::FixGasExchange *drag_ = nullptr, *pressure_gradient_ = nullptr, *heat_ = nullptr;
+  CellDeposits deposits_, volume_deposits_;  // exchange sources; parcel volume for alpha_g
+  std::vector<double> alpha_g_;
+  ExchangeTotals totals_;
+  CouplingTimers timers_;
+  long dem_steps_ = 0;
+};
+
+}  // namespace coupling
