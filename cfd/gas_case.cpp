@@ -129,7 +129,8 @@ BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& 
   return bc;
 }
 
-std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file, const GasModel& gas) {
+std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file, const GasModel& gas,
+                                                              double& t_impact) {
   const std::string type = file.get_choice("initial.type", {"uniform", "riemann", "shock"}, "uniform");
   if (type == "uniform") {
     const GasPrimitive state = read_gas_state(file, "initial.state", gas);
@@ -148,6 +149,13 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
   if (ambient.u != 0.0 || ambient.v != 0.0) file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
   const double T1 = ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
   const GasPrimitive post = post_shock_primitive(gas, mach, ambient.p, T1, false);
+  if (file.has("initial.impact_x")) {
+    const double impact_x = file.get_double("initial.impact_x");
+    if (!(impact_x > x_shock)) file.fail("initial.impact_x", "must lie ahead of (> ) initial.x_shock");
+    const double speed =
+        std::visit([&](const auto& g) { return moving_normal_shock(g, mach, ambient.p, T1).shock_speed; }, gas);
+    t_impact = (impact_x - x_shock) / speed;
+  }
   return [=](double x, double) { return x < x_shock ? post : ambient; };
 }
 
@@ -165,7 +173,7 @@ GasCase read_gas_case(const CaseFile& file) {
         (config.boundary[2 * axis + 1].type == BoundaryType::periodic))
       file.fail(std::string("boundary.") + side_name(2 * axis + 1) + ".type",
                 "periodic must be set on both opposite sides");
-  gas_case.initial_state = read_initial_state(file, config.gas);
+  gas_case.initial_state = read_initial_state(file, config.gas, gas_case.t_impact);
   for (size_t k = 0; k < file.array_size("porosity"); ++k) {
     const std::string key = "porosity[" + std::to_string(k) + "]";
     PorosityBox box;

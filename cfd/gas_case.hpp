@@ -21,6 +21,9 @@ struct GasCase {
   GasSolverConfig solver;
   std::function<GasPrimitive(double x, double y)> initial_state;
   std::vector<PorosityBox> porosity;
+  /// For an initial shock with [initial] impact_x: when it reaches x = impact_x (the time origin
+  /// of the validation plots); negative if not defined.
+  double t_impact = -1.0;
   double alpha_g_at(double x, double y) const;  // product of the boxes' fields
 };
 

@@ -167,16 +167,22 @@ void GasSolver::advance(double dt) {
   const int nxl = slab_.nx_local, ny = config_.grid.ny;
 
   // Shu-Osher TVD RK3: U <- a U_start + b (U + dt R(U)); Euler is its first stage alone.
+  // flux_weight: the stage's share of the step's net flux, U_end = U_start + dt sum_s w_s R_s.
   struct Stage {
-    double a, b, time_fraction;
+    double a, b, time_fraction, flux_weight;
   };
-  static constexpr Stage kRk3[] = {{0.0, 1.0, 0.0}, {0.75, 0.25, 1.0}, {1.0 / 3.0, 2.0 / 3.0, 0.5}};
+  static constexpr Stage kRk3[] = {{0.0, 1.0, 0.0, 1.0 / 6.0},
+                                   {0.75, 0.25, 1.0, 1.0 / 6.0},
+                                   {1.0 / 3.0, 2.0 / 3.0, 0.5, 2.0 / 3.0}};
+  static constexpr Stage kEuler = {0.0, 1.0, 0.0, 1.0};
   const int stages = static_cast<int>(stages_per_step());
   for (int s = 0; s < stages; ++s) {
-    const Stage& stage = kRk3[s];
+    const Stage& stage = stages == 1 ? kEuler : kRk3[s];
     const double stage_time = step_start_time_ + stage.time_fraction * dt;
     if (s > 0) update_primitives(stage_time);
     residual();
+    for (int side = 0; side < 4; ++side)
+      for (int k = 0; k < 4; ++k) boundary_inflow_[side][k] += dt * stage.flux_weight * boundary_rate_[side][k];
     const double t0 = wall_seconds();
     for (int k = 0; k < 4; ++k) {
       double* q = conserved_[k].data();
@@ -352,6 +358,14 @@ void GasSolver::residual_kernel() {
   const double* p = p_.data();
   const double* alpha = alpha_g_.data();
   FaceLine& line = face_line_;
+  const double cell_volume = config_.grid.cell_volume();
+  const bool left_side = left_rank_ == MPI_PROC_NULL, right_side = right_rank_ == MPI_PROC_NULL;
+  const bool bottom_top = config_.boundary[kYMin].type != BoundaryType::periodic;
+  for (auto& side : boundary_rate_) side.fill(0.0);
+  // Inflow through a physical side: +flux at x_min/y_min, -flux at x_max/y_max.
+  auto add_boundary = [&](int side, int f, double sign) {
+    for (int k = 0; k < 4; ++k) boundary_rate_[side][k] += sign * line.flux[k][f] * cell_volume;
+  };
 
   // Fluxes through the n faces of a line; face f lies between cells first + f and
   // first + f + stride. Results land in line.flux_* scaled by alpha_f / h.
@@ -381,6 +395,8 @@ void GasSolver::residual_kernel() {
   for (int j = 0; j < ny; ++j) {
     const int first = index(-1, j);
     line_fluxes(first, 1, nxl + 1, 1.0, 0.0, inv_dx);
+    if (left_side) add_boundary(kXMin, 0, 1.0);
+    if (right_side) add_boundary(kXMax, nxl, -1.0);
     for (int i = 0; i < nxl; ++i) {
       const int c = first + 1 + i;  // cell i: face i on its left, face i + 1 on its right
       r_mass[c] = line.flux[0][i] - line.flux[0][i + 1];
@@ -396,6 +412,8 @@ void GasSolver::residual_kernel() {
   for (int j = 0; j <= ny; ++j) {
     const int first = index(0, j - 1);
     line_fluxes(first, row_stride_, nxl, 0.0, 1.0, inv_dy);
+    if (bottom_top && (j == 0 || j == ny))
+      for (int i = 0; i < nxl; ++i) add_boundary(j == 0 ? kYMin : kYMax, i, j == 0 ? 1.0 : -1.0);
     if (j > 0)  // outflow of the row below
       for (int i = 0; i < nxl; ++i) {
         const int c = first + i;
@@ -481,6 +499,15 @@ void GasSolver::fold_ghost_deposits(std::vector<double>& field) const {
     for (int j = -G; j < rows - G; ++j)
       for (int k = 0; k < G; ++k) field[index(owned_first + k, j)] += receive[n++];
   }
+}
+
+std::array<ConservedTotals, 4> GasSolver::boundary_inflow() const {
+  std::array<std::array<double, 4>, 4> sums = boundary_inflow_;
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 16, MPI_DOUBLE, MPI_SUM, comm_);
+  std::array<ConservedTotals, 4> totals;
+  for (int side = 0; side < 4; ++side)
+    totals[side] = ConservedTotals{sums[side][0], sums[side][1], sums[side][2], sums[side][3]};
+  return totals;
 }
 
 ConservedTotals GasSolver::conserved_totals() const {

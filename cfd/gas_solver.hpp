@@ -137,6 +137,9 @@ class GasSolver {
   void fold_ghost_deposits(std::vector<double>& field) const;
 
   ConservedTotals conserved_totals() const;
+  /// Time integral since the start of mass, momentum and energy that entered through each side
+  /// (Side order; per unit depth; collective). With the sources, it closes the totals' budget.
+  std::array<ConservedTotals, 4> boundary_inflow() const;
   const GasTimers& timers() const { return timers_; }
   const GasModel& gas() const { return config_.gas; }
 
@@ -166,6 +169,7 @@ class GasSolver {
   std::vector<double> source_mx_, source_my_, source_e_;
   std::vector<double> halo_send_, halo_recv_;
   FaceLine face_line_;
+  std::array<std::array<double, 4>, 4> boundary_rate_{}, boundary_inflow_{};  // [side][mass..energy]
   mutable GasTimers timers_;
 };
 

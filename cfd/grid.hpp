@@ -32,7 +32,7 @@ struct Slab {
     Slab slab;
     slab.nx_local = base + (rank < extra ? 1 : 0);
     slab.i_begin = rank * base + (rank < extra ? rank : extra);
-    if (slab.nx_local < kGhostLayers)
+    if (base < kGhostLayers)  // the smallest slab: same verdict on every rank
       throw std::invalid_argument("grid.nx = " + std::to_string(grid.nx) + " is too small for " +
                                   std::to_string(ranks) + " MPI ranks (each needs at least " +
                                   std::to_string(kGhostLayers) + " columns)");

@@ -69,27 +69,64 @@ void ProbeRecorder::record(const GasSolver& solver) {
   std::fflush(file_);
 }
 
-void write_centerline(const GasSolver& solver, const std::string& path) {
+namespace {
+
+// Gathers, on rank 0, `columns` values per cell of row j (x order) filled by `fill(i_local, out)`.
+template <class Fill>
+std::vector<double> gather_row(const GasSolver& solver, int columns, Fill fill) {
   const Grid& grid = solver.grid();
   const Slab& slab = solver.slab();
-  const int j = std::min(grid.ny - 1, static_cast<int>(0.5 * grid.ny));  // nearest mid-height
-  constexpr int kColumns = 7;
-  std::vector<double> local(kColumns * slab.nx_local);
-  const auto fields = field_arrays(solver);
-  for (int i = 0; i < slab.nx_local; ++i) {
-    const int c = solver.index(i, j);
-    local[kColumns * i] = grid.x_centre(slab.i_begin + i);
-    for (int f = 0; f < 6; ++f) local[kColumns * i + 1 + f] = (*fields[f])[c];
-  }
+  std::vector<double> local(static_cast<size_t>(columns) * slab.nx_local);
+  for (int i = 0; i < slab.nx_local; ++i) fill(i, &local[static_cast<size_t>(columns) * i]);
   std::vector<int> counts(solver.ranks()), offsets(solver.ranks());
   for (int r = 0; r < solver.ranks(); ++r) {
     const Slab other = Slab::of_rank(grid, r, solver.ranks());
-    counts[r] = kColumns * other.nx_local;
-    offsets[r] = kColumns * other.i_begin;
+    counts[r] = columns * other.nx_local;
+    offsets[r] = columns * other.i_begin;
   }
-  std::vector<double> all(solver.rank() == 0 ? kColumns * grid.nx : 0);
+  std::vector<double> all(solver.rank() == 0 ? static_cast<size_t>(columns) * grid.nx : 0);
   MPI_Gatherv(local.data(), static_cast<int>(local.size()), MPI_DOUBLE, all.data(), counts.data(),
               offsets.data(), MPI_DOUBLE, 0, solver.comm());
+  return all;
+}
+
+}  // namespace
+
+RowHistory::RowHistory(const GasSolver& solver, double y, const std::string& path) {
+  const Grid& grid = solver.grid();
+  if (y < grid.y_min || y > grid.y_max)
+    throw std::invalid_argument("output.row_history_y = " + std::to_string(y) + " lies outside the domain");
+  row_ = std::min(grid.ny - 1, static_cast<int>((y - grid.y_min) / grid.dy()));
+  file_ = open_on_root(solver, path);
+  if (file_ == nullptr) return;
+  std::fprintf(file_, "x");
+  for (int i = 0; i < grid.nx; ++i) std::fprintf(file_, ",%.8e", grid.x_centre(i));
+  std::fprintf(file_, "\n");
+}
+
+RowHistory::~RowHistory() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void RowHistory::record(const GasSolver& solver) {
+  const std::vector<double> p =
+      gather_row(solver, 1, [&](int i, double* out) { out[0] = solver.p()[solver.index(i, row_)]; });
+  if (file_ == nullptr) return;
+  std::fprintf(file_, "%.10e", solver.time());
+  for (double value : p) std::fprintf(file_, ",%.7e", value);
+  std::fprintf(file_, "\n");
+  std::fflush(file_);
+}
+
+void write_centerline(const GasSolver& solver, const std::string& path) {
+  const Grid& grid = solver.grid();
+  const int j = std::min(grid.ny - 1, static_cast<int>(0.5 * grid.ny));  // nearest mid-height
+  constexpr int kColumns = 7;
+  const auto fields = field_arrays(solver);
+  const std::vector<double> all = gather_row(solver, kColumns, [&](int i, double* out) {
+    out[0] = grid.x_centre(solver.slab().i_begin + i);
+    for (int f = 0; f < 6; ++f) out[1 + f] = (*fields[f])[solver.index(i, j)];
+  });
   std::FILE* file = open_on_root(solver, path);
   if (file == nullptr) return;
   // Columns are (x, rho, u, v, p, T, alpha_g) as stored above.
@@ -147,7 +184,14 @@ void FieldWriter::write(const GasSolver& solver) {
   H5Fclose(file);
 
   times_.push_back(time);
-  if (solver.rank() == 0) write_xdmf(grid);
+  if (solver.rank() != 0) return;
+  write_xdmf(grid);
+  const std::string index_path = directory_ + "/snapshots.csv";
+  std::FILE* index = std::fopen(index_path.c_str(), times_.size() == 1 ? "w" : "a");
+  if (index == nullptr) throw std::runtime_error(index_path + ": cannot open for writing");
+  if (times_.size() == 1) std::fprintf(index, "index,t\n");
+  std::fprintf(index, "%d,%.10e\n", snapshots() - 1, time);
+  std::fclose(index);
 }
 
 void FieldWriter::write_xdmf(const Grid& grid) const {

@@ -37,8 +37,23 @@ class ProbeRecorder {
 
 void write_centerline(const GasSolver& solver, const std::string& path);
 
+/// Pressure along the row of cells containing y, one CSV line per call: the first line is
+/// `x,<x_0>,...` (cell centres), then `<t>,<p_0>,...` (e.g. the top wall for an x-t diagram).
+class RowHistory {
+ public:
+  RowHistory(const GasSolver& solver, double y, const std::string& path);
+  ~RowHistory();
+  RowHistory(const RowHistory&) = delete;
+  RowHistory& operator=(const RowHistory&) = delete;
+  void record(const GasSolver& solver);
+
+ private:
+  int row_ = 0;
+  std::FILE* file_ = nullptr;
+};
+
 /// Snapshots of all cell fields: one HDF5 file each, and an XDMF index rewritten after each so
-/// that it stays valid if the run stops early.
+/// that it stays valid if the run stops early; snapshots.csv lists `index,t`.
 class FieldWriter {
  public:
   FieldWriter(std::string directory) : directory_(std::move(directory)) {}

@@ -108,6 +108,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, co
   deposits_.resize(solver_.rho().size());
   volume_deposits_.resize(solver_.rho().size());
   compute_alpha_g();
+  record_initial_heights();
   if (settings_.dump_interval > 0.0)
     write_dump_every(std::max(1L, std::lround(settings_.dump_interval / dem_time_step())));
 }
@@ -268,11 +269,73 @@ void DemCoupling::deposit(double dt_cfd) {
   timers_.coupling += MPI_Wtime() - t0;
 }
 
+DemCoupling::ParcelRow DemCoupling::parcel_row(int i) const {
+  // The fixes' per-atom arrays start with this step's per-real-particle values (Fx ... / Q ...).
+  LAMMPS_NS::Fix* temperature =
+      heat_ ? lmp_->modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, "cfddem", false) : nullptr;
+  ParcelRow row;
+  row.drag_x = drag_ ? drag_->array_atom[i][0] : 0.0;
+  row.pgrad_x = pressure_gradient_ ? pressure_gradient_->array_atom[i][0] : 0.0;
+  // What the parcel felt in x besides the gas forces: contacts (gravity acts along y).
+  row.contact_x = lmp_->atom->f[i][0] - row.drag_x - row.pgrad_x;
+  row.heat = heat_ ? heat_->array_atom[i][0] : 0.0;
+  row.re = drag_ ? drag_->array_atom[i][3] : 0.0;
+  row.T = temperature ? static_cast<LAMMPS_NS::FixPropertyAtom*>(temperature)->vector_atom[i]
+                      : std::numeric_limits<double>::quiet_NaN();
+  return row;
+}
+
+void DemCoupling::record_initial_heights() {
+  // Every rank keeps all initial heights, indexed by atom ID: parcels migrate between ranks.
+  LAMMPS_NS::Atom* atom = lmp_->atom;
+  std::vector<double> local;
+  for (int i = 0; i < atom->nlocal; ++i) local.insert(local.end(), {static_cast<double>(atom->tag[i]), atom->x[i][1]});
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, solver_.comm());
+  int total = 0;
+  for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
+  std::vector<double> all(total);
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, solver_.comm());
+  double max_id = 0.0;
+  for (int k = 0; k < total; k += 2) max_id = std::max(max_id, all[k]);
+  initial_y_by_id_.assign(static_cast<size_t>(max_id) + 1, std::numeric_limits<double>::quiet_NaN());
+  for (int k = 0; k < total; k += 2) initial_y_by_id_[static_cast<size_t>(all[k])] = all[k + 1];
+}
+
+void DemCoupling::write_parcel_snapshot(const std::string& path) const {
+  constexpr int kColumns = 12;
+  LAMMPS_NS::Atom* atom = lmp_->atom;
+  std::vector<double> local;
+  local.reserve(static_cast<size_t>(kColumns) * atom->nlocal);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const ParcelRow row = parcel_row(i);
+    const auto id = static_cast<size_t>(atom->tag[i]);
+    const double y0 = id < initial_y_by_id_.size() ? initial_y_by_id_[id] : std::numeric_limits<double>::quiet_NaN();
+    local.insert(local.end(), {static_cast<double>(id), atom->x[i][0], atom->x[i][1], y0, atom->v[i][0], atom->v[i][1],
+                               row.T, row.drag_x, row.pgrad_x, row.contact_x, row.heat, row.re});
+  }
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, solver_.comm());
+  int total = 0;
+  for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
+  std::vector<double> all(solver_.rank() == 0 ? total : 0);
+  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, solver_.comm());
+  if (solver_.rank() != 0) return;
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  std::fprintf(file, "id,x,y,y0,vx,vy,T,drag_x,pgrad_x,contact_x,heat,re\n");
+  for (int k = 0; k < total; k += kColumns) {
+    std::fprintf(file, "%ld", static_cast<long>(all[k]));
+    for (int c = 1; c < kColumns; ++c) std::fprintf(file, ",%.8e", all[k + c]);
+    std::fprintf(file, "\n");
+  }
+  std::fclose(file);
+}
+
 ParticleStatistics DemCoupling::statistics() const {
   LAMMPS_NS::Atom* atom = lmp_->atom;
-  LAMMPS_NS::Fix* temperature =
-      lmp_->modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, "cfddem", false);
-  const double* T_p = temperature ? static_cast<LAMMPS_NS::FixPropertyAtom*>(temperature)->vector_atom : nullptr;
   // n_z-weighted sums, so that means are per real particle.
   enum { kWeight, kU, kT, kDrag, kPgrad, kContact, kHeat, kRe, kPx, kPy, kKe, kCount };
   double sums[kCount] = {};
@@ -280,17 +343,15 @@ ParticleStatistics DemCoupling::statistics() const {
   for (int i = 0; i < atom->nlocal; ++i) {
     const double nz = field_fixes_[0]->nz(i), m = atom->rmass[i];
     const double* v = atom->v[i];
-    const double drag_x = drag_ ? drag_->array_atom[i][0] : 0.0;
-    const double pgrad_x = pressure_gradient_ ? pressure_gradient_->array_atom[i][0] : 0.0;
+    const ParcelRow row = parcel_row(i);
     sums[kWeight] += nz;
     sums[kU] += nz * v[0];
-    sums[kT] += nz * (T_p ? T_p[i] : std::numeric_limits<double>::quiet_NaN());
-    sums[kDrag] += nz * drag_x;
-    sums[kPgrad] += nz * pgrad_x;
-    // What the parcel felt in x besides the gas forces: contacts (gravity acts along y).
-    sums[kContact] += nz * (atom->f[i][0] - drag_x - pgrad_x);
-    sums[kHeat] += nz * (heat_ ? heat_->array_atom[i][0] : 0.0);
-    sums[kRe] += nz * (drag_ ? drag_->array_atom[i][3] : 0.0);
+    sums[kT] += nz * row.T;
+    sums[kDrag] += nz * row.drag_x;
+    sums[kPgrad] += nz * row.pgrad_x;
+    sums[kContact] += nz * row.contact_x;
+    sums[kHeat] += nz * row.heat;
+    sums[kRe] += nz * row.re;
     sums[kPx] += nz * m * v[0];
     sums[kPy] += nz * m * v[1];
     sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);

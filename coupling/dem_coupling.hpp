@@ -82,14 +82,23 @@ class DemCoupling {
   const ExchangeTotals& exchange_totals() const { return totals_; }
   long dem_steps() const { return dem_steps_; }
   const CouplingTimers& timers() const { return timers_; }
-  /// Parcel dumps through LIGGGHTS' own dump command (sets it up on first call).
+  /// Parcel dumps through LIGGGHTS' own dump command.
   void write_dump_every(long dem_steps);
+  /// All parcels as CSV on rank 0 (collective):
+  /// id,x,y,y0,vx,vy,T,drag_x,pgrad_x,contact_x,heat,re (per real particle; y0 = initial height).
+  void write_parcel_snapshot(const std::string& path) const;
 
  private:
   void find_fixes();
   void check_resolution() const;
   void deposit(double dt_cfd);
   void compute_alpha_g();
+  void record_initial_heights();
+  /// Per-parcel columns of the snapshot and statistics (per real particle).
+  struct ParcelRow {
+    double drag_x, pgrad_x, contact_x, heat, re, T;
+  };
+  ParcelRow parcel_row(int i) const;
 
   DemSettings settings_;
   cfd::GasSolver& solver_;
@@ -103,6 +112,7 @@ class DemCoupling {
   ExchangeTotals totals_;
   CouplingTimers timers_;
   long dem_steps_ = 0;
+  std::vector<double> initial_y_by_id_;
 };
 
 }  // namespace coupling

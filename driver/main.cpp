@@ -5,6 +5,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -96,6 +97,8 @@ class Run {
     solver_.set_state(gas_case.initial_state);
     probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
     fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
+    if (settings_.row_history_interval >= 0.0)
+      row_history_ = std::make_unique<cfd::RowHistory>(solver_, settings_.row_history_y, path("row_history.csv"));
     totals_start_ = solver_.conserved_totals();
     if (dem_) particles_start_ = dem_->statistics();
     setup_seconds_ = MPI_Wtime() - t0;
@@ -110,18 +113,31 @@ class Run {
     const double wall_start = MPI_Wtime();
     write_outputs(true);
     double last_progress = wall_start, next_probe = settings_.probe_interval,
-           next_field = settings_.field_interval, next_particles = particle_interval_;
+           next_field = settings_.field_interval, next_particles = particle_interval_,
+           next_row = settings_.row_history_interval;
+    size_t next_field_time = 0;  // into settings_.field_times
     std::string failure;
     try {
       while (!finished()) {
         double dt = std::min(solver_.stable_time_step(), settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
+        if (next_field_time < settings_.field_times.size())
+          dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
+        if (settings_.t_impact > solver_.time()) dt = std::min(dt, settings_.t_impact - solver_.time());
         if (dem_) dt = advance_parcels(dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;
         last_dt_ = dt;
         const double t1 = MPI_Wtime();
+        if (!impact_recorded_ && settings_.t_impact >= 0.0 && solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
+          inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
+          impact_recorded_ = true;
+        }
+        if (row_history_ && solver_.time() >= next_row * (1.0 - 1e-12)) {
+          row_history_->record(solver_);
+          next_row += settings_.row_history_interval;
+        }
         if (solver_.time() >= next_probe * (1.0 - 1e-12)) {
           probes_->record(solver_);
           next_probe += settings_.probe_interval;
@@ -130,10 +146,19 @@ class Run {
           record_particles();
           next_particles += particle_interval_;
         }
+        bool snapshot = false;
         if (settings_.field_interval > 0.0 && solver_.time() >= next_field * (1.0 - 1e-12)) {
-          fields_->write(solver_);
+          snapshot = true;
           next_field += settings_.field_interval;
         }
+        // A coupled step may overshoot a requested time by less than one DEM step.
+        const double late = dem_ ? 0.5 * dem_->dem_time_step() : 1e-12 * settings_.t_end;
+        while (next_field_time < settings_.field_times.size() &&
+               solver_.time() >= settings_.field_times[next_field_time] - late) {
+          snapshot = true;
+          ++next_field_time;
+        }
+        if (snapshot) write_snapshot();
         output_seconds_ += MPI_Wtime() - t1;
         if (MPI_Wtime() - last_progress >= settings_.progress_interval) {
           print_progress(MPI_Wtime() - wall_start);
@@ -185,11 +210,21 @@ class Run {
     std::fflush(particles_);
   }
 
+  void write_snapshot() {
+    if (dem_) {
+      char name[64];
+      std::snprintf(name, sizeof name, "parcels_%04d.csv", fields_->snapshots());
+      dem_->write_parcel_snapshot(path(name));
+    }
+    fields_->write(solver_);
+  }
+
   void write_outputs(bool at_start) {
     const double t0 = MPI_Wtime();
     if (at_start) probes_->record(solver_);
     if (at_start && dem_) record_particles();
-    if (at_start || settings_.field_interval == 0.0) fields_->write(solver_);
+    if (at_start && row_history_) row_history_->record(solver_);
+    if (at_start || (settings_.field_interval == 0.0 && settings_.field_times.empty())) write_snapshot();
     if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
     output_seconds_ += MPI_Wtime() - t0;
   }
@@ -209,7 +244,9 @@ class Run {
     coupling::ParticleStatistics particles_end;
     if (dem_) particles_end = dem_->statistics();
     coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
+    static_assert(sizeof(coupling::ExchangeTotals) == 5 * sizeof(double), "reduced as 5 doubles");
     MPI_Allreduce(MPI_IN_PLACE, &exchange, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
     if (solver_.rank() != 0) return;
     const cfd::Grid& grid = solver_.grid();
     const double cells = static_cast<double>(grid.nx) * grid.ny;
@@ -232,6 +269,32 @@ class Run {
     };
     add_totals("start", totals_start_);
     add_totals("end", end);
+    summary.add("nx", static_cast<long>(grid.nx));
+    summary.add("ny", static_cast<long>(grid.ny));
+    summary.add("x_min", grid.x_min);
+    summary.add("x_max", grid.x_max);
+    summary.add("y_min", grid.y_min);
+    summary.add("y_max", grid.y_max);
+    for (int side = 0; side < 4; ++side) {
+      const std::string prefix = std::string("inflow_") + cfd::side_name(side) + "_";
+      summary.add(prefix + "mass", inflow[side].mass);
+      summary.add(prefix + "momentum_x", inflow[side].momentum_x);
+      summary.add(prefix + "momentum_y", inflow[side].momentum_y);
+      summary.add(prefix + "energy", inflow[side].energy);
+    }
+    if (settings_.t_impact >= 0.0) {
+      summary.add("t_impact", settings_.t_impact);
+      // Energy (and mass) through x_min between t_impact and the end; the kinetic part is the
+      // entering mass times |u|^2/2 of the inflow state (zero if x_min is not an inflow).
+      const cfd::BoundaryCondition& bc = solver_.config().boundary[cfd::kXMin];
+      const double mass_in = inflow[cfd::kXMin].mass - inflow_at_impact_.mass;
+      const double half_speed2 = bc.type == cfd::BoundaryType::inflow
+                                     ? 0.5 * (bc.state.u * bc.state.u + bc.state.v * bc.state.v)
+                                     : 0.0;
+      summary.add("energy_in_left_boundary", inflow[cfd::kXMin].energy - inflow_at_impact_.energy);
+      summary.add("mass_in_left_boundary", mass_in);
+      summary.add("kinetic_energy_flux_in_left_boundary", mass_in * half_speed2);
+    }
     const coupling::CouplingTimers coupling_timers = dem_ ? dem_->timers() : coupling::CouplingTimers{};
     if (dem_) {
       summary.add("dem_steps", dem_->dem_steps());
@@ -271,6 +334,9 @@ class Run {
   std::unique_ptr<coupling::DemCoupling> dem_;
   std::unique_ptr<cfd::ProbeRecorder> probes_;
   std::unique_ptr<cfd::FieldWriter> fields_;
+  std::unique_ptr<cfd::RowHistory> row_history_;
+  bool impact_recorded_ = false;
+  cfd::ConservedTotals inflow_at_impact_;
   std::FILE* particles_ = nullptr;
   double particle_interval_ = 0.0;
   cfd::ConservedTotals totals_start_;
@@ -291,7 +357,7 @@ int main(int argc, char** argv) {
     cfd::CaseFile file(line.case_path);
     for (const auto& assignment : line.overrides) file.set_override(assignment);
     const cfd::GasCase gas_case = cfd::read_gas_case(file);
-    driver::RunSettings settings = driver::read_run_settings(file, line.out_dir);
+    driver::RunSettings settings = driver::read_run_settings(file, line.out_dir, gas_case.t_impact);
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
     file.reject_unused_keys();
