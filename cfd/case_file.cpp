@@ -157,6 +157,19 @@ bool CaseFile::get_bool(const std::string& key, bool fallback) const {
   fail(key, "expected true or false, got " + type_name(node));
 }
 
+std::string CaseFile::get_scalar_text(const std::string& key) const {
+  const toml::node& node = require(key);
+  if (auto text = node.value_exact<std::string>()) return *text;
+  if (auto integer = node.value_exact<int64_t>()) return std::to_string(*integer);
+  if (auto number = node.value_exact<double>()) {
+    std::ostringstream text;
+    text.precision(17);
+    text << *number;
+    return text.str();
+  }
+  fail(key, "expected a string or a number, got " + type_name(node));
+}
+
 std::vector<double> CaseFile::get_double_array(const std::string& key) const {
   const toml::node& node = require(key);
   const toml::array* array = node.as_array();

@@ -42,6 +42,8 @@ class CaseFile {
   std::string get_string(const std::string& key) const;
   std::string get_string(const std::string& key, const std::string& fallback) const;
   bool get_bool(const std::string& key, bool fallback) const;
+  /// A string, integer or float value as text (numbers with full precision), e.g. to pass on.
+  std::string get_scalar_text(const std::string& key) const;
   std::vector<double> get_double_array(const std::string& key) const;
 
   /// Names of the entries of table `key` (empty if absent); e.g. the probe names.

@@ -62,24 +62,16 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
       file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell" ? Interpolation::cell
                                                                                       : Interpolation::triangle;
   settings.two_way = file.get_bool("dem.two_way", true);
+  settings.alpha_g_feedback = file.get_bool("dem.alpha_g_feedback", true);
   settings.alpha_g_min = file.get_double("dem.alpha_g_min", settings.alpha_g_min);
   if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0)) file.fail("dem.alpha_g_min", "must be in (0, 1)");
   settings.particle_interval = file.get_double("dem.particle_interval", 0.0);
   settings.dump_interval = file.get_double("dem.dump_interval", 0.0);
   if (settings.particle_interval < 0.0) file.fail("dem.particle_interval", "must be >= 0");
   if (settings.dump_interval < 0.0) file.fail("dem.dump_interval", "must be >= 0");
-  for (const auto& name : file.table_keys("dem.variables")) {
-    const std::string key = "dem.variables." + name;
-    // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
-    if (file.has(key) && file.get_string(key, "").empty()) {
-      std::ostringstream text;
-      text.precision(17);
-      text << file.get_double(key);
-      settings.variables[name] = text.str();
-    } else {
-      settings.variables[name] = file.get_string(key);
-    }
-  }
+  // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
+  for (const auto& name : file.table_keys("dem.variables"))
+    settings.variables[name] = file.get_scalar_text("dem.variables." + name);
   return true;
 }
 
@@ -167,7 +159,7 @@ void DemCoupling::compute_alpha_g() {
   const cfd::Grid& grid = solver_.grid();
   LAMMPS_NS::Atom* atom = lmp_->atom;
   CellStencil stencil;
-  if (settings_.two_way)
+  if (settings_.two_way && settings_.alpha_g_feedback)
     for (int i = 0; i < atom->nlocal; ++i) {
       const double* x = atom->x[i];
       if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
@@ -192,12 +184,17 @@ void DemCoupling::compute_alpha_g() {
   timers_.coupling += MPI_Wtime() - t0;
 }
 
+void DemCoupling::start() {
+  const double t0 = MPI_Wtime();
+  lmp_->input->one("run 0 post no");
+  timers_.dem += MPI_Wtime() - t0;
+}
+
 void DemCoupling::advance_parcels_and_deposit(int substeps) {
   const double t0 = MPI_Wtime();
   for (auto* fix : field_fixes_) fix->invalidate_cache();  // the gas has moved on since last call
-  // The first run sets LIGGGHTS up (neighbour lists, fix set-up); later ones continue it.
-  const std::string command =
-      "run " + std::to_string(substeps) + (dem_steps_ == 0 ? " post no" : " pre no post no");
+  // start() did the set-up; every sub-cycle continues the same LIGGGHTS run.
+  const std::string command = "run " + std::to_string(substeps) + " pre no post no";
   lmp_->input->one(command.c_str());
   dem_steps_ += substeps;
   timers_.dem += MPI_Wtime() - t0;
@@ -337,7 +334,7 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
 ParticleStatistics DemCoupling::statistics() const {
   LAMMPS_NS::Atom* atom = lmp_->atom;
   // n_z-weighted sums, so that means are per real particle.
-  enum { kWeight, kU, kT, kDrag, kPgrad, kContact, kHeat, kRe, kPx, kPy, kKe, kCount };
+  enum { kWeight, kU, kT, kDrag, kPgrad, kContact, kHeat, kRe, kPx, kPy, kKe, kDragX, kDragY, kCount };
   double sums[kCount] = {};
   double upf = std::numeric_limits<double>::max(), dpf = -upf;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -355,6 +352,7 @@ ParticleStatistics DemCoupling::statistics() const {
     sums[kPx] += nz * m * v[0];
     sums[kPy] += nz * m * v[1];
     sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (drag_ != nullptr) sums[kDragX] += nz * drag_->array_atom[i][0], sums[kDragY] += nz * drag_->array_atom[i][1];
     upf = std::min(upf, atom->x[i][0]);
     dpf = std::max(dpf, atom->x[i][0]);
   }
@@ -372,6 +370,8 @@ ParticleStatistics DemCoupling::statistics() const {
   s.pgrad_x_mean = sums[kPgrad] * w, s.contact_x_mean = sums[kContact] * w;
   s.heat_mean = sums[kHeat] * w, s.re_mean = sums[kRe] * w;
   s.momentum_x = sums[kPx], s.momentum_y = sums[kPy], s.kinetic_energy = sums[kKe];
+  s.pending_drag_impulse_x = 0.5 * dem_time_step() * sums[kDragX];
+  s.pending_drag_impulse_y = 0.5 * dem_time_step() * sums[kDragY];
   return s;
 }
 

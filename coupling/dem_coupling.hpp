@@ -36,6 +36,8 @@ struct DemSettings {
   std::string script;                           // LIGGGHTS input, path resolved from the case file
   Interpolation interpolation = Interpolation::triangle;
   bool two_way = true;                          // false: gas -> parcels only
+  bool alpha_g_feedback = true;                 // false: parcels exchange momentum/energy only
+                                                // (alpha_g = 1, for dilute scenes and tests)
   double alpha_g_min = 0.36;                    // close-packing floor of alpha_g (alpha_p <= 0.64)
   double particle_interval = 0.0;               // s between particles.csv lines; 0 = every step
   double dump_interval = 0.0;                   // s between LIGGGHTS parcel dumps; 0 = none
@@ -52,6 +54,9 @@ struct ParticleStatistics {
   double u_mean = 0.0, T_mean = 0.0, drag_x_mean = 0.0, pgrad_x_mean = 0.0, contact_x_mean = 0.0,
          heat_mean = 0.0, re_mean = 0.0;
   double momentum_x = 0.0, momentum_y = 0.0;  // sum of n_z m_p v over parcels (per unit depth)
+  // Velocity Verlet applies each step's drag half at the end of its step and half at the start
+  // of the next: dt/2 sum n_z F_drag is already given up by the gas but not yet in v.
+  double pending_drag_impulse_x = 0.0, pending_drag_impulse_y = 0.0;
   double kinetic_energy = 0.0;                // sum of n_z m_p |v|^2 / 2 (per unit depth)
 };
 
@@ -76,6 +81,8 @@ class DemCoupling {
   /// alpha_g from the parcels as they are now, per cell (indexed like the solver's fields); 1
   /// everywhere in one-way coupling.
   const std::vector<double>& parcel_alpha_g();
+  /// Sets LIGGGHTS up (`run 0`): forces of the initial state, with the gas state already set.
+  void start();
   /// Steps 1 and 2 above; the caller then advances the gas by substeps * dem_time_step().
   void advance_parcels_and_deposit(int substeps);
   ParticleStatistics statistics() const;

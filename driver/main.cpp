@@ -95,6 +95,7 @@ class Run {
       solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
     }
     solver_.set_state(gas_case.initial_state);
+    if (dem_) dem_->start();
     probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
     fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
     if (settings_.row_history_interval >= 0.0)
@@ -308,6 +309,10 @@ class Run {
       summary.add("particle_momentum_x_end", particles_end.momentum_x);
       summary.add("particle_momentum_y_start", particles_start_.momentum_y);
       summary.add("particle_momentum_y_end", particles_end.momentum_y);
+      summary.add("particle_pending_drag_impulse_x_start", particles_start_.pending_drag_impulse_x);
+      summary.add("particle_pending_drag_impulse_x_end", particles_end.pending_drag_impulse_x);
+      summary.add("particle_pending_drag_impulse_y_start", particles_start_.pending_drag_impulse_y);
+      summary.add("particle_pending_drag_impulse_y_end", particles_end.pending_drag_impulse_y);
       summary.add("particle_kinetic_energy_start", particles_start_.kinetic_energy);
       summary.add("particle_kinetic_energy_end", particles_end.kinetic_energy);
       summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);

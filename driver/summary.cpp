@@ -12,7 +12,7 @@ namespace {
 std::string json_number(double value) {
   if (!std::isfinite(value)) return "null";  // JSON has no NaN/inf
   char text[32];
-  std::snprintf(text, sizeof text, "%.12g", value);
+  std::snprintf(text, sizeof text, "%.17g", value);  // round-trip precision
   return text;
 }
 

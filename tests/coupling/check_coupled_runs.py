@@ -1,0 +1,232 @@
+#!/usr/bin/python3
+"""Coupled cfddem runs of tests/coupling/cases/box.toml, each checking one property of the
+coupling. usage: check_coupled_runs.py BUILD_DIR CHECK   (CHECK: see CHECKS below)
+
+Every check prints what it measured and exits non-zero on failure."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BOX = os.path.join(HERE, "cases", "box.toml")
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"]
+
+
+def run(build, out, *settings, ranks=1, case=BOX, expect_exit=0):
+    command = [os.path.join(build, "cfddem"), case, "--out", out]
+    for setting in settings:
+        command += ["--set", setting]
+    if ranks == 2:
+        command = MPIRUN + command
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != expect_exit:
+        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode}, expected {expect_exit}\n"
+                 f"{result.stdout}\n{result.stderr}")
+    return result
+
+
+def summary(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def csv(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def check(condition, message):
+    print(("ok: " if condition else "FAIL: ") + message)
+    if not condition:
+        sys.exit(1)
+
+
+def momentum_balance(s, axis):
+    """Gas + parcel momentum + the drag impulse Verlet has not yet applied (start, end)."""
+    def total(when):
+        return (s[f"gas_momentum_{axis}_{when}"] + s[f"particle_momentum_{axis}_{when}"]
+                + s[f"particle_pending_drag_impulse_{axis}_{when}"])
+    return total("start"), total("end")
+
+
+# ---- the checks ---------------------------------------------------------------------------
+
+def drag_momentum_exact(build, out):
+    """Drag-only exchange, alpha_g feedback off: gas + parcels momentum conserved to round-off."""
+    run(build, out, "dem.alpha_g_feedback=false", "initial.state.v=-30.0")
+    s = summary(out)
+    for axis in "xy":
+        start, end = momentum_balance(s, axis)
+        transferred = abs(s[f"exchange_drag_impulse_{axis}"])
+        check(transferred > 1e-3 * abs(start), f"{axis}: drag moved {transferred:.4e} N s/m")
+        check(abs(end - start) <= 1e-10 * transferred,
+              f"{axis}: momentum change {end - start:.3e} vs exchanged {transferred:.3e}")
+
+
+def drag_momentum_with_alpha(build, out):
+    """With alpha_g feedback the alpha_g grad p term is non-conservative: bounded imbalance."""
+    run(build, out)
+    s = summary(out)
+    start, end = momentum_balance(s, "x")
+    transferred = abs(s["exchange_drag_impulse_x"])
+    check(abs(end - start) <= 2e-3 * transferred,
+          f"momentum imbalance {abs(end - start) / transferred:.2e} of the exchange (bound 2e-3)")
+
+
+def heat_exact(build, out):
+    """Heat only (gas and parcels at rest): the gas loses exactly the heat the parcels got."""
+    run(build, out, "initial.state.u=0.0", "initial.state.T=400.0", "dem.variables.heat=1")
+    s = summary(out)
+    heat = s["exchange_heat"]
+    lost = s["gas_energy_start"] - s["gas_energy_end"]
+    check(heat > 0.0, f"heat to parcels {heat:.6e} J/m")
+    # Round-off: the cell updates and the sum over cells of ~1e2 J/m of gas energy.
+    check(abs(lost - heat) <= 1e-12 * abs(s["gas_energy_start"]),
+          f"gas energy lost {lost:.10e} vs heat {heat:.10e} (gas holds {s['gas_energy_start']:.3e})")
+    particles = csv(os.path.join(out, "particles.csv"))
+    n, nz, m, cp = s["parcels"], 1447.0, 2460 * 4 / 3 * math.pi * 0.00045**3, 840.0
+    gained = n * nz * m * cp * (particles["T_mean"][-1] - particles["T_mean"][0])
+    check(abs(gained - heat) <= 1e-3 * heat,
+          f"parcel thermal energy gained {gained:.6e} vs heat {heat:.6e} (rel {abs(gained - heat) / heat:.1e})")
+
+
+def energy_total(build, out):
+    """Drag and heat in a moving gas: gas + parcel kinetic + parcel thermal energy conserved to
+    the time-discretisation level of the drag work (Verlet vs the sampled F . u_p)."""
+    run(build, out, "dem.variables.heat=1", "dem.alpha_g_feedback=false")
+    s = summary(out)
+    particles = csv(os.path.join(out, "particles.csv"))
+    n, nz, m, cp = s["parcels"], 1447.0, 2460 * 4 / 3 * math.pi * 0.00045**3, 840.0
+    thermal = n * nz * m * cp * (particles["T_mean"][-1] - particles["T_mean"][0])
+    change = ((s["gas_energy_end"] - s["gas_energy_start"])
+              + (s["particle_kinetic_energy_end"] - s["particle_kinetic_energy_start"]) + thermal)
+    exchanged = s["exchange_heat"] + abs(s["exchange_drag_work"])
+    lost = s["gas_energy_start"] - s["gas_energy_end"]
+    check(abs(lost - s["exchange_heat"] - s["exchange_drag_work"]) <= 1e-12 * abs(s["gas_energy_start"]),
+          f"gas loses exactly the deposited heat + drag work ({lost:.10e} J/m)")
+    check(abs(change) <= 1e-3 * exchanged,
+          f"total energy change {change:.3e} J/m of {exchanged:.3e} exchanged (bound 1e-3)")
+
+
+def static_bed(build, out):
+    """A dense parcel bed at rest in still gas stays at rest: no flow from the alpha_g field."""
+    run(build, out, "initial.state.u=0.0", "dem.variables.spacing=0.001", "dem.variables.law=ling",
+        "dem.variables.phi_cap=0.3", "dem.variables.pgrad=1", "dem.variables.heat=1",
+        "dem.variables.T0=300.0", "time.t_end=1e-4", "output.field_interval=5e-5")
+    with h5py.File(os.path.join(out, "fields_0002.h5")) as f:
+        u, v, alpha, p = (np.array(f[k]) for k in ("u", "v", "alpha_g", "p"))
+    check(alpha.min() < 0.7, f"the bed fills the box: alpha_g from {alpha.min():.3f} to {alpha.max():.3f}")
+    check(np.abs(u).max() < 1e-9 and np.abs(v).max() < 1e-9,
+          f"gas speed stays {max(np.abs(u).max(), np.abs(v).max()):.2e} m/s")
+    check(np.ptp(p) <= 1e-9 * p.mean(), f"pressure uniform to {np.ptp(p) / p.mean():.1e}")
+    parcels = csv(os.path.join(out, "parcels_0002.csv"))
+    speed = np.hypot(parcels["vx"], parcels["vy"]).max()
+    check(speed < 1e-9, f"parcel speed stays {speed:.2e} m/s")
+
+
+def air_viscosity(T):
+    """Gordon-McBride fits with Wilke mixing (DESIGN.md) for the reference ODE."""
+    fits = {"N2": (0.62526577, -31.779652, -1640.7983, 1.7454992, 28.0134e-3),
+            "O2": (0.60916180, -52.244847, -599.74009, 2.0410801, 31.9988e-3)}
+    x = {"O2": 1 / 4.76, "N2": 3.76 / 4.76}
+    mu = {k: 1e-7 * math.exp(a * math.log(T) + b / T + c / T**2 + d) for k, (a, b, c, d, _) in fits.items()}
+    M = {k: v[4] for k, v in fits.items()}
+    total = 0.0
+    for i in mu:
+        denominator = sum(x[j] * (1 + (mu[i] / mu[j]) ** 0.5 * (M[j] / M[i]) ** 0.25) ** 2
+                          / math.sqrt(8 * (1 + M[i] / M[j])) for j in mu)
+        total += x[i] * mu[i] / denominator
+    return total
+
+
+def dilute_cloud_ode(build, out):
+    """n_z -> 0: the gas is undisturbed and the parcels follow the single-particle ODE of
+    Schiller-Naumann drag in the uniform stream (RK4 with a small step as the reference)."""
+    run(build, out, "dem.variables.nz=1e-3", "time.t_end=5e-3", "dem.particle_interval=1e-4")
+    particles = csv(os.path.join(out, "particles.csv"))
+    probes = csv(os.path.join(out, "probes.csv"))
+    # What the gas may lose is the momentum the (1e-3 real particles per) parcels gained.
+    s = summary(out)
+    share = s["particle_momentum_x_end"] / s["gas_momentum_x_start"]
+    change = np.abs(probes["a_u"] / 100.0 - 1.0).max()
+    check(share < 1e-5 and change < 1.5 * share,
+          f"gas velocity undisturbed to {change:.1e} (parcels took {share:.1e} of its momentum)")
+    rho, U, d, m = 1.0e5 / (287.05 * 300.0), 100.0, 0.0009, 2460 * 4 / 3 * math.pi * 0.00045**3
+    mu = air_viscosity(300.0)
+
+    def acceleration(vp):
+        re = rho * abs(U - vp) * d / mu
+        return 3 * math.pi * mu * d * (U - vp) * (1 + 0.15 * re**0.687) / m
+
+    t, vp, h, worst = 0.0, 0.0, 1e-8, 0.0
+    for t_end, u_run in zip(particles["t"], particles["u_mean"]):
+        while t < t_end - 1e-15:
+            step = min(h, t_end - t)
+            k1 = acceleration(vp)
+            k2 = acceleration(vp + 0.5 * step * k1)
+            k3 = acceleration(vp + 0.5 * step * k2)
+            k4 = acceleration(vp + step * k3)
+            vp += step * (k1 + 2 * k2 + 2 * k3 + k4) / 6
+            t += step
+        if vp > 0:
+            worst = max(worst, abs(u_run - vp) / vp)
+    check(vp > 3.0, f"parcels accelerated to {vp:.4f} m/s in 5 ms")
+    # Tolerance: the drag coefficient is refreshed from the gas at intervals and velocity Verlet
+    # is second order in dt_dem = 2e-7 s against tau ~ 0.1 s; both give well under 1e-3.
+    check(worst < 1e-3, f"parcel velocity vs ODE: worst relative difference {worst:.2e}")
+
+
+def compare_ranks(build, out, case_settings, tolerance, case=BOX):
+    one, two = os.path.join(out, "np1"), os.path.join(out, "np2")
+    run(build, one, *case_settings, case=case)
+    run(build, two, *case_settings, ranks=2, case=case)
+    a, b = csv(os.path.join(one, "probes.csv")), csv(os.path.join(two, "probes.csv"))
+    worst = max(np.abs(a[k] - b[k]).max() / max(np.abs(a[k]).max(), 1e-300) for k in a if k != "t")
+    check(len(a["t"]) == len(b["t"]), f"{len(a['t'])} probe lines on both")
+    check(worst <= tolerance, f"probes 1 vs 2 ranks: worst relative difference {worst:.2e} (bound {tolerance:g})")
+
+
+def ranks_dilute(build, out):
+    """No collisions: 1 and 2 ranks agree to 1e-6."""
+    compare_ranks(build, out, ["initial.state.v=-20.0"], 1e-6)
+
+
+def ranks_colliding(build, out):
+    """A shock through a colliding curtain: contact order differs between decompositions, so
+    agreement is to a stated 1e-3 on probe values."""
+    case = os.path.join(os.path.dirname(HERE), "..", "cases", "coupled_small", "coupled_small.toml")
+    compare_ranks(build, out, [], 1e-3, case=os.path.abspath(case))
+
+
+def bad_inputs(build, out):
+    """Clear messages and a non-zero exit for bad coupled inputs."""
+    cases = [
+        (["dem.script=missing.liggghts"], "cannot open LIGGGHTS script"),
+        (["grid.nx=100", "grid.ny=50"], "grid too fine for unresolved particles"),
+        (["dem.variables.sphere_mass=0"], "not the sphere mass"),
+        (["dem.variables.law=no_such_law"], "ERROR"),
+        (["dem.unknown_key=1"], "unknown key 'dem.unknown_key'"),
+    ]
+    for settings, expected in cases:
+        result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1)
+        check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
+
+
+CHECKS = {f.__name__: f for f in (drag_momentum_exact, drag_momentum_with_alpha, heat_exact, energy_total,
+                                  static_bed, dilute_cloud_ode, ranks_dilute, ranks_colliding, bad_inputs)}
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
+        sys.exit(__doc__ + "\nchecks: " + ", ".join(CHECKS))
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    with tempfile.TemporaryDirectory() as directory:
+        CHECKS[sys.argv[2]](sys.argv[1], directory)

@@ -1,0 +1,154 @@
+// Gas <-> parcel transfer weights: interpolation is exact for linear fields (values and
+// gradient), weights sum to one, and deposition conserves the deposited total exactly, also
+// across MPI ranks and at walls (run on 1 and 2 ranks by ctest).
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <random>
+
+#include "cfd/gas_solver.hpp"
+#include "coupling/cell_stencil.hpp"
+#include "coupling/parcel_deposition.hpp"
+
+namespace {
+
+cfd::GasSolverConfig box_config(int nx, int ny) {
+  cfd::GasSolverConfig config;
+  config.grid = cfd::Grid{nx, ny, -0.1, 0.3, 0.0, 0.2};
+  for (auto& bc : config.boundary) bc.type = cfd::BoundaryType::outflow;
+  return config;
+}
+
+// A linear pressure field p = p0 + a x + b y (zero-gradient ghosts break linearity, so the
+// test fills the ghost cells with the linear field too, as a real linear flow would have).
+struct LinearField {
+  double p0 = 1.0e5, a = 2.0e4, b = -3.0e4;
+  double operator()(double x, double y) const { return p0 + a * x + b * y; }
+};
+
+std::vector<double> linear_field_with_ghosts(const cfd::GasSolver& solver, const LinearField& f) {
+  std::vector<double> field(solver.p().size(), 0.0);
+  const cfd::Grid& g = solver.grid();
+  for (int j = -cfd::kGhostLayers; j < g.ny + cfd::kGhostLayers; ++j)
+    for (int i = -cfd::kGhostLayers; i < solver.slab().nx_local + cfd::kGhostLayers; ++i)
+      field[solver.index(i, j)] = f(g.x_centre(solver.slab().i_begin + i), g.y_centre(j));
+  return field;
+}
+
+std::pair<double, double> slab_x_range(const cfd::GasSolver& solver) {
+  const cfd::Grid& g = solver.grid();
+  const double lo = g.x_min + solver.slab().i_begin * g.dx();
+  return {lo, lo + solver.slab().nx_local * g.dx()};
+}
+
+TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
+  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
+  coupling::CellStencil stencil;
+  for (int n = 0; n < 2000; ++n) {
+    const double x = ux(random), y = uy(random);
+    ASSERT_TRUE(builder.build(x, y, stencil));
+    double weight_sum = 0.0;
+    for (int k = 0; k < stencil.count; ++k) {
+      EXPECT_GE(stencil.weight[k], -1e-15);
+      weight_sum += stencil.weight[k];
+    }
+    EXPECT_NEAR(weight_sum, 1.0, 1e-14);
+    EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0);
+    double dpdx, dpdy;
+    stencil.gradient(field.data(), dpdx, dpdy);
+    EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a));
+    EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+  }
+}
+
+TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
+  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  const cfd::Grid& g = solver.grid();
+  coupling::CellStencil stencil;
+  const double x = 0.5 * (x_lo + x_hi) + 0.3 * g.dx(), y = 0.1 + 0.2 * g.dy();
+  ASSERT_TRUE(builder.build(x, y, stencil));
+  ASSERT_EQ(stencil.count, 1);
+  const int i = static_cast<int>(std::floor((x - g.x_min) / g.dx()));
+  const int j = static_cast<int>(std::floor(y / g.dy()));
+  EXPECT_DOUBLE_EQ(stencil.value(field.data()), f(g.x_centre(i), g.y_centre(j)));
+  double dpdx, dpdy;
+  stencil.gradient(field.data(), dpdx, dpdy);  // central differences: exact for linear fields
+  EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
+  EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+}
+
+// Deposits random parcels (some next to walls and slab edges) and checks that the folded cell
+// totals over all ranks equal the parcel totals to round-off.
+void check_deposition_conserves(coupling::Interpolation method, cfd::BoundaryType walls) {
+  cfd::GasSolverConfig config = box_config(30, 10);
+  for (auto& bc : config.boundary) bc.type = walls;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  const coupling::StencilBuilder builder(solver, method);
+  coupling::CellDeposits deposits(solver.p().size());
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  std::mt19937 random(11 + solver.rank());
+  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2), value(-1.0, 2.0);
+  double parcel_totals[4] = {0, 0, 0, 0};
+  coupling::CellStencil stencil;
+  for (int n = 0; n < 500; ++n) {
+    const double x = n % 10 == 0 ? x_lo + 1e-9 : ux(random);  // on the slab edge
+    const double y = n % 7 == 0 ? 0.2 - 1e-9 : uy(random);    // at the top wall
+    const double v[4] = {value(random), value(random), value(random), value(random)};
+    ASSERT_TRUE(builder.build(x, y, stencil));
+    deposits.add(stencil, v[0], v[1], v[2], v[3]);
+    for (int k = 0; k < 4; ++k) parcel_totals[k] += v[k];
+  }
+  deposits.fold(solver);
+  double cell_totals[4] = {0, 0, 0, 0};
+  const std::vector<double>* fields[4] = {&deposits.particle_volume, &deposits.force_x, &deposits.force_y,
+                                          &deposits.power};
+  for (int j = -cfd::kGhostLayers; j < solver.grid().ny + cfd::kGhostLayers; ++j)
+    for (int i = -cfd::kGhostLayers; i < solver.slab().nx_local + cfd::kGhostLayers; ++i) {
+      const bool owned = i >= 0 && i < solver.slab().nx_local && j >= 0 && j < solver.grid().ny;
+      for (int k = 0; k < 4; ++k) {
+        const double value_here = (*fields[k])[solver.index(i, j)];
+        if (owned)
+          cell_totals[k] += value_here;
+        else
+          EXPECT_EQ(value_here, 0.0) << "ghost cell not folded";
+      }
+    }
+  MPI_Allreduce(MPI_IN_PLACE, cell_totals, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, parcel_totals, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(cell_totals[k], parcel_totals[k], 1e-12 * 500);
+}
+
+TEST(ParcelDeposition, TriangleWeightsConserveTotalsAtWalls) {
+  check_deposition_conserves(coupling::Interpolation::triangle, cfd::BoundaryType::wall);
+}
+TEST(ParcelDeposition, CellWeightsConserveTotals) {
+  check_deposition_conserves(coupling::Interpolation::cell, cfd::BoundaryType::wall);
+}
+TEST(ParcelDeposition, TriangleWeightsConserveTotalsPeriodic) {
+  check_deposition_conserves(coupling::Interpolation::triangle, cfd::BoundaryType::periodic);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) ::testing::GTEST_FLAG(output) = "";
+  const int result = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return result;
+}
