@@ -120,12 +120,13 @@ class Run {
     std::string failure;
     try {
       while (!finished()) {
-        double dt = std::min(solver_.stable_time_step(), settings_.t_end - solver_.time());
+        const double dt_cfl = solver_.stable_time_step();
+        double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
         if (next_field_time < settings_.field_times.size())
           dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
         if (settings_.t_impact > solver_.time()) dt = std::min(dt, settings_.t_impact - solver_.time());
-        if (dem_) dt = advance_parcels(dt);
+        if (dem_) dt = advance_parcels(dt_cfl, dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;
@@ -188,16 +189,20 @@ class Run {
     return settings_.t_end - solver_.time() <= tolerance;
   }
 
-  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_cfl / dt_dem),
-  // and returns the gas step N dt_dem that keeps both clocks together.
-  double advance_parcels(double dt_gas_limit) {
+  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_target / dt_dem)
+  // (at least 1), and returns the gas step N dt_dem that keeps both clocks together. dt_target
+  // is the CFL step, shortened to meet output times; those are then met to within one DEM step.
+  double advance_parcels(double dt_cfl, double dt_target) {
     const double dt_dem = dem_->dem_time_step();
-    const double remaining = settings_.t_end - solver_.time();
-    if (dt_dem > dt_gas_limit * (1.0 + 1e-12) && remaining > dt_dem)
-      throw std::runtime_error("the LIGGGHTS timestep " + std::to_string(dt_dem) +
-                               " s exceeds the gas step allowed by the CFL condition, " +
-                               std::to_string(dt_gas_limit) + " s: reduce it in the script");
-    const int substeps = std::max(1, static_cast<int>(std::floor(dt_gas_limit / dt_dem * (1.0 + 1e-12))));
+    if (dt_dem > dt_cfl * (1.0 + 1e-12)) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "at t = %.6e s the LIGGGHTS timestep %.3e s exceeds the gas step the CFL "
+                    "condition allows, %.3e s: reduce 'timestep' in the script",
+                    solver_.time(), dt_dem, dt_cfl);
+      throw std::runtime_error(message);
+    }
+    const int substeps = std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
     dem_->advance_parcels_and_deposit(substeps);
     return substeps * dt_dem;
   }
