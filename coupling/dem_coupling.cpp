@@ -178,9 +178,12 @@ void DemCoupling::compute_alpha_g() {
       alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
     }
   MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
-  if (clamped > 0 && solver_.rank() == 0)
-    std::fprintf(stderr, "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld cells, held at the limit\n",
+  if (clamped > 0 && clamped_cell_steps_ == 0 && solver_.rank() == 0)
+    std::fprintf(stderr,
+                 "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld cells, held "
+                 "at the limit (warned once; summary.json counts alpha_g_clamped_cell_steps)\n",
                  solver_.time(), settings_.alpha_g_min, clamped);
+  clamped_cell_steps_ += clamped;
   timers_.coupling += MPI_Wtime() - t0;
 }
 

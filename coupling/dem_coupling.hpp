@@ -88,6 +88,8 @@ class DemCoupling {
   ParticleStatistics statistics() const;
   const ExchangeTotals& exchange_totals() const { return totals_; }
   long dem_steps() const { return dem_steps_; }
+  /// Cells x coupled steps in which alpha_g was held at alpha_g_min.
+  long alpha_g_clamped_cell_steps() const { return clamped_cell_steps_; }
   const CouplingTimers& timers() const { return timers_; }
   /// Parcel dumps through LIGGGHTS' own dump command.
   void write_dump_every(long dem_steps);
@@ -118,7 +120,7 @@ class DemCoupling {
   std::vector<double> alpha_g_;
   ExchangeTotals totals_;
   CouplingTimers timers_;
-  long dem_steps_ = 0;
+  long dem_steps_ = 0, clamped_cell_steps_ = 0;
   std::vector<double> initial_y_by_id_;
 };
 

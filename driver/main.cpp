@@ -134,6 +134,7 @@ class Run {
         const double t1 = MPI_Wtime();
         if (!impact_recorded_ && settings_.t_impact >= 0.0 && solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
           inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
+          if (dem_) exchange_at_impact_ = dem_->exchange_totals();
           impact_recorded_ = true;
         }
         if (row_history_ && solver_.time() >= next_row * (1.0 - 1e-12)) {
@@ -252,6 +253,8 @@ class Run {
     coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
     static_assert(sizeof(coupling::ExchangeTotals) == 5 * sizeof(double), "reduced as 5 doubles");
     MPI_Allreduce(MPI_IN_PLACE, &exchange, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    coupling::ExchangeTotals before_impact = exchange_at_impact_;
+    MPI_Allreduce(MPI_IN_PLACE, &before_impact, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
     const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
     if (solver_.rank() != 0) return;
     const cfd::Grid& grid = solver_.grid();
@@ -325,6 +328,13 @@ class Run {
       summary.add("exchange_drag_work", exchange.drag_work);
       summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
       summary.add("exchange_heat", exchange.heat);
+      summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());
+      if (impact_recorded_) {
+        summary.add("exchange_drag_work_after_impact", exchange.drag_work - before_impact.drag_work);
+        summary.add("exchange_pressure_gradient_work_after_impact",
+                    exchange.pressure_gradient_work - before_impact.pressure_gradient_work);
+        summary.add("exchange_heat_after_impact", exchange.heat - before_impact.heat);
+      }
     }
     summary.add("wall_seconds_by_phase",
                 {{"setup", setup_seconds_},
@@ -347,6 +357,7 @@ class Run {
   std::unique_ptr<cfd::RowHistory> row_history_;
   bool impact_recorded_ = false;
   cfd::ConservedTotals inflow_at_impact_;
+  coupling::ExchangeTotals exchange_at_impact_;  // this rank's share
   std::FILE* particles_ = nullptr;
   double particle_interval_ = 0.0;
   cfd::ConservedTotals totals_start_;

@@ -19,3 +19,7 @@ endif()
 if(TARGET coupling)
   add_subdirectory(coupling)
 endif()
+
+# Python tools of the validation scene (Debian's python3 with numpy, matplotlib, h5py).
+add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
+add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
