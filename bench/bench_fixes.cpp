@@ -1,0 +1,113 @@
+// Cost of the gas–parcel fixes inside LIGGGHTS: parcel-steps per second of a 2-D granular
+// system (Table 1 linear spring–dashpot, gravity, nve/sphere) without gas fixes and with
+// gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
+// every step, and every 10 steps), for 3000 and 30000 parcels, in the same run. Built from
+// liggghts_fixes/CMakeLists.txt.
+//   build/bench_fixes [--benchmark_repetitions=3]
+#include <benchmark/benchmark.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+// clang-format off
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+// clang-format on
+
+#include "liggghts_fixes/register_fixes.h"
+
+namespace {
+
+constexpr int kStepsPerIteration = 100;
+
+// every = 0: no gas fix; otherwise the three fixes with `every` (coefficient refresh interval).
+std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
+  const char* args[] = {"liggghts", "-log", "none", "-screen", "none", "-echo", "none"};
+  auto lmp = std::make_unique<LAMMPS_NS::LAMMPS>(7, const_cast<char**>(args), MPI_COMM_WORLD);
+  register_cfddem_fix_styles(lmp.get());
+  // Square lattice of side n with 1 mm spacing (0.1 mm gaps), jittered so parcels collide.
+  const int n = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(parcels))));
+  const double side = n * 1.0e-3;
+  char box[256];
+  std::snprintf(box, sizeof box, "region box block 0 %.6g 0 %.6g -0.0005 0.0005 units box", side,
+                side);
+  const std::string lines[] = {
+      "units si",
+      "atom_style granular",
+      "atom_modify map array",
+      "dimension 2",
+      "boundary p p p",
+      "newton off",
+      "communicate single vel yes",
+      box,
+      "create_box 1 box",
+      "neighbor 0.0002 bin",
+      "neigh_modify delay 0",
+      "fix m1 all property/global kn peratomtypepair 1 1.0e5",
+      "fix m2 all property/global kt peratomtypepair 1 1.0e4",
+      "fix m3 all property/global gamman_abs peratomtypepair 1 4.34e-2",
+      "fix m4 all property/global gammat_abs peratomtypepair 1 1.46e-2",
+      "fix m5 all property/global coefficientFriction peratomtypepair 1 0.6",
+      "pair_style gran model hooke/stiffness tangential history absolute_damping on",
+      "pair_coeff * *",
+      "timestep 1e-7",
+      "lattice sq 0.001 origin 0.5 0.5 0",
+      "create_atoms 1 box",
+      "set group all diameter 0.0009 density 2460",
+      "variable msphere equal 2460*4/3*PI*(0.00045)^3",
+      "set group all mass ${msphere}",
+      "variable vxj atom normal(0.0,0.5,48271)",
+      "variable vyj atom normal(-1.5,0.5,10007)",
+      "velocity all set v_vxj v_vyj 0 units box",
+      "fix gravi all gravity 9.81 vector 0 -1 0",
+      "fix integr all nve/sphere",
+      "fix e2d all enforce2d"};
+  for (const auto& l : lines) lmp->input->one(l.c_str());
+  if (every > 0) {
+    const std::string e = " every " + std::to_string(every);
+    lmp->input->one(
+        "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e6 0 0 "
+        "alpha_g 0.8 nz 1447");
+    lmp->input->one(("fix drag all gas/drag gas" + e).c_str());
+    lmp->input->one(("fix pgrad all gas/pressure_gradient gas" + e).c_str());
+    lmp->input->one(("fix heat all gas/heat/gunn gas cp 840 T0 293" + e).c_str());
+  }
+  lmp->input->one("run 10");  // neighbour lists, first contacts
+  return lmp;
+}
+
+void BM_DemStep(benchmark::State& state) {
+  const int requested = static_cast<int>(state.range(0));
+  const int every = static_cast<int>(state.range(1));
+  auto lmp = make_system(requested, every);
+  const auto parcels = static_cast<double>(lmp->atom->natoms);
+  const std::string run = "run " + std::to_string(kStepsPerIteration) + " pre no post no";
+  for (auto _ : state) lmp->input->one(run.c_str());
+  state.counters["parcels"] = parcels;
+  state.counters["parcel_steps_per_s"] = benchmark::Counter(
+      parcels * kStepsPerIteration, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(every == 0 ? "no gas fix" : "drag+pgrad+heat, every " + std::to_string(every));
+}
+
+}  // namespace
+
+BENCHMARK(BM_DemStep)
+    ->ArgsProduct({{3000, 30000}, {0, 1, 10}})
+    ->ArgNames({"parcels", "every"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// LIGGGHTS needs MPI, hence our own main instead of benchmark_main.
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  benchmark::Initialize(&argc, argv);
+  const bool bad_arguments = benchmark::ReportUnrecognizedArguments(argc, argv);
+  if (!bad_arguments) benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  MPI_Finalize();
+  return bad_arguments ? 1 : 0;
+}

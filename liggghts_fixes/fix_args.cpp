@@ -1,0 +1,47 @@
+#include "liggghts_fixes/fix_args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+// clang-format off
+#include "error.h"
+#include "fix.h"
+// clang-format on
+
+namespace cfddem {
+
+double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                    const char* text) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+    const std::string msg = "keyword '" + keyword + "' expects a number, got '" + text + "'";
+    error->fix_error(FLERR, fix, msg.c_str());
+  }
+  return value;
+}
+
+double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                      const char* text, bool allow_zero) {
+  const double value = parse_number(error, fix, keyword, text);
+  if (value < 0.0 || (!allow_zero && value == 0.0)) {
+    const std::string msg = "keyword '" + keyword + "' expects a " +
+                            (allow_zero ? "non-negative" : "positive") + " number, got '" + text +
+                            "'";
+    error->fix_error(FLERR, fix, msg.c_str());
+  }
+  return value;
+}
+
+void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
+                    int count) {
+  if (iarg + 1 + count > narg) {
+    const std::string msg = "keyword '" + std::string(arg[iarg]) + "' needs " +
+                            std::to_string(count) + (count == 1 ? " value" : " values");
+    error->fix_error(FLERR, fix, msg.c_str());
+  }
+}
+
+}  // namespace cfddem

@@ -1,0 +1,26 @@
+// Small helpers that turn LIGGGHTS fix arguments into values, with errors that name the fix,
+// the keyword and the offending text (LIGGGHTS' own Error::fix_error format).
+#pragma once
+
+#include <string>
+
+namespace LAMMPS_NS {
+class Fix;
+class Error;
+}  // namespace LAMMPS_NS
+
+namespace cfddem {
+
+// Stops the run via error->fix_error (collective) unless `text` is a finite number.
+double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                    const char* text);
+
+// As parse_number, and also requires value > 0 (or >= 0 with allow_zero).
+double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                      const char* text, bool allow_zero = false);
+
+// Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
+void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
+                    int count);
+
+}  // namespace cfddem

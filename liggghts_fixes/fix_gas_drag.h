@@ -1,0 +1,37 @@
+// Fix style gas/drag: quasi-steady drag of the gas on each parcel (DESIGN.md eq. 23).
+//
+//   fix ID group gas/drag FIELD_ID [law ling|clift_gauvin|schiller_naumann|stokes]
+//                                  [phi_cap VALUE | volume_fraction off] [every N]
+//
+// F = K (u_g - u_p), K = 3 pi mu d Φ(Re, M) Ψ(φ), for one real particle, added to the parcel.
+// K and u_g are re-evaluated every N DEM steps (default 1); F uses the current u_p every step.
+// Per-atom output: Fx Fy Fz Re M K ugx ugy ugz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
+#pragma once
+
+#include "liggghts_fixes/fix_gas_exchange.h"
+#include "liggghts_fixes/models/drag_models.h"
+
+namespace cfddem {
+
+class FixGasDrag : public FixGasExchange {
+ public:
+  FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
+
+  void setup(int vflag) override;
+  void post_force(int vflag) override;
+
+  models::DragLaw law() const { return law_; }
+  double phi_cap() const { return phi_cap_; }  // < 0: Ψ switched off
+
+ private:
+  void evaluate_fresh_force(int i, const GasAtPoint& gas) override;
+  // Re-evaluates parcel i's K (and Re, M) from the gas and its current velocity; stores u_g.
+  void refresh_coefficient(int i, const GasAtPoint& gas);
+  // F = K (u_g - u_p) with the stored K, u_g: stores F and adds it to atom->f.
+  void apply_force(int i);
+
+  models::DragLaw law_ = models::DragLaw::ling;
+  double phi_cap_ = 0.3;
+};
+
+}  // namespace cfddem

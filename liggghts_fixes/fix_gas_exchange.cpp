@@ -1,0 +1,230 @@
+#include "liggghts_fixes/fix_gas_exchange.h"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+// clang-format off
+#include "atom.h"
+#include "error.h"
+#include "lammps.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_args.h"
+#include "liggghts_fixes/fix_gas_field.h"
+
+namespace cfddem {
+
+using namespace LAMMPS_NS::FixConst;
+
+FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg,
+                               std::vector<std::string> current_names,
+                               std::vector<std::string> exchange_names)
+    : Fix(instance, narg, arg),
+      current_names_(std::move(current_names)),
+      exchange_names_(std::move(exchange_names)) {
+  if (narg < 4)
+    error->fix_error(FLERR, this, "expects the ID of a gas/field/* fix as first argument");
+  field_id_ = arg[3];
+  if (!atom->radius_flag || !atom->rmass_flag) {
+    error->fix_error(FLERR, this, "needs per-atom radius and mass (atom_style granular/sphere)");
+  }
+
+  n_current_ = static_cast<int>(current_names_.size());
+  n_columns_ = n_current_ + static_cast<int>(exchange_names_.size()) + 1;
+
+  peratom_flag = 1;
+  size_peratom_cols = n_columns_;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = static_cast<int>(exchange_names_.size());
+  global_freq = 1;
+  extvector = 1;
+  global_sums_.assign(exchange_names_.size(), 0.0);
+
+  // Per-atom arrays that follow atoms through sorting and MPI migration.
+  create_attribute = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixGasExchange::~FixGasExchange() {
+  atom->delete_callback(id, 0);
+  memory->destroy(peratom_);
+}
+
+int FixGasExchange::setmask() { return POST_FORCE; }
+
+void FixGasExchange::init() {
+  field_ = FixGasField::find(lmp, field_id_.c_str());
+  if (!field_) {
+    const std::string msg = "gas field fix '" + field_id_ +
+                            "' not found (first argument must be the ID of a gas/field/external "
+                            "or gas/field/prescribed fix)";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
+  if (modify->find_fix(field_id_.c_str()) > modify->find_fix(id)) {
+    // Not needed for correctness (the field samples lazily) but keeps scripts readable.
+    error->warning(FLERR, "gas field fix is defined after a gas exchange fix that uses it");
+  }
+}
+
+void FixGasExchange::grow_arrays(int nmax) {
+  memory->grow(peratom_, nmax, n_columns_, "gas_exchange:peratom");
+  array_atom = peratom_;
+}
+
+void FixGasExchange::copy_arrays(int i, int j, int /*delflag*/) {
+  std::memcpy(peratom_[j], peratom_[i], sizeof(double) * static_cast<std::size_t>(n_columns_));
+}
+
+void FixGasExchange::set_arrays(int i) {
+  std::memset(peratom_[i], 0, sizeof(double) * static_cast<std::size_t>(n_columns_));
+}
+
+int FixGasExchange::pack_exchange(int i, double* buf) {
+  for (int k = 0; k < n_columns_; ++k) buf[k] = peratom_[i][k];
+  return n_columns_;
+}
+
+int FixGasExchange::unpack_exchange(int nlocal, double* buf) {
+  for (int k = 0; k < n_columns_; ++k) peratom_[nlocal][k] = buf[k];
+  return n_columns_;
+}
+
+bool FixGasExchange::evaluated(int i) const {
+  return peratom_[i][n_columns_ - 1] == static_cast<double>(atom->tag[i]);
+}
+
+void FixGasExchange::mark_evaluated(int i) {
+  double* row = peratom_[i];
+  const double owner = static_cast<double>(atom->tag[i]);
+  if (row[n_columns_ - 1] != owner) {
+    for (int k = n_current_; k < n_columns_ - 1; ++k) row[k] = 0.0;
+    row[n_columns_ - 1] = owner;
+  }
+}
+
+void FixGasExchange::reset_exchange() {
+  for (int i = 0; i < atom->nlocal; ++i) {
+    for (int k = n_current_; k < n_columns_ - 1; ++k) peratom_[i][k] = 0.0;
+  }
+  steps_accumulated_ = 0;
+  global_sums_count_ = -1;
+}
+
+void FixGasExchange::count_step() {
+  ++steps_accumulated_;
+  last_step_ = update->ntimestep;
+  global_sums_count_ = -1;
+}
+
+int FixGasExchange::parse_every_keyword(int narg, char** arg, int iarg) {
+  if (std::strcmp(arg[iarg], "every") != 0) return 0;
+  require_values(error, this, narg, arg, iarg, 1);
+  const double value = parse_positive(error, this, "every", arg[iarg + 1]);
+  if (value != std::floor(value) || value > 1e9) {
+    const std::string msg =
+        std::string("keyword 'every' expects a positive integer, got '") + arg[iarg + 1] + "'";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
+  every_ = static_cast<int>(value);
+  return 2;
+}
+
+bool FixGasExchange::refresh_due() const {
+  // Tied to the global step number, so every rank refreshes on the same steps.
+  return every_ == 1 || update->ntimestep % every_ == 0;
+}
+
+bool FixGasExchange::stored_values_are_current() const {
+  return last_step_ >= 0 && last_step_ == update->ntimestep;
+}
+
+void FixGasExchange::reapply_or_evaluate_forces() {
+  // Setup may have migrated or sorted the parcels since the field's cache of this timestep.
+  field_->invalidate_cache();
+  const bool reuse = stored_values_are_current();
+  const GasAtPoint* gas = nullptr;
+  double** f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (reuse && evaluated(i)) {
+      for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
+    } else {
+      if (!gas) gas = field_->gas_at_local_parcels();
+      evaluate_fresh_force(i, gas[i]);
+    }
+  }
+}
+
+void FixGasExchange::check_sphere_masses() {
+  if (!atom->density_flag) return;
+  constexpr double kPi = 3.14159265358979323846;
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double r = atom->radius[i];
+    const double sphere_mass = atom->density[i] * 4.0 / 3.0 * kPi * r * r * r;
+    if (std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass) bad = 1;
+  }
+  int any_bad = 0;
+  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
+  if (any_bad) {
+    error->fix_error(FLERR, this,
+                     "a parcel's mass is not the sphere mass density*4/3*pi*r^3 (in a 2-D run "
+                     "LIGGGHTS uses the disc mass: set the mass explicitly, see "
+                     "docs/liggghts_fixes.md 'Parcels in 2-D')");
+  }
+}
+
+double FixGasExchange::compute_vector(int k) {
+  // Thermo may ask for the columns in any order: sum all of them once per state of the sums.
+  if (global_sums_count_ != steps_accumulated_ || global_sums_step_ != update->ntimestep) {
+    const int ncols = exchange_columns();
+    std::vector<double> local(static_cast<std::size_t>(ncols), 0.0);
+    for (int i = 0; i < atom->nlocal; ++i) {
+      for (int c = 0; c < ncols; ++c) local[c] += peratom_[i][n_current_ + c];
+    }
+    MPI_Allreduce(local.data(), global_sums_.data(), ncols, MPI_DOUBLE, MPI_SUM, world);
+    global_sums_count_ = steps_accumulated_;
+    global_sums_step_ = update->ntimestep;
+  }
+  return global_sums_[k];
+}
+
+void* FixGasExchange::extract(const char* name, int& dim) {
+  if (std::strcmp(name, "peratom") == 0) {
+    dim = 2;
+    return peratom_;
+  }
+  if (std::strcmp(name, "steps_accumulated") == 0) {
+    dim = 0;
+    return &steps_accumulated_;
+  }
+  return nullptr;
+}
+
+int FixGasExchange::modify_param(int /*narg*/, char** arg) {
+  if (std::strcmp(arg[0], "reset_exchange") == 0) {
+    reset_exchange();
+    return 1;
+  }
+  return 0;
+}
+
+double FixGasExchange::memory_usage() {
+  return static_cast<double>(atom->nmax) * n_columns_ * sizeof(double);
+}
+
+FixGasExchange* FixGasExchange::find(LAMMPS_NS::LAMMPS* instance, const char* id) {
+  const int index = instance->modify->find_fix(id);
+  if (index < 0) return nullptr;
+  return dynamic_cast<FixGasExchange*>(instance->modify->fix[index]);
+}
+
+}  // namespace cfddem

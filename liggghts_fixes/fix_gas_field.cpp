@@ -1,0 +1,91 @@
+#include "liggghts_fixes/fix_gas_field.h"
+
+#include <cstring>
+
+// clang-format off
+#include "atom.h"
+#include "error.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_args.h"
+
+namespace cfddem {
+
+FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
+    : Fix(instance, narg, arg) {
+  // The prescribed subclass parses its own keywords and calls parse_nz_keyword for nz.
+  if (std::strcmp(style, "gas/field/external") != 0) return;
+  for (int iarg = 3; iarg < narg;) {
+    const int used = parse_nz_keyword(narg, arg, iarg);
+    if (used == 0) {
+      const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+    iarg += used;
+  }
+}
+
+int FixGasField::parse_nz_keyword(int narg, char** arg, int iarg) {
+  if (std::strcmp(arg[iarg], "nz") != 0) return 0;
+  require_values(error, this, narg, arg, iarg, 1);
+  if (std::strcmp(arg[iarg + 1], "property") == 0) {
+    require_values(error, this, narg, arg, iarg, 2);
+    nz_property_ = arg[iarg + 2];
+    return 3;
+  }
+  nz_value_ = parse_positive(error, this, "nz", arg[iarg + 1]);
+  return 2;
+}
+
+void FixGasField::init() {
+  cache_valid_ = false;
+  if (!nz_property_.empty()) {
+    nz_fix_ = modify->find_fix_property(nz_property_.c_str(), "property/atom", "scalar", 0, 0,
+                                        style, false);
+    if (!nz_fix_) {
+      const std::string msg = "nz property '" + nz_property_ + "' is not a 'fix property/atom " +
+                              nz_property_ + " scalar ...'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+  }
+}
+
+void FixGasField::attach(const GasField* field) {
+  field_ = field;
+  cache_valid_ = false;
+}
+
+void FixGasField::refresh_nz() {
+  // property/atom reallocates on growth, so take the pointer afresh every step.
+  nz_per_atom_ = nz_fix_ ? nz_fix_->vector_atom : nullptr;
+}
+
+const GasAtPoint* FixGasField::gas_at_local_parcels() {
+  const int nlocal = atom->nlocal;
+  refresh_nz();
+  if (cache_valid_ && cache_step_ == update->ntimestep &&
+      cache_.size() == static_cast<std::size_t>(nlocal)) {
+    return cache_.data();
+  }
+  if (!field_) {
+    error->fix_error(FLERR, this,
+                     "no gas field attached (gas/field/external needs FixGasField::attach() from "
+                     "the coupling before the run; use gas/field/prescribed in scripts)");
+  }
+  cache_.resize(static_cast<std::size_t>(nlocal));
+  if (nlocal > 0) field_->sample(nlocal, atom->x[0], cache_.data());
+  cache_step_ = update->ntimestep;
+  cache_valid_ = true;
+  return cache_.data();
+}
+
+FixGasField* FixGasField::find(LAMMPS_NS::LAMMPS* instance, const char* id) {
+  const int index = instance->modify->find_fix(id);
+  if (index < 0) return nullptr;
+  return dynamic_cast<FixGasField*>(instance->modify->fix[index]);
+}
+
+}  // namespace cfddem

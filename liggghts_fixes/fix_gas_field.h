@@ -1,0 +1,70 @@
+// Fix style gas/field/external: the point where a gas field meets the LIGGGHTS parcels.
+//
+//   fix ID group gas/field/external [nz value | nz property NAME]
+//
+// It holds a (non-owning) GasField pointer that C++ code attaches after the script has created
+// the fix, samples it once per DEM step at the local parcels into a per-atom cache that every
+// force/heat fix naming this ID reads, and carries the coarse-graining multiplicity n_z (real
+// particles per parcel) that those fixes apply to the exchange they accumulate.
+// gas/field/prescribed (fix_gas_field_prescribed.h) is the same fix with a built-in field.
+#pragma once
+
+// clang-format off
+#include "fix.h"
+// clang-format on
+
+#include <string>
+#include <vector>
+
+#include "liggghts_fixes/gas_field.h"
+
+namespace cfddem {
+
+class FixGasField : public LAMMPS_NS::Fix {
+ public:
+  FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
+  ~FixGasField() override = default;
+
+  int setmask() override { return 0; }  // does nothing on its own in the time step
+  void init() override;
+
+  // ---- C++ interface for the coupling ------------------------------------------------------
+  // Attach the field to sample (not owned; must outlive its use). nullptr detaches.
+  void attach(const GasField* field);
+  const GasField* field() const { return field_; }
+  // Force the next gas_at_local_parcels() to re-sample (e.g. the field changed within a step).
+  void invalidate_cache() { cache_valid_ = false; }
+
+  // The gas at atom->x[i] for 0 <= i < atom->nlocal, sampled at most once per time step.
+  const GasAtPoint* gas_at_local_parcels();
+
+  // Real particles represented by local parcel i (per unit depth in a 2-D run).
+  double nz(int i) const { return nz_per_atom_ ? nz_per_atom_[i] : nz_value_; }
+  // Per-atom n_z array of this step, or nullptr when n_z is the constant nz_value().
+  const double* nz_per_atom() const { return nz_per_atom_; }
+  double nz_value() const { return nz_value_; }
+
+  // The gas/field/* fix with this ID, or nullptr if there is none (or it is another style).
+  static FixGasField* find(LAMMPS_NS::LAMMPS* instance, const char* id);
+
+ protected:
+  // Parses `nz ...` at arg[iarg]; returns how many arguments it consumed (0: not an nz keyword).
+  int parse_nz_keyword(int narg, char** arg, int iarg);
+  // Owned field of the prescribed subclass.
+  void attach_owned(const GasField* field) { field_ = field; }
+
+ private:
+  void refresh_nz();
+
+  const GasField* field_ = nullptr;
+  std::vector<GasAtPoint> cache_;
+  bool cache_valid_ = false;
+  LAMMPS_NS::bigint cache_step_ = -1;
+
+  double nz_value_ = 1.0;
+  std::string nz_property_;  // name of a `fix property/atom NAME scalar ...`, if used
+  LAMMPS_NS::Fix* nz_fix_ = nullptr;
+  const double* nz_per_atom_ = nullptr;
+};
+
+}  // namespace cfddem

@@ -1,0 +1,111 @@
+#include "liggghts_fixes/fix_gas_heat_gunn.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+// clang-format off
+#include "atom.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "modify.h"
+#include "update.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_args.h"
+#include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/models/heat_models.h"
+
+namespace cfddem {
+
+FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
+    : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg"}, {"Q"}) {
+  // Every keyword here takes one value, hence the fixed stride.
+  for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
+    if (parse_every_keyword(narg, arg, iarg)) continue;
+    const std::string key = arg[iarg];
+    require_values(error, this, narg, arg, iarg, 1);
+    if (key == "cp") {
+      cp_particle_ = parse_positive(error, this, key, arg[iarg + 1]);
+    } else if (key == "T0") {
+      T0_ = parse_positive(error, this, key, arg[iarg + 1]);
+    } else if (key == "prandtl") {
+      prandtl_ = std::string(arg[iarg + 1]) == "gas"
+                     ? -1.0
+                     : parse_positive(error, this, key, arg[iarg + 1]);
+    } else {
+      const std::string msg = "unknown keyword '" + key + "'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+  }
+  if (cp_particle_ <= 0.0) {
+    error->fix_error(FLERR, this, "keyword 'cp' (particle specific heat, J/kg/K) is required");
+  }
+}
+
+void FixGasHeatGunn::post_create() {
+  // Re-use a Temp property the script defined (e.g. for set region ... property/atom Temp);
+  // otherwise create it, as LIGGGHTS' heat/gran does, with T0 as every parcel's initial value.
+  temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
+  if (temp_fix_) return;
+  if (T0_ <= 0.0) {
+    error->fix_error(FLERR, this,
+                     "keyword 'T0' is required unless 'fix Temp all property/atom Temp scalar "
+                     "yes no no VALUE' is defined before this fix");
+  }
+  char value[64];
+  std::snprintf(value, sizeof value, "%.17g", T0_);
+  const char* args[] = {"Temp", "all", "property/atom", "Temp", "scalar", "yes", "no", "no", value};
+  temp_fix_ = modify->add_fix_property_atom(9, const_cast<char**>(args), style);
+}
+
+void FixGasHeatGunn::init() {
+  FixGasExchange::init();
+  temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
+  if (!temp_fix_) error->fix_error(FLERR, this, "per-atom property Temp has been deleted");
+  if (modify->n_fixes_style("heat/gran") > 0) {
+    error->fix_error(FLERR, this,
+                     "cannot be combined with heat/gran* fixes: both would integrate Temp");
+  }
+}
+
+double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
+
+void FixGasHeatGunn::setup(int /*vflag*/) { check_sphere_masses(); }
+
+void FixGasHeatGunn::post_force(int /*vflag*/) {
+  constexpr double kPi = 3.14159265358979323846;
+  enum { kQ, kNu, kConductance, kTg };
+  double* T_p = temp_fix_->vector_atom;
+  const double dt = update->dt, inv_dt = 1.0 / dt;
+  double** v = atom->v;
+  const double* rmass = atom->rmass;
+  const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
+  for_each_parcel(
+      [&](int i, const GasAtPoint& g) {
+        double* c = current_row(i);
+        const double d = 2.0 * atom->radius[i];
+        const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
+        const double Re =
+            g.rho * std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]) * d / g.mu;
+        const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
+        c[kNu] = models::gunn_nusselt_cbrt_pr(g.alpha_g, Re, cbrt_Pr);
+        c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
+        c[kTg] = g.T;
+        mark_evaluated(i);
+      },
+      [&](int i, double nz) {
+        // Exact exponential step for h and T_g frozen over dt; the heat reported (and
+        // deposited) is the energy the parcel actually gained divided by dt, so gas and parcel
+        // balance exactly.
+        double* c = current_row(i);
+        const double heat_capacity = rmass[i] * cp_particle_;
+        const double T_new =
+            models::relax_temperature(T_p[i], c[kTg], c[kConductance], heat_capacity, dt);
+        c[kQ] = heat_capacity * (T_new - T_p[i]) * inv_dt;
+        T_p[i] = T_new;
+        c[n_current()] += nz * c[kQ];
+      });
+}
+
+}  // namespace cfddem

@@ -1,0 +1,36 @@
+// Fix style gas/heat/gunn: convective heating of each parcel by the gas (DESIGN.md eqs. 18–21).
+//
+//   fix ID group gas/heat/gunn FIELD_ID cp VALUE [T0 VALUE] [prandtl VALUE|gas] [every N]
+//
+// Q = π d² h (T_g - T_p), h = Nu κ_g / d, Nu of Gunn (1978), for one real particle; the parcel
+// temperature obeys m_p c_pp dT_p/dt = Q and is stored in the per-atom property Temp (the one
+// LIGGGHTS' own heat fixes use; dump it as f_Temp[0]). Per-atom output:
+//   Q Nu G Tg | n_z·Q | owner ID   (Q = heat rate actually delivered over the last DEM step,
+//   G = π d² h [W/K]; G and T_g are re-evaluated every N DEM steps, default 1).
+#pragma once
+
+#include "liggghts_fixes/fix_gas_exchange.h"
+
+namespace cfddem {
+
+class FixGasHeatGunn : public FixGasExchange {
+ public:
+  FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
+
+  void post_create() override;
+  void init() override;
+  void setup(int vflag) override;
+  void post_force(int vflag) override;
+
+  double heat_capacity_per_mass() const { return cp_particle_; }
+  // Per-atom temperature of this step (property/atom Temp).
+  double* temperature() const;
+
+ private:
+  double cp_particle_ = -1.0;  // c_pp [J/kg/K]
+  double T0_ = -1.0;           // initial temperature if Temp does not exist yet (< 0: unset)
+  double prandtl_ = 0.7;       // < 0: Pr = mu cp / kappa from the gas
+  LAMMPS_NS::Fix* temp_fix_ = nullptr;
+};
+
+}  // namespace cfddem

@@ -1,0 +1,55 @@
+#include "liggghts_fixes/fix_gas_pressure_gradient.h"
+
+#include <string>
+
+// clang-format off
+#include "atom.h"
+#include "error.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_gas_field.h"
+
+namespace cfddem {
+
+FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
+    : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz"}, {"Fx", "Fy", "Fz", "W"}) {
+  for (int iarg = first_keyword_; iarg < narg;) {
+    const int used = parse_every_keyword(narg, arg, iarg);
+    if (used == 0) {
+      const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
+    iarg += used;
+  }
+}
+
+void FixGasPressureGradient::setup(int /*vflag*/) {
+  check_sphere_masses();
+  reapply_or_evaluate_forces();  // as gas/drag; here it only matters after the field changed
+}
+
+void FixGasPressureGradient::post_force(int /*vflag*/) {
+  double** f = atom->f;
+  for_each_parcel([this](int i, const GasAtPoint& gas) { store_force(i, gas); },
+                  [&](int i, double nz) {
+                    const double* F = current_row(i);
+                    for (int k = 0; k < 3; ++k) f[i][k] += F[k];
+                    accumulate_force(i, nz, F);
+                  });
+}
+
+void FixGasPressureGradient::evaluate_fresh_force(int i, const GasAtPoint& gas) {
+  store_force(i, gas);
+  for (int k = 0; k < 3; ++k) atom->f[i][k] += current_row(i)[k];
+}
+
+void FixGasPressureGradient::store_force(int i, const GasAtPoint& gas) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double r = atom->radius[i];
+  const double volume = 4.0 / 3.0 * kPi * r * r * r;  // real sphere, also in a 2-D run
+  double* c = current_row(i);
+  for (int k = 0; k < 3; ++k) c[k] = -volume * gas.grad_p[k];
+  mark_evaluated(i);
+}
+
+}  // namespace cfddem

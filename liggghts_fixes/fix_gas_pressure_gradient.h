@@ -1,0 +1,27 @@
+// Fix style gas/pressure_gradient: F = -V_p ∇p_g on each parcel (one real particle).
+//
+//   fix ID group gas/pressure_gradient FIELD_ID [every N]
+//
+// ∇p_g is re-sampled every N DEM steps (default 1).
+// Per-atom output: Fx Fy Fz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
+#pragma once
+
+#include "liggghts_fixes/fix_gas_exchange.h"
+
+namespace cfddem {
+
+class FixGasPressureGradient : public FixGasExchange {
+ public:
+  FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
+
+  void setup(int vflag) override;
+  void post_force(int vflag) override;
+
+ private:
+  // F = -V_p ∇p: stores it and adds it to atom->f.
+  void evaluate_fresh_force(int i, const GasAtPoint& gas) override;
+  // F = -V_p ∇p: stores it only.
+  void store_force(int i, const GasAtPoint& gas);
+};
+
+}  // namespace cfddem

@@ -1,0 +1,22 @@
+// Convective heat transfer between gas and one sphere (DESIGN.md §3, eqs. 18–21).
+//
+// Plain C++: no LIGGGHTS types.
+#pragma once
+
+namespace cfddem::models {
+
+// Nu = (7 - 10α + 5α²)(1 + 0.7 Re^0.2 Pr^(1/3)) + (1.33 - 2.4α + 1.2α²) Re^0.7 Pr^(1/3):
+// Gunn, Int. J. Heat Mass Transfer 21 (1978) 467, α = gas volume fraction.
+double gunn_nusselt(double alpha_g, double Re, double Pr);
+// The same with Pr^(1/3) precomputed (the heat fix's constant-Pr case).
+double gunn_nusselt_cbrt_pr(double alpha_g, double Re, double cbrt_Pr);
+
+// h = Nu κ/d and Q = π d² h (T_g - T_p): heat rate into the sphere [W].
+double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p);
+
+// Exact solution over dt of m c dT/dt = π d² h (T_g - T) for h and T_g held constant:
+// T(dt) = T_g + (T - T_g) exp(-dt/τ), τ = m c / (π d² h). Stable for any dt/τ.
+double relax_temperature(double T_p, double T_g, double conductance /* π d² h [W/K] */,
+                         double heat_capacity /* m c [J/K] */, double dt);
+
+}  // namespace cfddem::models

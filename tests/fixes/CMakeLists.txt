@@ -1,0 +1,66 @@
+# Tests of liggghts_fixes/: correlations alone, the fixes inside LIGGGHTS (in-process, 1 and 2
+# MPI ranks) and the liggghts_cfddem executable on the example scripts.
+include(GoogleTest)
+get_filename_component(CFDDEM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+add_executable(test_gas_models test_gas_models.cpp)
+target_link_libraries(test_gas_models PRIVATE cfddem_gas_models GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_gas_models DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fixes)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_fixes.cpp)
+  add_executable(test_liggghts_fixes test_liggghts_fixes.cpp)
+  target_link_libraries(test_liggghts_fixes PRIVATE cfddem_liggghts_fixes GTest::gtest)
+  gtest_discover_tests(test_liggghts_fixes DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fixes)
+
+  # The same scenarios on 2 ranks, compared inside the test with a 1-rank run of each.
+  add_test(NAME fixes.mpi_two_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root
+                   --oversubscribe $<TARGET_FILE:test_liggghts_fixes> --gtest_filter=TwoRanks.*)
+  set_tests_properties(fixes.mpi_two_ranks PROPERTIES LABELS fixes TIMEOUT 120)
+endif()
+
+# Example scripts of cases/liggghts_examples run by the executable (short runs via -var steps).
+set(EXAMPLES ${CFDDEM_ROOT}/cases/liggghts_examples)
+function(example_test name)
+  add_test(NAME fixes.example.${name} COMMAND ${ARGN} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fixes.example.${name} PROPERTIES LABELS fixes TIMEOUT 60
+                       FAIL_REGULAR_EXPRESSION "ERROR")
+endfunction()
+example_test(single_parcel_shock $<TARGET_FILE:liggghts_cfddem>
+             -in ${EXAMPLES}/in.single_parcel_shock -var steps 500 -log none -echo none)
+foreach(contact hooke_stiffness hertz hooke)
+  example_test(curtain_2d_${contact} $<TARGET_FILE:liggghts_cfddem>
+               -in ${EXAMPLES}/in.curtain_2d -var contact ${contact} -var steps 300
+               -log none -echo none)
+endforeach()
+example_test(curtain_2d_two_ranks ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+             --allow-run-as-root --oversubscribe $<TARGET_FILE:liggghts_cfddem>
+             -in ${EXAMPLES}/in.curtain_2d -var steps 300 -log none -echo none)
+
+# Bad arguments: LIGGGHTS-style errors that name the fix and the argument.
+set(BAD_ARGS_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.bad_argument)
+function(bad_argument_test name line expected)
+  add_test(NAME fixes.bad_argument.${name}
+           COMMAND $<TARGET_FILE:liggghts_cfddem> -in ${BAD_ARGS_SCRIPT} -var bad "${line}"
+                   -log none -echo none)
+  set_tests_properties(fixes.bad_argument.${name} PROPERTIES LABELS fixes TIMEOUT 30
+                       PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+bad_argument_test(drag_law "fix drag all gas/drag gas law magic"
+                  "Fix gas/drag \\(id drag\\): keyword 'law' expects ling")
+bad_argument_test(drag_cap "fix drag all gas/drag gas phi_cap abc"
+                  "Fix gas/drag \\(id drag\\): keyword 'phi_cap' expects a number, got 'abc'")
+bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
+                  "Fix gas/drag \\(id drag\\): gas field fix 'nosuchfield' not found")
+bad_argument_test(heat_cp "fix heat all gas/heat/gunn gas T0 300"
+                  "Fix gas/heat/gunn \\(id heat\\): keyword 'cp'")
+bad_argument_test(heat_value "fix heat all gas/heat/gunn gas cp -3 T0 300"
+                  "Fix gas/heat/gunn \\(id heat\\): keyword 'cp' expects a positive number")
+bad_argument_test(pgrad_extra "fix pg all gas/pressure_gradient gas extra"
+                  "Fix gas/pressure_gradient \\(id pg\\): unknown keyword 'extra'")
+bad_argument_test(field_missing "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5"
+                  "Fix gas/field/prescribed \\(id gas2\\): keywords 'u', 'p' and 'T' are required")
+bad_argument_test(field_nz "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz 0"
+                  "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' expects a positive")
+bad_argument_test(external_unattached "fix d2 all gas/drag ext"
+                  "no gas field attached")

@@ -1,0 +1,128 @@
+// Unit tests of the plain-C++ gas–particle correlations (DESIGN.md §3 check values).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "liggghts_fixes/models/drag_models.h"
+#include "liggghts_fixes/models/heat_models.h"
+#include "liggghts_fixes/models/prescribed_gas_field.h"
+
+using namespace cfddem::models;
+
+namespace {
+
+void expect_relative(double expected, double actual, double tol) {
+  EXPECT_NEAR(actual, expected, tol * std::fabs(expected)) << "expected " << expected;
+}
+
+}  // namespace
+
+TEST(LingDrag, CheckValuesOfDesignNotes) {
+  expect_relative(4.5574, ling_drag_factor(100.0, 0.0), 1e-4);
+  expect_relative(20.523, ling_drag_factor(1000.0, 0.3), 1e-4);
+  expect_relative(651.39, ling_drag_factor(3e4, 0.74), 1e-4);
+  expect_relative(947.57, ling_drag_factor(3e4, 1.0), 1e-4);
+  expect_relative(1089.6, ling_drag_factor(3e4, 1.2), 1e-4);
+  expect_relative(1174.9, ling_drag_factor(3e4, 1.75), 1e-4);
+}
+
+// The published fits are continuous only to the precision of their rounded coefficients
+// (e.g. ξ(M = 0.6) = Σ f_i(0.6)·L_i is 2e-3 rather than 0): over 0.01 <= Re <= 2e5 the jumps
+// are below 1.7e-3 relative, so this is the tolerance of "continuous".
+TEST(LingDrag, ContinuousAtRegimeBoundaries) {
+  for (double M : {0.6, 1.0, 1.75}) {
+    for (double log_re = -2.0; log_re <= 5.3; log_re += 0.05) {
+      const double Re = std::pow(10.0, log_re);
+      const double below = ling_drag_factor(Re, M - 1e-12);
+      const double above = ling_drag_factor(Re, M + 1e-12);
+      EXPECT_NEAR(below, above, 2e-3 * below) << "M = " << M << ", Re = " << Re;
+    }
+  }
+}
+
+TEST(LingDrag, StokesLimit) {
+  for (double M : {0.0, 0.3, 0.8, 1.3, 2.0}) {
+    EXPECT_NEAR(ling_drag_factor(1e-8, M), 1.0, 1e-5) << "M = " << M;
+    EXPECT_NEAR(ling_drag_factor(1e-3, M), 1.0, 2e-2) << "M = " << M;
+  }
+  EXPECT_EQ(ling_drag_factor(0.0, 0.5), 1.0);
+}
+
+TEST(LingDrag, StandardDragLimit) {
+  // M = 0 is exactly the Clift–Gauvin standard curve ...
+  for (double Re : {0.1, 1.0, 10.0, 100.0, 1e3, 1e4, 1e5}) {
+    EXPECT_DOUBLE_EQ(ling_drag_factor(Re, 0.0), clift_gauvin_factor(Re)) << Re;
+  }
+  // ... which is Schiller–Naumann where the drag-crisis term is negligible (Re <= 100: < 0.2 %).
+  for (double Re : {0.1, 1.0, 10.0, 100.0}) {
+    expect_relative(schiller_naumann_factor(Re), clift_gauvin_factor(Re), 2e-3);
+  }
+  EXPECT_DOUBLE_EQ(drag_factor(DragLaw::stokes, 1e4, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(drag_factor(DragLaw::schiller_naumann, 50.0, 1.0),
+                   schiller_naumann_factor(50.0));
+}
+
+TEST(VolumeFraction, SanganiFormAndCap) {
+  EXPECT_DOUBLE_EQ(volume_fraction_factor(0.0, 0.3), 1.0);
+  expect_relative((1.0 + 0.4) / std::pow(0.8, 3), volume_fraction_factor(0.2, 0.3), 1e-14);
+  EXPECT_DOUBLE_EQ(volume_fraction_factor(0.5, 0.3), volume_fraction_factor(0.3, 0.3));
+  EXPECT_DOUBLE_EQ(volume_fraction_factor(-0.1, 0.3), 1.0);
+}
+
+TEST(DragForce, StokesDragTimesFactors) {
+  DragInput in;
+  in.rho_g = 3.7;
+  in.mu_g = 2.4e-5;
+  in.sound_speed = 410.0;
+  in.alpha_g = 0.8;
+  in.diameter = 9e-4;
+  in.u_rel[0] = 300.0;
+  in.u_rel[1] = -40.0;
+  const DragResult r = drag_force(DragLaw::ling, in, 0.3);
+  const double slip = std::hypot(300.0, 40.0);
+  expect_relative(3.7 * slip * 9e-4 / 2.4e-5, r.Re, 1e-14);
+  expect_relative(slip / 410.0, r.M, 1e-14);
+  const double coefficient =
+      3.0 * M_PI * 2.4e-5 * 9e-4 * ling_drag_factor(r.Re, r.M) * volume_fraction_factor(0.2, 0.3);
+  expect_relative(coefficient * 300.0, r.force[0], 1e-13);
+  expect_relative(coefficient * -40.0, r.force[1], 1e-13);
+  EXPECT_EQ(r.force[2], 0.0);
+  EXPECT_DOUBLE_EQ(drag_force(DragLaw::ling, in, -1.0).Psi, 1.0);
+}
+
+TEST(GunnNusselt, CheckValues) {
+  EXPECT_NEAR(gunn_nusselt(1.0, 0.0, 0.7), 2.0, 1e-12);
+  EXPECT_NEAR(gunn_nusselt(0.8, 3e4, 0.71), 229.2, 0.05);
+}
+
+TEST(HeatRate, DefinitionAndExactRelaxation) {
+  const double Q = convective_heat_rate(100.0, 0.03, 1e-3, 400.0, 300.0);
+  expect_relative(M_PI * 1e-6 * (100.0 * 0.03 / 1e-3) * 100.0, Q, 1e-14);
+  // T(dt) = T_g + (T - T_g) e^{-dt/τ}
+  const double G = 2.0, C = 3.0, dt = 0.7;
+  expect_relative(400.0 + (300.0 - 400.0) * std::exp(-dt * G / C),
+                  relax_temperature(300.0, 400.0, G, C, dt), 1e-14);
+  EXPECT_DOUBLE_EQ(relax_temperature(350.0, 350.0, G, C, dt), 350.0);
+}
+
+TEST(PrescribedField, UniformStateLinearPressure) {
+  cfddem::GasAtPoint s;
+  s.rho = 1.2;
+  s.u[0] = 10.0;
+  s.p = 1e5;
+  s.grad_p[0] = -2e3;
+  s.grad_p[2] = 5e2;
+  s.T = 300.0;
+  const double x_ref[3] = {1.0, 0.0, 0.0};
+  PrescribedGasField field(s, x_ref);
+  const double x[6] = {1.0, 0.0, 0.0, 2.0, 3.0, 0.1};
+  cfddem::GasAtPoint out[2];
+  field.sample(2, x, out);
+  EXPECT_DOUBLE_EQ(out[0].p, 1e5);
+  EXPECT_DOUBLE_EQ(out[1].p, 1e5 - 2e3 + 50.0);
+  EXPECT_DOUBLE_EQ(out[1].u[0], 10.0);
+  EXPECT_DOUBLE_EQ(out[1].rho, 1.2);
+  // Sutherland fits reproduce the air values of DESIGN.md at 300 K.
+  EXPECT_NEAR(sutherland_viscosity_air(300.0), 1.846e-5, 0.01e-5);
+  EXPECT_NEAR(sutherland_conductivity_air(300.0), 0.0263, 0.0005);
+}

@@ -1,0 +1,607 @@
+// The gas–parcel fixes inside Debian's LIGGGHTS, driven in-process through lammps.h/input.h.
+//
+// Run plain (1 rank) by ctest for every test but TwoRanks.*, and under `mpirun -np 2` for
+// TwoRanks.*, which repeat scenarios on 2 ranks and compare them with a 1-rank run.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+// clang-format off
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "library.h"
+#include "modify.h"
+#include "update.h"
+// clang-format on
+
+#include "liggghts_fixes/fix_gas_exchange.h"
+#include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/fix_gas_heat_gunn.h"
+#include "liggghts_fixes/models/drag_models.h"
+#include "liggghts_fixes/models/heat_models.h"
+#include "liggghts_fixes/models/prescribed_gas_field.h"
+#include "liggghts_fixes/register_fixes.h"
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Table 1 of the paper.
+constexpr double kRhoP = 2460.0, kCpP = 840.0, kRadius = 0.45e-3;
+constexpr double kKn = 1.0e5, kKt = 1.0e4, kEtaN = 4.34e-2, kEtaT = 1.46e-2, kFriction = 0.6;
+const double kSphereMass = kRhoP * 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius;
+
+// One LIGGGHTS instance with our fix styles, silent.
+class Dem {
+ public:
+  explicit Dem(MPI_Comm comm) {
+    // CFDDEM_TEST_VERBOSE=1 keeps LIGGGHTS' screen output (and its error messages) visible.
+    const bool verbose = std::getenv("CFDDEM_TEST_VERBOSE") != nullptr;
+    const char* args[] = {"liggghts", "-log", "none", "-echo", verbose ? "screen" : "none",
+                          "-screen",  "none"};
+    lmp_ = std::make_unique<LAMMPS_NS::LAMMPS>(verbose ? 5 : 7, const_cast<char**>(args), comm);
+    register_cfddem_fix_styles(lmp_.get());
+  }
+  void cmd(const std::string& line) { lmp_->input->one(line.c_str()); }
+  void cmds(const std::vector<std::string>& lines) {
+    for (const auto& l : lines) cmd(l);
+  }
+  LAMMPS_NS::LAMMPS* lmp() const { return lmp_.get(); }
+
+  // Values of every atom by tag, on every rank: row(i, out) fills `ncols` values of local atom i.
+  std::vector<double> by_tag(int ncols, const std::function<void(int, double*)>& row) const {
+    const auto natoms = static_cast<int>(lmp_->atom->natoms);
+    std::vector<double> local(static_cast<std::size_t>(natoms * ncols), 0.0), all(local.size());
+    for (int i = 0; i < lmp_->atom->nlocal; ++i) {
+      row(i, &local[static_cast<std::size_t>((lmp_->atom->tag[i] - 1) * ncols)]);
+    }
+    MPI_Allreduce(local.data(), all.data(), natoms * ncols, MPI_DOUBLE, MPI_SUM, lmp_->world);
+    return all;
+  }
+  std::vector<double> velocities() const {
+    return by_tag(3, [this](int i, double* r) {
+      for (int k = 0; k < 3; ++k) r[k] = lmp_->atom->v[i][k];
+    });
+  }
+  std::vector<double> positions() const {
+    return by_tag(3, [this](int i, double* r) {
+      for (int k = 0; k < 3; ++k) r[k] = lmp_->atom->x[i][k];
+    });
+  }
+  // Per-atom output column `col` (0-based) of a gas exchange fix.
+  std::vector<double> fix_column(const char* fix_id, int col) const {
+    auto* fix = cfddem::FixGasExchange::find(lmp_.get(), fix_id);
+    return by_tag(1, [fix, col](int i, double* r) { *r = fix->array_atom[i][col]; });
+  }
+  std::vector<double> exchange_column(const char* fix_id, int col) const {
+    auto* fix = cfddem::FixGasExchange::find(lmp_.get(), fix_id);
+    return by_tag(1, [fix, col](int i, double* r) { *r = fix->exchange(i, col); });
+  }
+  std::vector<double> temperatures(const char* heat_id) const {
+    auto* fix =
+        dynamic_cast<cfddem::FixGasHeatGunn*>(cfddem::FixGasExchange::find(lmp_.get(), heat_id));
+    return by_tag(1, [fix](int i, double* r) { *r = fix->temperature()[i]; });
+  }
+
+ private:
+  std::unique_ptr<LAMMPS_NS::LAMMPS> lmp_;
+};
+
+std::string g17(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// A periodic box with Table 1's linear spring–dashpot contacts; atoms are added by the caller.
+std::vector<std::string> preamble(int dimension, double half_box, double dt) {
+  const std::string b = g17(half_box);
+  const std::string zlo = dimension == 2 ? "-0.001" : "-" + b;
+  const std::string zhi = dimension == 2 ? "0.001" : b;
+  return {"units si",
+          "atom_style granular",
+          "atom_modify map array",
+          "boundary p p p",
+          "newton off",
+          "communicate single vel yes",
+          "dimension " + std::to_string(dimension),
+          "region box block -" + b + " " + b + " -" + b + " " + b + " " + zlo + " " + zhi +
+              " units box",
+          "create_box 1 box",
+          "neighbor 0.0002 bin",
+          "neigh_modify delay 0",
+          "fix m1 all property/global kn peratomtypepair 1 " + g17(kKn),
+          "fix m2 all property/global kt peratomtypepair 1 " + g17(kKt),
+          "fix m3 all property/global gamman_abs peratomtypepair 1 " + g17(kEtaN),
+          "fix m4 all property/global gammat_abs peratomtypepair 1 " + g17(kEtaT),
+          "fix m5 all property/global coefficientFriction peratomtypepair 1 " + g17(kFriction),
+          "pair_style gran model hooke/stiffness tangential history absolute_damping on",
+          "pair_coeff * *",
+          "timestep " + g17(dt)};
+}
+
+// A parcel of Table 1's glass: diameter, density and — for 2-D runs, where LIGGGHTS would use the
+// disc mass — the real sphere mass.
+std::vector<std::string> parcel(int tag, double x, double y, double z, double vx, double vy) {
+  const std::string t = std::to_string(tag);
+  return {"create_atoms 1 single " + g17(x) + " " + g17(y) + " " + g17(z) + " units box",
+          "set atom " + t + " diameter " + g17(2 * kRadius) + " density " + g17(kRhoP),
+          "set atom " + t + " mass " + g17(kSphereMass),
+          "set atom " + t + " vx " + g17(vx) + " vy " + g17(vy)};
+}
+
+// Post-shock state of a Mach 1.66 shock into 101325 Pa / 293 K air (DESIGN.md §4).
+const char* kPostShock = "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419";
+
+}  // namespace
+
+// ---- integer sizes / layout agree with the packaged library ---------------------------------
+
+TEST(LiggghtsAbi, IntegerSizesAndLayoutMatchLibrary) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.01, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.005, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix drag all gas/drag gas", "fix integr all nve/sphere", "run 7"});
+  LAMMPS_NS::LAMMPS* lmp = dem.lmp();
+  // bigint read through our headers equals what the library reports through its C interface.
+  EXPECT_EQ(lmp->update->ntimestep, 7);
+  EXPECT_EQ(lmp->atom->natoms, 2);
+  auto* natoms_c =
+      static_cast<LAMMPS_NS::bigint*>(lammps_extract_global(lmp, const_cast<char*>("natoms")));
+  ASSERT_NE(natoms_c, nullptr);
+  EXPECT_EQ(*natoms_c, 2);
+  EXPECT_EQ(lammps_extract_atom(lmp, const_cast<char*>("x")), static_cast<void*>(lmp->atom->x));
+  EXPECT_EQ(lammps_extract_atom(lmp, const_cast<char*>("rmass")),
+            static_cast<void*>(lmp->atom->rmass));
+  auto* drag = cfddem::FixGasExchange::find(lmp, "drag");
+  ASSERT_NE(drag, nullptr);
+  EXPECT_STREQ(drag->style, "gas/drag");
+  EXPECT_STREQ(drag->id, "drag");
+  EXPECT_EQ(lmp->modify->fix[lmp->modify->find_fix("drag")], drag);
+  EXPECT_EQ(drag->steps_accumulated(), 7);
+  EXPECT_DOUBLE_EQ(lmp->atom->rmass[0], kSphereMass);
+}
+
+// ---- single parcel vs an independent ODE integration ----------------------------------------
+
+namespace {
+
+struct OdeState {
+  double v[3];
+  double T;
+};
+
+// The same laws as the fixes: Ling drag with Ψ, -V∇p, Gunn heat with Pr = 0.7.
+OdeState ode_rhs(const OdeState& s, const cfddem::GasAtPoint& g) {
+  const double d = 2.0 * kRadius, V = 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius;
+  cfddem::models::DragInput in;
+  in.rho_g = g.rho;
+  in.mu_g = g.mu;
+  in.sound_speed = g.sound_speed;
+  in.alpha_g = g.alpha_g;
+  in.diameter = d;
+  for (int k = 0; k < 3; ++k) in.u_rel[k] = g.u[k] - s.v[k];
+  const auto drag = cfddem::models::drag_force(cfddem::models::DragLaw::ling, in, 0.3);
+  OdeState r{};
+  for (int k = 0; k < 3; ++k) r.v[k] = (drag.force[k] - V * g.grad_p[k]) / kSphereMass;
+  const double Nu = cfddem::models::gunn_nusselt(g.alpha_g, drag.Re, 0.7);
+  r.T = cfddem::models::convective_heat_rate(Nu, g.kappa, d, g.T, s.T) / (kSphereMass * kCpP);
+  return r;
+}
+
+OdeState rk4_step(const OdeState& s, const cfddem::GasAtPoint& g, double h) {
+  auto add = [](const OdeState& a, const OdeState& b, double c) {
+    OdeState o{};
+    for (int k = 0; k < 3; ++k) o.v[k] = a.v[k] + c * b.v[k];
+    o.T = a.T + c * b.T;
+    return o;
+  };
+  const OdeState k1 = ode_rhs(s, g), k2 = ode_rhs(add(s, k1, h / 2), g),
+                 k3 = ode_rhs(add(s, k2, h / 2), g), k4 = ode_rhs(add(s, k3, h), g);
+  OdeState o{};
+  for (int k = 0; k < 3; ++k)
+    o.v[k] = s.v[k] + h / 6 * (k1.v[k] + 2 * k2.v[k] + 2 * k3.v[k] + k4.v[k]);
+  o.T = s.T + h / 6 * (k1.T + 2 * k2.T + 2 * k3.T + k4.T);
+  return o;
+}
+
+}  // namespace
+
+// Tolerance: nve/sphere is velocity Verlet, but a velocity-dependent force is evaluated at the
+// half-step velocity, so the half-step velocities follow forward Euler and the scheme is first
+// order: the error in v stays below (dt/2)·|a_0|·max(t/τ e^(-t/τ)) <= (dt/2)|a_0|/e (τ = drag
+// relaxation time), about 1e-3 m/s here. We allow dt·|a_0| (≈ 4e-3 m/s of ~70 m/s), and the
+// same for T with |dT/dt|_0. RK4 at h = 1e-6 s (h/τ ≈ 3e-4) is exact to ~1e-13 by comparison.
+// With `every N` the coefficients K and G are frozen for N steps, a first-order error of the same
+// kind with step N·dt, so the tolerance scales with N.
+class SingleParcel : public ::testing::TestWithParam<int> {};
+
+TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
+  const int every = GetParam();
+  const std::string every_kw = " every " + std::to_string(every);
+  const double dt = 1e-7;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, -0.04, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({"fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 2e4 0",
+            "fix drag all gas/drag gas law ling phi_cap 0.3" + every_kw,
+            "fix pg all gas/pressure_gradient gas" + every_kw,
+            "fix heat all gas/heat/gunn gas cp 840 T0 293 prandtl 0.7" + every_kw,
+            "fix integr all nve/sphere"});
+  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
+                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
+                                   ->state_at_reference();
+
+  OdeState s{{0.0, 0.0, 0.0}, 293.0};
+  const OdeState a0 = ode_rhs(s, g);
+  const double tol_v = every * dt * std::sqrt(a0.v[0] * a0.v[0] + a0.v[1] * a0.v[1]);
+  const double tol_T = every * dt * std::fabs(a0.T);
+  double worst_v = 0.0, worst_T = 0.0;
+  const int chunks = 20, steps_per_chunk = 1000;
+  const double h = 1e-6;
+  const int rk_per_chunk = static_cast<int>(std::lround(steps_per_chunk * dt / h));
+  for (int c = 1; c <= chunks; ++c) {
+    dem.cmd("run " + std::to_string(steps_per_chunk));
+    for (int n = 0; n < rk_per_chunk; ++n) s = rk4_step(s, g, h);
+    const auto v = dem.velocities();
+    const auto T = dem.temperatures("heat");
+    EXPECT_NEAR(v[0], s.v[0], tol_v) << "t = " << c * steps_per_chunk * dt;
+    EXPECT_NEAR(v[1], s.v[1], tol_v) << "t = " << c * steps_per_chunk * dt;
+    EXPECT_NEAR(v[2], 0.0, 1e-12);
+    EXPECT_NEAR(T[0], s.T, tol_T) << "t = " << c * steps_per_chunk * dt;
+    worst_v = std::max(worst_v, std::hypot(v[0] - s.v[0], v[1] - s.v[1]));
+    worst_T = std::max(worst_T, std::fabs(T[0] - s.T));
+  }
+  std::printf(
+      "every %d: largest |v - v_ode| = %.3g m/s (tol %.3g), |T - T_ode| = %.3g K (tol %.3g)\n",
+      every, worst_v, tol_v, worst_T, tol_T);
+  // The parcel really was accelerated and heated (guards against a vacuous comparison).
+  EXPECT_GT(s.v[0], 50.0);
+  EXPECT_GT(s.T, 296.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel, ::testing::Values(1, 10));
+
+// Consecutive `run` commands re-apply the last step's force in setup, so splitting a run changes
+// nothing, bit for bit (this is what keeps sub-cycled coupling exchange exact).
+TEST(SplitRuns, EqualOneRunBitForBit) {
+  auto run = [](const std::vector<int>& pieces) {
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, 1e-7));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({kPostShock, "fix drag all gas/drag gas",
+              "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere"});
+    for (int n : pieces) dem.cmd("run " + std::to_string(n) + " pre no post no");
+    auto v = dem.velocities();
+    v.push_back(dem.temperatures("heat")[0]);
+    v.push_back(dem.exchange_column("drag", 0)[0]);
+    return v;
+  };
+  const auto one = run({600});
+  const auto split = run({100, 200, 300});
+  ASSERT_EQ(one.size(), split.size());
+  for (std::size_t k = 0; k < one.size(); ++k) EXPECT_EQ(one[k], split[k]) << k;
+}
+
+// ---- pressure-gradient force ------------------------------------------------------------------
+
+class PressureGradient : public ::testing::TestWithParam<int> {};
+
+TEST_P(PressureGradient, AcceleratesAtMinusVolumeTimesGradientOverMass) {
+  const int dimension = GetParam();
+  const double dt = 1e-7, grad[2] = {-2e5, 1e5};
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(dimension, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({"fix gas all gas/field/prescribed u 0 0 0 p 1e5 T 300 grad_p " + g17(grad[0]) + " " +
+                g17(grad[1]) + " 0",
+            "fix pg all gas/pressure_gradient gas", "fix integr all nve/sphere"});
+  if (dimension == 2) dem.cmd("fix e2d all enforce2d");
+  dem.cmd("run 1000");
+  const double V = 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius, t = 1000 * dt;
+  const auto v = dem.velocities();
+  EXPECT_DOUBLE_EQ(dem.lmp()->atom->rmass[0], kSphereMass);
+  // Constant force: velocity Verlet is exact.
+  EXPECT_NEAR(v[0], -V * grad[0] / kSphereMass * t, 1e-12 * std::fabs(grad[0] / kRhoP * t));
+  EXPECT_NEAR(v[1], -V * grad[1] / kSphereMass * t, 1e-12 * std::fabs(grad[1] / kRhoP * t));
+  EXPECT_NEAR(v[0], -grad[0] / kRhoP * t, 1e-10);  // = -∇p/ρ_p t
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, PressureGradient, ::testing::Values(2, 3));
+
+// ---- contact model: hooke/stiffness with absolute damping (Table 1) --------------------------
+
+// LIGGGHTS' hooke/stiffness with absolute_damping on uses F_n = k_n δ - γ_n v_n with γ_n taken
+// as given (not multiplied by m*), i.e. m* δ'' + η_n δ' + k_n δ = 0 during contact, m* = m/2:
+// ω0 = sqrt(k_n/m*), ζ = η_n/(2 sqrt(k_n m*)), t_c = π/(ω0 sqrt(1-ζ²)),
+// e = exp(-ζπ/sqrt(1-ζ²)) (limitForce off, so contact ends exactly at δ = 0).
+TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
+  const double m_eff = kSphereMass / 2.0;
+  const double w0 = std::sqrt(kKn / m_eff), zeta = kEtaN / (2.0 * std::sqrt(kKn * m_eff));
+  const double t_contact = kPi / (w0 * std::sqrt(1.0 - zeta * zeta));
+  const double e_expected = std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
+  const double dt = t_contact / 2000.0, v0 = 1.0, gap = 2e-6;
+
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.005, dt));
+  for (const auto& l : parcel(1, -kRadius - gap, 0.0, 0.0, v0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, kRadius + gap, 0.0, 0.0, -v0, 0.0)) dem.cmd(l);
+  dem.cmds({"fix integr all nve/sphere", "run 0"});
+
+  auto overlap = [&]() {
+    const auto x = dem.positions();
+    return 2.0 * kRadius - std::fabs(x[3] - x[0]);
+  };
+  double t = 0.0, t_start = -1.0, t_end = -1.0, previous = overlap();
+  for (int step = 0; step < 20000 && t_end < 0.0; ++step) {
+    dem.cmd("run 1 pre no post no");
+    t += dt;
+    const double now = overlap();
+    // Linear interpolation of the crossing of δ = 0 inside the step.
+    if (t_start < 0.0 && previous < 0.0 && now >= 0.0) t_start = t - dt * now / (now - previous);
+    if (t_start >= 0.0 && previous > 0.0 && now <= 0.0) t_end = t - dt * now / (now - previous);
+    previous = now;
+  }
+  ASSERT_GT(t_start, 0.0);
+  ASSERT_GT(t_end, t_start);
+  dem.cmd("run 10 pre no post no");
+  const auto v = dem.velocities();
+  const double e = (v[3] - v[0]) / (2.0 * v0);
+  EXPECT_NEAR(e, e_expected, 2e-3 * e_expected) << "analytic e = " << e_expected;
+  EXPECT_NEAR(t_end - t_start, t_contact, 2e-3 * t_contact) << "analytic t_c = " << t_contact;
+  EXPECT_NEAR(e_expected, 0.729, 0.001);  // Table 1's constants give e ≈ 0.73, t_c ≈ 6.8 µs
+  EXPECT_NEAR(t_contact, 6.84e-6, 0.02e-6);
+}
+
+// ---- accumulated exchange ---------------------------------------------------------------------
+
+class Exchange : public ::testing::TestWithParam<bool> {};
+
+// n_z either constant on the field fix or per parcel from a property/atom.
+TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
+  const bool per_atom_nz = GetParam();
+  const double dt = 1e-7;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 50.0, -3.0)) dem.cmd(l);
+  for (const auto& l : parcel(3, 0.0, 0.01, 0.0, -20.0, 8.0)) dem.cmd(l);
+  std::vector<double> nz{1447.0, 1447.0, 1447.0};
+  if (per_atom_nz) {
+    nz = {1447.0, 20.0, 3.5};
+    // LIGGGHTS needs a run between creating a property/atom and setting it.
+    dem.cmds({"fix nzp all property/atom nz scalar yes no no 1", "run 0",
+              "set atom 1 property/atom nz 1447", "set atom 2 property/atom nz 20",
+              "set atom 3 property/atom nz 3.5",
+              "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 0 0 "
+              "alpha_g 0.8 nz property nz"});
+  } else {
+    dem.cmd(
+        "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 0 0 "
+        "alpha_g 0.8 nz 1447");
+  }
+  dem.cmds({"fix drag all gas/drag gas", "fix pg all gas/pressure_gradient gas",
+            "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere", "run 0"});
+  const auto T0 = dem.temperatures("heat");
+
+  const int steps = 40;
+  std::vector<double> drag_sum(9, 0.0), pg_sum(9, 0.0), heat_sum(3, 0.0);
+  for (int s = 0; s < steps; ++s) {
+    dem.cmd("run 1 pre no post no");
+    for (int k = 0; k < 3; ++k) {
+      const auto Fd = dem.fix_column("drag", k), Fp = dem.fix_column("pg", k);
+      for (int a = 0; a < 3; ++a) {
+        drag_sum[3 * a + k] += nz[a] * Fd[a];
+        pg_sum[3 * a + k] += nz[a] * Fp[a];
+      }
+    }
+    const auto Q = dem.fix_column("heat", 0);
+    for (int a = 0; a < 3; ++a) heat_sum[a] += nz[a] * Q[a];
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto ed = dem.exchange_column("drag", k), ep = dem.exchange_column("pg", k);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(ed[a], drag_sum[3 * a + k]) << "drag parcel " << a + 1 << " component " << k;
+      EXPECT_EQ(ep[a], pg_sum[3 * a + k]) << "pgrad parcel " << a + 1 << " component " << k;
+    }
+  }
+  const auto eq = dem.exchange_column("heat", 0);
+  const auto T = dem.temperatures("heat");
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(eq[a], heat_sum[a]) << "heat parcel " << a + 1;
+    EXPECT_NE(eq[a], 0.0);
+    // The heat deposited is exactly the energy the parcel gained (to round-off).
+    EXPECT_NEAR(eq[a] * dt, nz[a] * kSphereMass * kCpP * (T[a] - T0[a]),
+                1e-10 * std::fabs(eq[a] * dt));
+  }
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  EXPECT_EQ(drag->steps_accumulated(), steps);
+  // The global vector (thermo f_drag[1]) is the sum over parcels.
+  EXPECT_DOUBLE_EQ(drag->compute_vector(0), drag_sum[0] + drag_sum[3] + drag_sum[6]);
+  // Reset from C++ and from the script.
+  drag->reset_exchange();
+  EXPECT_EQ(drag->steps_accumulated(), 0);
+  EXPECT_EQ(dem.exchange_column("drag", 0)[1], 0.0);
+  EXPECT_EQ(drag->compute_vector(0), 0.0);
+  dem.cmd("fix_modify heat reset_exchange");
+  EXPECT_EQ(dem.exchange_column("heat", 0)[2], 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Multiplicity, Exchange, ::testing::Values(false, true));
+
+// A parcel created after others were deleted lands in a slot holding stale data: it must start
+// with no exchange and a fresh evaluation.
+TEST(Exchange, NewParcelStartsFromZero) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
+  dem.cmds({std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas every 5",
+            "fix integr all nve/sphere", "run 20", "group first id 1",
+            "delete_atoms group first compress no"});
+  for (const auto& l : parcel(3, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmd("run 3 pre no post no");
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  LAMMPS_NS::Atom* atom = dem.lmp()->atom;
+  ASSERT_EQ(atom->nlocal, 2);
+  const int fresh = atom->map(3);
+  ASSERT_GE(fresh, 0);
+  // 3 accumulated steps of a parcel at rest in the gas: F is nearly constant, ~3 n_z F.
+  const double F = drag->array_atom[fresh][0];
+  EXPECT_GT(F, 0.0);
+  EXPECT_NEAR(drag->exchange(fresh, 0), 3 * 1447 * F, 1e-3 * 3 * 1447 * F);
+  EXPECT_GT(drag->array_atom[fresh][3], 1e4);  // Re of a parcel at rest in the post-shock gas
+}
+
+// The parcel moves like one real particle whatever n_z is.
+TEST(CoarseGraining, MotionIndependentOfNz) {
+  auto run = [](const char* nz) {
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, 1e-7));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({std::string(kPostShock) + " grad_p -1e5 0 0 nz " + nz, "fix drag all gas/drag gas",
+              "fix pg all gas/pressure_gradient gas", "fix integr all nve/sphere", "run 300"});
+    return std::make_pair(dem.velocities()[0], dem.exchange_column("drag", 0)[0]);
+  };
+  const auto one = run("1"), many = run("1447");
+  EXPECT_EQ(one.first, many.first);
+  EXPECT_NEAR(many.second, 1447.0 * one.second, 1e-13 * std::fabs(many.second));
+}
+
+// The coupling's path: a gas/field/external fix with a C++ GasField attached.
+TEST(ExternalField, CouplingAttachesItsOwnField) {
+  struct LinearShear final : cfddem::GasField {
+    void sample(int n, const double* x, cfddem::GasAtPoint* out) const override {
+      for (int i = 0; i < n; ++i) {
+        out[i] = cfddem::GasAtPoint{};
+        out[i].rho = 1.2;
+        out[i].u[0] = 1000.0 * x[3 * i + 1];  // depends on position: sampled per parcel
+        out[i].p = 1e5;
+        out[i].T = 300.0;
+        out[i].mu = 1.8e-5;
+        out[i].kappa = 0.026;
+        out[i].sound_speed = 347.0;
+        ++calls;
+      }
+    }
+    mutable long calls = 0;
+  } field;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.0, -0.02, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({"fix gas all gas/field/external nz 10", "fix drag all gas/drag gas law stokes",
+            "fix heat all gas/heat/gunn gas cp 840 T0 300", "fix integr all nve/sphere"});
+  cfddem::FixGasField::find(dem.lmp(), "gas")->attach(&field);
+  dem.cmd("run 10");
+  const auto v = dem.velocities();
+  EXPECT_GT(v[0], 0.0);
+  EXPECT_LT(v[3], 0.0);
+  EXPECT_NEAR(v[0] / v[3], -0.5, 1e-3);  // Stokes drag is linear in the slip
+  // One batch per step shared by both fixes: 2 parcels × (10 steps + setup).
+  EXPECT_EQ(field.calls, 2 * 11);
+}
+
+// ---- 2 MPI ranks ------------------------------------------------------------------------------
+
+namespace {
+
+// Twelve parcels crossing the rank boundary at x = 0, two head-on pairs among them, every fix
+// on. Returns per tag: x, v, T, drag exchange, pgrad exchange, heat exchange.
+// `migrated` counts parcels whose owning rank changed during the runs.
+std::vector<double> parallel_scenario(MPI_Comm comm, int* migrated) {
+  Dem dem(comm);
+  auto setup = preamble(3, 0.01, 1e-7);
+  setup.insert(setup.begin() + 7, "processors * 1 1");  // split along x, before create_box
+  dem.cmds(setup);
+  int tag = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double x = -0.008 + 0.002 * i, y = -0.006 + 0.0015 * i;
+    for (const auto& l : parcel(++tag, x, y, 0.001 * (i % 3), 40.0 - 10.0 * i, 5.0)) dem.cmd(l);
+  }
+  // Head-on pairs right at the rank boundary.
+  for (const auto& l : parcel(++tag, -0.00046, 0.008, 0.0, 1.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(++tag, 0.00046, 0.008, 0.0, -1.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(++tag, -0.00048, -0.008, 0.003, 2.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(++tag, 0.00048, -0.008, 0.003, -2.0, 0.0)) dem.cmd(l);
+  dem.cmds(
+      {"fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 3e4 0 "
+       "alpha_g 0.9 nz 1447",
+       "fix drag all gas/drag gas", "fix pg all gas/pressure_gradient gas",
+       "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere", "run 0"});
+  int me = 0;
+  MPI_Comm_rank(comm, &me);
+  auto owners = [&dem, me]() { return dem.by_tag(1, [me](int, double* r) { *r = me; }); };
+  const auto owner_before = owners();
+  dem.cmds({"run 1500", "run 1500 pre no post no"});
+  const auto owner_after = owners();
+  *migrated = 0;
+  for (std::size_t k = 0; k < owner_before.size(); ++k)
+    *migrated += owner_before[k] != owner_after[k];
+  std::vector<double> out;
+  auto append = [&out](const std::vector<double>& a) { out.insert(out.end(), a.begin(), a.end()); };
+  append(dem.positions());
+  append(dem.velocities());
+  append(dem.temperatures("heat"));
+  for (int k = 0; k < 4; ++k) append(dem.exchange_column("drag", k));
+  for (int k = 0; k < 4; ++k) append(dem.exchange_column("pg", k));
+  append(dem.exchange_column("heat", 0));
+  return out;
+}
+
+}  // namespace
+
+TEST(TwoRanks, SameResultsAsOneRank) {
+  int size = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (size != 2) GTEST_SKIP() << "run under mpirun -np 2 (ctest: fixes.mpi_two_ranks)";
+  int migrated = 0, unused = 0;
+  const auto two = parallel_scenario(MPI_COMM_WORLD, &migrated);
+  EXPECT_GT(migrated, 0) << "no parcel changed rank: the scenario does not test migration";
+  int worst_index = -1;
+  double worst = 0.0;
+  if (rank == 0) {
+    const auto one = parallel_scenario(MPI_COMM_SELF, &unused);
+    ASSERT_EQ(one.size(), two.size());
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      const double diff = std::fabs(one[k] - two[k]) / std::max(1e-30, std::fabs(one[k]) + 1e-12);
+      if (diff > worst) {
+        worst = diff;
+        worst_index = static_cast<int>(k);
+      }
+    }
+  }
+  MPI_Bcast(&worst, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(&worst_index, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rank == 0)
+    std::printf("%d parcels changed rank; largest relative 1-rank/2-rank difference: %.3g\n",
+                migrated, worst);
+  // Contact forces are summed in a rank-dependent order: round-off only.
+  EXPECT_LT(worst, 1e-9) << "largest relative difference at value " << worst_index;
+}
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int result = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return result;
+}
