@@ -68,6 +68,8 @@ void CaseFile::set_override(const std::string& assignment) {
     throw CaseError("--set " + assignment + ": expected key=value");
   const std::string key = assignment.substr(0, equals);
   const std::string value = assignment.substr(equals + 1);
+  if (key.find('[') != std::string::npos)  // would otherwise be silently ignored
+    throw CaseError("--set " + assignment + ": an element of an array of tables cannot be set");
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

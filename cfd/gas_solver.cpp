@@ -183,6 +183,7 @@ void GasSolver::advance(double dt) {
     residual();
     for (int side = 0; side < 4; ++side)
       for (int k = 0; k < 4; ++k) boundary_inflow_[side][k] += dt * stage.flux_weight * boundary_rate_[side][k];
+    for (int k = 0; k < 4; ++k) source_integral_[k] += dt * stage.flux_weight * source_rate_[k];
     const double t0 = wall_seconds();
     for (int k = 0; k < 4; ++k) {
       double* q = conserved_[k].data();
@@ -329,12 +330,19 @@ void GasSolver::residual() {
   (this->*kernel_)();
   // Non-conservative and external sources: -p d(alpha_g)/dt + s_gp + q_gp, and f_gp.
   const int nxl = slab_.nx_local, ny = config_.grid.ny;
+  double sums[3] = {0.0, 0.0, 0.0};
   for (int j = 0; j < ny; ++j)
     for (int c = index(0, j), end = c + nxl; c < end; ++c) {
+      const double energy = source_e_[c] - p_[c] * alpha_g_rate_[c];
       residual_[1][c] += source_mx_[c];
       residual_[2][c] += source_my_[c];
-      residual_[3][c] += source_e_[c] - p_[c] * alpha_g_rate_[c];
+      residual_[3][c] += energy;
+      sums[0] += source_mx_[c], sums[1] += source_my_[c], sums[2] += energy;
     }
+  const double volume = config_.grid.cell_volume();
+  source_rate_[1] += sums[0] * volume;  // the kernel set the pressure (alpha grad p) part
+  source_rate_[2] += sums[1] * volume;
+  source_rate_[3] = sums[2] * volume;
   timers_.fluxes += wall_seconds() - t0;
 }
 
@@ -362,6 +370,7 @@ void GasSolver::residual_kernel() {
   const bool left_side = left_rank_ == MPI_PROC_NULL, right_side = right_rank_ == MPI_PROC_NULL;
   const bool bottom_top = config_.boundary[kYMin].type != BoundaryType::periodic;
   for (auto& side : boundary_rate_) side.fill(0.0);
+  double pressure_term_x = 0.0, pressure_term_y = 0.0;  // sum over cells of p_c sum_f alpha_f n_f / h
   // Inflow through a physical side: +flux at x_min/y_min, -flux at x_max/y_max.
   auto add_boundary = [&](int side, int f, double sign) {
     for (int k = 0; k < 4; ++k) boundary_rate_[side][k] += sign * line.flux[k][f] * cell_volume;
@@ -402,10 +411,13 @@ void GasSolver::residual_kernel() {
       r_mass[c] = line.flux[0][i] - line.flux[0][i + 1];
       r_mx[c] = (line.flux[1][i] - line.weight[i] * p[c]) -
                 (line.flux[1][i + 1] - line.weight[i + 1] * p[c]);
+      pressure_term_x += p[c] * (line.weight[i + 1] - line.weight[i]);
       r_my[c] = line.flux[2][i] - line.flux[2][i + 1];
       r_e[c] = line.flux[3][i] - line.flux[3][i + 1];
     }
   }
+  source_rate_[1] = pressure_term_x * cell_volume;
+  source_rate_[2] = 0.0;
   if (config_.grid.is_1d()) return;
   // y-faces: face row j between rows j - 1 and j, j = 0..ny; each face row feeds two cell rows.
   const double inv_dy = 1.0 / config_.grid.dy();
@@ -421,6 +433,7 @@ void GasSolver::residual_kernel() {
         r_mx[c] -= line.flux[1][i];
         r_my[c] -= line.flux[2][i] - line.weight[i] * p[c];
         r_e[c] -= line.flux[3][i];
+        pressure_term_y += line.weight[i] * p[c];
       }
     if (j < ny)  // inflow of the row above
       for (int i = 0; i < nxl; ++i) {
@@ -429,8 +442,10 @@ void GasSolver::residual_kernel() {
         r_mx[c] += line.flux[1][i];
         r_my[c] += line.flux[2][i] - line.weight[i] * p[c];
         r_e[c] += line.flux[3][i];
+        pressure_term_y -= line.weight[i] * p[c];
       }
   }
+  source_rate_[2] = pressure_term_y * cell_volume;
 }
 
 GasSolver::ResidualKernel GasSolver::select_kernel() const {
@@ -499,6 +514,12 @@ void GasSolver::fold_ghost_deposits(std::vector<double>& field) const {
     for (int j = -G; j < rows - G; ++j)
       for (int k = 0; k < G; ++k) field[index(owned_first + k, j)] += receive[n++];
   }
+}
+
+ConservedTotals GasSolver::source_integral() const {
+  std::array<double, 4> sums = source_integral_;
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 4, MPI_DOUBLE, MPI_SUM, comm_);
+  return ConservedTotals{sums[0], sums[1], sums[2], sums[3]};
 }
 
 std::array<ConservedTotals, 4> GasSolver::boundary_inflow() const {

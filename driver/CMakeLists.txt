@@ -1,4 +1,4 @@
-add_executable(cfddem main.cpp run_settings.cpp summary.cpp)
+add_executable(cfddem main.cpp run.cpp run_settings.cpp summary.cpp)
 target_link_libraries(cfddem PRIVATE cfd)
 if(TARGET coupling)
   target_link_libraries(cfddem PRIVATE coupling)

@@ -1,0 +1,332 @@
+#include "driver/run.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "cfd/gas_solver.hpp"
+#include "cfd/output.hpp"
+#include "driver/summary.hpp"
+
+namespace driver {
+
+namespace {
+
+std::string format_seconds(double seconds) {
+  char text[32];
+  if (seconds < 120.0)
+    std::snprintf(text, sizeof text, "%.1f s", seconds);
+  else
+    std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  return text;
+}
+
+}  // namespace
+
+class Run::Impl {
+ public:
+  Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem, MPI_Comm comm)
+      : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
+    if (solver_.rank() == 0) std::filesystem::create_directories(settings_.output_dir);
+    MPI_Barrier(comm);
+    const double t0 = MPI_Wtime();
+    if (dem != nullptr) {
+      if (!gas_case.porosity.empty())
+        throw cfd::CaseError("[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the parcels");
+      dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
+      solver_.set_alpha_g(dem_->parcel_alpha_g());
+      particle_interval_ = dem->particle_interval;
+      particles_ = std::fopen(path("particles.csv").c_str(), "w");
+      if (solver_.rank() == 0 && particles_ == nullptr)
+        throw std::runtime_error(path("particles.csv") + ": cannot open for writing");
+      if (solver_.rank() != 0) std::fclose(particles_), particles_ = nullptr;
+      if (particles_ != nullptr)
+        std::fprintf(particles_, "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,re_mean\n");
+    } else {
+      solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
+    }
+    solver_.set_state(gas_case.initial_state);
+    if (dem_) dem_->start();
+    probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
+    fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
+    if (settings_.row_history_interval >= 0.0)
+      row_history_ = std::make_unique<cfd::RowHistory>(solver_, settings_.row_history_y, path("row_history.csv"));
+    totals_start_ = solver_.conserved_totals();
+    if (dem_) particles_start_ = dem_->statistics();
+    setup_seconds_ = MPI_Wtime() - t0;
+  }
+
+  ~Impl() {
+    if (particles_ != nullptr) std::fclose(particles_);
+  }
+
+  /// Runs to t_end; returns the failure message if the gas went unphysical (empty if not).
+  std::string run() {
+    const double wall_start = MPI_Wtime();
+    write_outputs(true);
+    double last_progress = wall_start, next_probe = settings_.probe_interval,
+           next_field = settings_.field_interval, next_particles = particle_interval_,
+           next_row = settings_.row_history_interval;
+    size_t next_field_time = 0;  // into settings_.field_times
+    std::string failure;
+    try {
+      while (!finished()) {
+        const double dt_cfl = solver_.stable_time_step();
+        double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
+        if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
+        if (next_field_time < settings_.field_times.size())
+          dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
+        if (settings_.t_impact > solver_.time()) dt = std::min(dt, settings_.t_impact - solver_.time());
+        if (dem_) dt = advance_parcels(dt_cfl, dt);
+        const double t0 = MPI_Wtime();
+        solver_.advance(dt);
+        gas_seconds_ += MPI_Wtime() - t0;
+        last_dt_ = dt;
+        const double t1 = MPI_Wtime();
+        if (!impact_recorded_ && settings_.t_impact >= 0.0 && solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
+          inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
+          if (dem_) exchange_at_impact_ = dem_->exchange_totals();
+          impact_recorded_ = true;
+        }
+        if (row_history_ && solver_.time() >= next_row * (1.0 - 1e-12)) {
+          row_history_->record(solver_);
+          next_row += settings_.row_history_interval;
+        }
+        if (solver_.time() >= next_probe * (1.0 - 1e-12)) {
+          probes_->record(solver_);
+          next_probe += settings_.probe_interval;
+        }
+        if (dem_ && solver_.time() >= next_particles * (1.0 - 1e-12)) {
+          record_particles();
+          next_particles += particle_interval_;
+        }
+        bool snapshot = false;
+        if (settings_.field_interval > 0.0 && solver_.time() >= next_field * (1.0 - 1e-12)) {
+          snapshot = true;
+          next_field += settings_.field_interval;
+        }
+        // A coupled step may overshoot a requested time by less than one DEM step.
+        const double late = dem_ ? 0.5 * dem_->dem_time_step() : 1e-12 * settings_.t_end;
+        while (next_field_time < settings_.field_times.size() &&
+               solver_.time() >= settings_.field_times[next_field_time] - late) {
+          snapshot = true;
+          ++next_field_time;
+        }
+        if (snapshot) write_snapshot();
+        output_seconds_ += MPI_Wtime() - t1;
+        if (MPI_Wtime() - last_progress >= settings_.progress_interval) {
+          print_progress(MPI_Wtime() - wall_start);
+          last_progress = MPI_Wtime();
+        }
+      }
+    } catch (const cfd::UnphysicalState& error) {
+      failure = error.what();
+    }
+    wall_seconds_ = MPI_Wtime() - wall_start;
+    if (failure.empty()) {
+      write_outputs(false);
+      print_progress(wall_seconds_);
+    }
+    write_summary(failure);
+    return failure;
+  }
+
+ private:
+  std::string path(const std::string& name) const { return settings_.output_dir + "/" + name; }
+
+  bool finished() const {
+    if (settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps) return true;
+    // A coupled run moves in whole DEM steps: it is done when less than half of one is left.
+    const double tolerance = dem_ ? 0.5 * dem_->dem_time_step() : 1e-14 * settings_.t_end;
+    return settings_.t_end - solver_.time() <= tolerance;
+  }
+
+  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_target / dt_dem)
+  // (at least 1), and returns the gas step N dt_dem that keeps both clocks together. dt_target
+  // is the CFL step, shortened to meet output times; those are then met to within one DEM step.
+  double advance_parcels(double dt_cfl, double dt_target) {
+    const double dt_dem = dem_->dem_time_step();
+    if (dt_dem > dt_cfl * (1.0 + 1e-12)) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "at t = %.6e s the LIGGGHTS timestep %.3e s exceeds the gas step the CFL "
+                    "condition allows, %.3e s: reduce 'timestep' in the script",
+                    solver_.time(), dt_dem, dt_cfl);
+      throw std::runtime_error(message);
+    }
+    const int substeps = std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
+    dem_->advance_parcels_and_deposit(substeps);
+    return substeps * dt_dem;
+  }
+
+  void record_particles() {
+    const coupling::ParticleStatistics s = dem_->statistics();
+    if (particles_ == nullptr) return;
+    std::fprintf(particles_, "%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n",
+                 solver_.time(), s.parcels, s.upf, s.dpf, s.u_mean, s.T_mean, s.drag_x_mean,
+                 s.pgrad_x_mean, s.contact_x_mean, s.heat_mean, s.re_mean);
+    std::fflush(particles_);
+  }
+
+  void write_snapshot() {
+    if (dem_) {
+      char name[64];
+      std::snprintf(name, sizeof name, "parcels_%04d.csv", fields_->snapshots());
+      dem_->write_parcel_snapshot(path(name));
+    }
+    fields_->write(solver_);
+  }
+
+  void write_outputs(bool at_start) {
+    const double t0 = MPI_Wtime();
+    if (at_start) probes_->record(solver_);
+    if (at_start && dem_) record_particles();
+    if (at_start && row_history_) row_history_->record(solver_);
+    if (at_start || (settings_.field_interval == 0.0 && settings_.field_times.empty())) write_snapshot();
+    if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
+    output_seconds_ += MPI_Wtime() - t0;
+  }
+
+  void print_progress(double wall) const {
+    if (solver_.rank() != 0) return;
+    const double fraction = solver_.time() / settings_.t_end;
+    const double eta = fraction > 0.0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;
+    std::printf("t = %.6e s (%5.1f %%)  step %ld  dt = %.3e s  wall %s  ETA %s\n", solver_.time(),
+                100.0 * fraction, solver_.steps(), last_dt_, format_seconds(wall).c_str(),
+                format_seconds(eta).c_str());
+    std::fflush(stdout);
+  }
+
+  void write_summary(const std::string& failure) {
+    const cfd::ConservedTotals end = solver_.conserved_totals();
+    coupling::ParticleStatistics particles_end;
+    if (dem_) particles_end = dem_->statistics();
+    coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
+    static_assert(sizeof(coupling::ExchangeTotals) == 5 * sizeof(double), "reduced as 5 doubles");
+    MPI_Allreduce(MPI_IN_PLACE, &exchange, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    coupling::ExchangeTotals before_impact = exchange_at_impact_;
+    MPI_Allreduce(MPI_IN_PLACE, &before_impact, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
+    const cfd::ConservedTotals sources = solver_.source_integral();
+    if (solver_.rank() != 0) return;
+    const cfd::Grid& grid = solver_.grid();
+    const double cells = static_cast<double>(grid.nx) * grid.ny;
+    const cfd::GasTimers& timers = solver_.timers();
+    JsonSummary summary;
+    summary.add("status", failure.empty() ? std::string("completed") : "unphysical: " + failure);
+    summary.add("wall_seconds", wall_seconds_);
+    summary.add("cfd_steps", solver_.steps());
+    summary.add("cells", static_cast<long>(cells));
+    summary.add("ranks", static_cast<long>(solver_.ranks()));
+    summary.add("t_end", solver_.time());
+    summary.add("cell_updates_per_second",
+                cells * static_cast<double>(solver_.steps() * solver_.stages_per_step()) /
+                    std::max(gas_seconds_, 1e-300));
+    auto add_totals = [&](const std::string& when, const cfd::ConservedTotals& totals) {
+      summary.add("gas_mass_" + when, totals.mass);
+      summary.add("gas_momentum_x_" + when, totals.momentum_x);
+      summary.add("gas_momentum_y_" + when, totals.momentum_y);
+      summary.add("gas_energy_" + when, totals.energy);
+    };
+    add_totals("start", totals_start_);
+    add_totals("end", end);
+    summary.add("nx", static_cast<long>(grid.nx));
+    summary.add("ny", static_cast<long>(grid.ny));
+    summary.add("x_min", grid.x_min);
+    summary.add("x_max", grid.x_max);
+    summary.add("y_min", grid.y_min);
+    summary.add("y_max", grid.y_max);
+    for (int side = 0; side < 4; ++side) {
+      const std::string prefix = std::string("inflow_") + cfd::side_name(side) + "_";
+      summary.add(prefix + "mass", inflow[side].mass);
+      summary.add(prefix + "momentum_x", inflow[side].momentum_x);
+      summary.add(prefix + "momentum_y", inflow[side].momentum_y);
+      summary.add(prefix + "energy", inflow[side].energy);
+    }
+    summary.add("gas_source_momentum_x", sources.momentum_x);
+    summary.add("gas_source_momentum_y", sources.momentum_y);
+    summary.add("gas_source_energy", sources.energy);
+    if (settings_.t_impact >= 0.0) {
+      summary.add("t_impact", settings_.t_impact);
+      // Energy (and mass) through x_min between t_impact and the end; the kinetic part is the
+      // entering mass times |u|^2/2 of the inflow state (zero if x_min is not an inflow).
+      const cfd::BoundaryCondition& bc = solver_.config().boundary[cfd::kXMin];
+      const double mass_in = inflow[cfd::kXMin].mass - inflow_at_impact_.mass;
+      const double half_speed2 = bc.type == cfd::BoundaryType::inflow
+                                     ? 0.5 * (bc.state.u * bc.state.u + bc.state.v * bc.state.v)
+                                     : 0.0;
+      summary.add("energy_in_left_boundary", inflow[cfd::kXMin].energy - inflow_at_impact_.energy);
+      summary.add("mass_in_left_boundary", mass_in);
+      summary.add("kinetic_energy_flux_in_left_boundary", mass_in * half_speed2);
+    }
+    const coupling::CouplingTimers coupling_timers = dem_ ? dem_->timers() : coupling::CouplingTimers{};
+    if (dem_) {
+      summary.add("dem_steps", dem_->dem_steps());
+      summary.add("dem_time_step", dem_->dem_time_step());
+      summary.add("parcels_start", particles_start_.parcels);
+      summary.add("parcels", particles_end.parcels);
+      summary.add("parcel_steps_per_second",
+                  static_cast<double>(particles_end.parcels) * static_cast<double>(dem_->dem_steps()) /
+                      std::max(coupling_timers.dem, 1e-300));
+      summary.add("particle_momentum_x_start", particles_start_.momentum_x);
+      summary.add("particle_momentum_x_end", particles_end.momentum_x);
+      summary.add("particle_momentum_y_start", particles_start_.momentum_y);
+      summary.add("particle_momentum_y_end", particles_end.momentum_y);
+      summary.add("particle_pending_drag_impulse_x_start", particles_start_.pending_drag_impulse_x);
+      summary.add("particle_pending_drag_impulse_x_end", particles_end.pending_drag_impulse_x);
+      summary.add("particle_pending_drag_impulse_y_start", particles_start_.pending_drag_impulse_y);
+      summary.add("particle_pending_drag_impulse_y_end", particles_end.pending_drag_impulse_y);
+      summary.add("particle_kinetic_energy_start", particles_start_.kinetic_energy);
+      summary.add("particle_kinetic_energy_end", particles_end.kinetic_energy);
+      summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
+      summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
+      summary.add("exchange_drag_work", exchange.drag_work);
+      summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
+      summary.add("exchange_heat", exchange.heat);
+      summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());
+      if (impact_recorded_) {
+        summary.add("exchange_drag_work_after_impact", exchange.drag_work - before_impact.drag_work);
+        summary.add("exchange_pressure_gradient_work_after_impact",
+                    exchange.pressure_gradient_work - before_impact.pressure_gradient_work);
+        summary.add("exchange_heat_after_impact", exchange.heat - before_impact.heat);
+      }
+    }
+    summary.add("wall_seconds_by_phase",
+                {{"setup", setup_seconds_},
+                 {"gas", gas_seconds_},
+                 {"gas_primitives", timers.primitives},
+                 {"gas_halo_exchange", timers.halo},
+                 {"gas_fluxes", timers.fluxes},
+                 {"gas_update", timers.update},
+                 {"dem", coupling_timers.dem},
+                 {"coupling", coupling_timers.coupling},
+                 {"output", output_seconds_}});
+    summary.write(path("summary.json"));
+  }
+
+  RunSettings settings_;
+  cfd::GasSolver solver_;
+  std::unique_ptr<coupling::DemCoupling> dem_;
+  std::unique_ptr<cfd::ProbeRecorder> probes_;
+  std::unique_ptr<cfd::FieldWriter> fields_;
+  std::unique_ptr<cfd::RowHistory> row_history_;
+  bool impact_recorded_ = false;
+  cfd::ConservedTotals inflow_at_impact_;
+  coupling::ExchangeTotals exchange_at_impact_;  // this rank's share
+  std::FILE* particles_ = nullptr;
+  double particle_interval_ = 0.0;
+  cfd::ConservedTotals totals_start_;
+  coupling::ParticleStatistics particles_start_;
+  double setup_seconds_ = 0.0, gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0,
+         last_dt_ = 0.0;
+};
+
+Run::Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem, MPI_Comm comm)
+    : impl_(std::make_unique<Impl>(gas_case, std::move(settings), dem, comm)) {}
+Run::~Run() = default;
+std::string Run::run() { return impl_->run(); }
+
+}  // namespace driver
