@@ -224,7 +224,12 @@ void DemCoupling::deposit(double dt_cfd) {
       step_totals.drag_impulse_y += e[1] * dt_dem;
       step_totals.drag_work += e[3] * dt_dem;
     }
-    if (pressure_gradient_ != nullptr) step_totals.pressure_gradient_work += pressure_gradient_->exchange_row(i)[3] * dt_dem;
+    if (pressure_gradient_ != nullptr) {
+      const double* e = pressure_gradient_->exchange_row(i);
+      step_totals.pressure_gradient_impulse_x += e[0] * dt_dem;
+      step_totals.pressure_gradient_impulse_y += e[1] * dt_dem;
+      step_totals.pressure_gradient_work += e[3] * dt_dem;
+    }
     if (heat_ != nullptr) {
       const double q = heat_->exchange_row(i)[0];
       power += q;
@@ -243,6 +248,8 @@ void DemCoupling::deposit(double dt_cfd) {
   totals_.drag_impulse_y += step_totals.drag_impulse_y;
   totals_.drag_work += step_totals.drag_work;
   totals_.heat += step_totals.heat;
+  totals_.pressure_gradient_impulse_x += step_totals.pressure_gradient_impulse_x;
+  totals_.pressure_gradient_impulse_y += step_totals.pressure_gradient_impulse_y;
   totals_.pressure_gradient_work += step_totals.pressure_gradient_work;
   if (settings_.two_way) {
     deposits_.fold(solver_);

@@ -63,7 +63,9 @@ struct ParticleStatistics {
 /// Exchange totals since the start of the run (per unit depth, SI): what the gas gave up.
 struct ExchangeTotals {
   double drag_impulse_x = 0.0, drag_impulse_y = 0.0, drag_work = 0.0, heat = 0.0,
+         pressure_gradient_impulse_x = 0.0, pressure_gradient_impulse_y = 0.0,
          pressure_gradient_work = 0.0;
+  static constexpr int kCount = 7;  // reduced over MPI as this many doubles
 };
 
 struct CouplingTimers {

@@ -205,10 +205,11 @@ class Run::Impl {
     coupling::ParticleStatistics particles_end;
     if (dem_) particles_end = dem_->statistics();
     coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
-    static_assert(sizeof(coupling::ExchangeTotals) == 5 * sizeof(double), "reduced as 5 doubles");
-    MPI_Allreduce(MPI_IN_PLACE, &exchange, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    constexpr int kCount = coupling::ExchangeTotals::kCount;
+    static_assert(sizeof(coupling::ExchangeTotals) == kCount * sizeof(double), "reduced as doubles");
+    MPI_Allreduce(MPI_IN_PLACE, &exchange, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
     coupling::ExchangeTotals before_impact = exchange_at_impact_;
-    MPI_Allreduce(MPI_IN_PLACE, &before_impact, 5, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    MPI_Allreduce(MPI_IN_PLACE, &before_impact, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
     const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
     const cfd::ConservedTotals sources = solver_.source_integral();
     if (solver_.rank() != 0) return;
@@ -284,6 +285,8 @@ class Run::Impl {
       summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
       summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
       summary.add("exchange_drag_work", exchange.drag_work);
+      summary.add("exchange_pressure_gradient_impulse_x", exchange.pressure_gradient_impulse_x);
+      summary.add("exchange_pressure_gradient_impulse_y", exchange.pressure_gradient_impulse_y);
       summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
       summary.add("exchange_heat", exchange.heat);
       summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());

@@ -23,3 +23,9 @@ endif()
 # Python tools of the validation scene (Debian's python3 with numpy, matplotlib, h5py).
 add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
 add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
+
+# The reduced shock / particle-curtain scene and the physics it must show (about 40 s).
+if(TARGET coupling)
+  add_test(NAME validation.reduced_shock_curtain
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_reduced_scene.py ${CMAKE_BINARY_DIR})
+endif()

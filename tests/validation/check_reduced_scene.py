@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""A reduced shock / particle-curtain scene (cases/shock_curtain with a 0.8 m tube, 1000 parcels
+carrying the same particle volume, 2 ms after impact) and the physics it must show.
+
+usage: check_reduced_scene.py BUILD_DIR"""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CASE = os.path.join(ROOT, "cases", "shock_curtain", "shock_curtain.toml")
+PARCELS = 1000
+NZ = 1447.0 * 2950.5 / PARCELS   # the particle volume of the profile (docs/curtain_profiles.md)
+P_AMBIENT = 101325.0
+
+
+def csv(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def check(condition, message):
+    print(("ok: " if condition else "FAIL: ") + message)
+    return condition
+
+
+def arrival(t, p, threshold, after=-math.inf):
+    later = np.nonzero((p > threshold) & (t > after))[0]
+    return t[later[0]] if len(later) else math.inf
+
+
+def main(build):
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    with tempfile.TemporaryDirectory() as out:
+        data = os.path.join(out, "curtain.data")
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make_curtain.py"), "--parcels",
+                        str(PARCELS), "--nz", str(NZ), "--box", "-0.4", "0.4", "0", "0.2", "-0.0005", "0.0005",
+                        "--out", data], check=True, capture_output=True)
+        settings = ["grid.nx=200", "grid.x_min=-0.4", "grid.x_max=0.4", "initial.x_shock=-0.35",
+                    f"dem.variables.data_file={data}", f"dem.variables.nz={NZ}", "time.t_end_after_impact=2e-3",
+                    "probes.P1=[-0.3, 0.2]", "probes.P2=[0.3, 0.2]", "probes.bottom=[0.1, 0.0]",
+                    "probes.top=[0.1, 0.2]", "output.field_times_after_impact=[]", "output.progress_interval=1000.0"]
+        command = [os.path.join(build, "cfddem"), CASE, "--out", out]
+        for setting in settings:
+            command += ["--set", setting]
+        result = subprocess.run(command, capture_output=True, text=True)
+        if result.returncode != 0:
+            sys.exit("FAIL: " + result.stdout + result.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        probes = csv(os.path.join(out, "probes.csv"))
+        particles = csv(os.path.join(out, "particles.csv"))
+
+    # Rankine-Hugoniot for thermally perfect air (cfd/shock_relations.hpp, docs/gas_models.md).
+    p_incident_rh, p_rigid_wall = 309264.0, 799018.5
+    t, ok = probes["t"] - s["t_impact"], True
+    t_p1 = arrival(t, probes["P1_p"], 1.2 * P_AMBIENT)
+    plateau = np.median(probes["P1_p"][(t > t_p1 + 1e-4) & (t < t_p1 + 4e-4)])
+    ok &= check(abs(plateau / p_incident_rh - 1) < 0.02,
+                f"incident plateau at P1 {plateau / 1e3:.1f} kPa, RH {p_incident_rh / 1e3:.1f} kPa (2 %)")
+    t_reflected = arrival(t, probes["P1_p"], 1.2 * plateau, after=t_p1 + 1e-4)
+    reflected = np.median(probes["P1_p"][(t >= t_reflected) & (t < t_reflected + 2e-4)])
+    ok &= check(plateau < reflected < p_rigid_wall,
+                f"reflected {reflected / 1e3:.1f} kPa between incident and rigid wall {p_rigid_wall / 1e3:.0f} kPa")
+    t_p2 = arrival(t, probes["P2_p"], 1.2 * P_AMBIENT)
+    transmitted = np.median(probes["P2_p"][(t >= t_p2) & (t < t_p2 + 2e-4)])
+    ok &= check(P_AMBIENT < transmitted < plateau,
+                f"transmitted {transmitted / 1e3:.1f} kPa below the incident {plateau / 1e3:.1f} kPa")
+    t_bottom = arrival(t, probes["bottom_p"], 1.2 * P_AMBIENT)
+    t_top = arrival(t, probes["top_p"], 1.2 * P_AMBIENT)
+    ok &= check(t_bottom < t_top, f"transmitted front at x = 0.1 m: bottom wall {t_bottom * 1e3:.4f} ms, "
+                                  f"top wall {t_top * 1e3:.4f} ms (curved, strongest where alpha_p is least)")
+    du, dd = particles["upf"][-1] - particles["upf"][0], particles["dpf"][-1] - particles["dpf"][0]
+    ok &= check(0 < du < dd, f"curtain moves downstream and widens: UPF +{du * 1e3:.2f} mm, DPF +{dd * 1e3:.2f} mm")
+
+    # Budgets. Gas: end - start = inflow through the sides + volume terms, to round-off.
+    for quantity, scale in (("mass", s["inflow_x_min_mass"]), ("momentum_x", s["inflow_x_min_momentum_x"]),
+                            ("energy", s["inflow_x_min_energy"])):
+        inflow = sum(s[f"inflow_{side}_{quantity}"] for side in ("x_min", "x_max", "y_min", "y_max"))
+        source = s.get(f"gas_source_{quantity}", 0.0)
+        residual = s[f"gas_{quantity}_end"] - s[f"gas_{quantity}_start"] - inflow - source
+        ok &= check(abs(residual) <= 1e-10 * abs(scale), f"gas {quantity} budget closes: residual {residual:.2e} "
+                                                           f"of {abs(scale):.3e} through x_min")
+    # Parcels leave through the bottom of the test section and take what they gained with them:
+    # the parcel-side checks allow 0.5 % plus twice the fraction lost.
+    lost = 1.0 - particles["n"][-1] / particles["n"][0]
+    tolerance = 0.005 + 2.0 * lost
+    print(f"parcels lost through the bottom: {100 * lost:.2f} %")
+    # Gas + parcels, x-momentum: the parcels' gain is the drag and pressure-gradient impulses;
+    # the gas pays the drag exactly and the pressure-gradient force through alpha_g grad p, which
+    # matches it only to discretisation level (p grad alpha_p and alpha_p grad p on the grid).
+    gained = s["particle_momentum_x_end"] - s["particle_momentum_x_start"]
+    paid = s["exchange_drag_impulse_x"] + s["exchange_pressure_gradient_impulse_x"]
+    ok &= check(abs(gained + s["particle_pending_drag_impulse_x_end"] - paid) <= tolerance * paid,
+                f"parcel momentum gain {gained:.4e} = drag + pressure-gradient impulses {paid:.4e} "
+                f"(within {100 * tolerance:.1f} %)")
+    reaction = -(s["gas_source_momentum_x"] + s["exchange_drag_impulse_x"])  # alpha_g grad p part
+    ok &= check(abs(reaction - s["exchange_pressure_gradient_impulse_x"]) <= 0.1 * abs(s["exchange_pressure_gradient_impulse_x"]),
+                f"gas-side reaction of the pressure force {reaction:.4e} vs the parcels' {s['exchange_pressure_gradient_impulse_x']:.4e} (10 %)")
+    # Energy: the parcels' heat gain is the deposited heat (the gas lost exactly that, above).
+    m, cp = 2460 * 4 / 3 * math.pi * 0.00045**3, 840.0
+    n = particles["n"]
+    thermal = NZ * m * cp * (n[-1] * (particles["T_mean"][-1] - 293.0))
+    ok &= check(abs(thermal - s["exchange_heat"]) <= tolerance * s["exchange_heat"],
+                f"parcel heat content gain {thermal:.4e} J/m vs heat exchanged {s['exchange_heat']:.4e} J/m "
+                f"(within {100 * tolerance:.1f} %)")
+    print(f"reduced scene: {s['wall_seconds']:.1f} s wall, {s['cfd_steps']} gas steps, {s['dem_steps']} DEM steps")
+    return ok
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    sys.exit(0 if main(sys.argv[1]) else 1)
