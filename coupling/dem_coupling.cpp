@@ -95,6 +95,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, co
     throw std::runtime_error("LIGGGHTS script '" + settings_.script + "' did not create a simulation box");
   find_fixes();
   check_resolution();
+  check_decomposition();
   field_ = std::make_unique<CfdGasField>(solver_, settings_.interpolation);
   for (auto* fix : field_fixes_) fix->attach(field_.get());
   deposits_.resize(solver_.rho().size());
@@ -147,6 +148,28 @@ void DemCoupling::check_resolution() const {
     message << "grid too fine for unresolved particles: sqrt(2) * cell size = " << std::sqrt(2.0) * h
             << " m <= particle diameter " << 2.0 * radius_max
             << " m (coarsen grid.nx/grid.ny or use smaller particles)";
+    throw std::runtime_error(message.str());
+  }
+}
+
+void DemCoupling::check_decomposition() const {
+  // Each rank's LIGGGHTS sub-domain must lie within its gas slab plus the half cell that the
+  // stencils can reach beyond it, else parcels would need gas data from another rank.
+  const cfd::Grid& grid = solver_.grid();
+  const double slab_lo = grid.x_min + solver_.slab().i_begin * grid.dx();
+  const double slab_hi = slab_lo + solver_.slab().nx_local * grid.dx();
+  const double* sublo = lmp_->domain->sublo;
+  const double* subhi = lmp_->domain->subhi;
+  const bool first = solver_.rank() == 0, last = solver_.rank() == solver_.ranks() - 1;
+  int bad = ((!first && sublo[0] < slab_lo - 0.5 * grid.dx()) || (!last && subhi[0] > slab_hi + 0.5 * grid.dx()))
+                ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, solver_.comm());
+  if (bad != 0) {
+    std::ostringstream message;
+    message << "LIGGGHTS sub-domains do not match the gas slabs (rank " << solver_.rank() << ": LIGGGHTS x in ["
+            << sublo[0] << ", " << subhi[0] << "], gas slab [" << slab_lo << ", " << slab_hi
+            << "]): give the LIGGGHTS box the gas domain's x extent, keep 'processors * 1 1', and use a grid.nx "
+               "divisible by the number of ranks";
     throw std::runtime_error(message.str());
   }
 }

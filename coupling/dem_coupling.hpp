@@ -102,6 +102,7 @@ class DemCoupling {
  private:
   void find_fixes();
   void check_resolution() const;
+  void check_decomposition() const;
   void deposit(double dt_cfd);
   void compute_alpha_g();
   void record_initial_heights();

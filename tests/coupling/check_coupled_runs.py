@@ -218,6 +218,10 @@ def bad_inputs(build, out):
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
+    # On two ranks, a LIGGGHTS box wider than the gas domain splits differently from the gas.
+    result = run(build, os.path.join(out, "decomposition"), "dem.variables.x_hi=0.06", ranks=2, expect_exit=1)
+    check("do not match the gas slabs" in result.stderr, "mismatched decomposition is refused: "
+          + result.stderr.strip()[:120])
 
 
 CHECKS = {f.__name__: f for f in (drag_momentum_exact, drag_momentum_with_alpha, heat_exact, energy_total,
