@@ -1,0 +1,210 @@
+// Order of accuracy of the gas solver on smooth 2-D flows, where a MUSCL + RK3 scheme should be
+// second order: a density wave advected diagonally through a periodic box (uniform pressure and
+// velocity, so the exact solution is the initial field translated), and an isentropic vortex
+// carried diagonally through a periodic box (a smooth flow in which all four equations are
+// coupled). The measured numbers are tabulated in docs/verification.md.
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cfd/gas_model.hpp"
+#include "cfd/gas_solver.hpp"
+
+namespace {
+
+using cfd::BoundaryType;
+using cfd::FluxScheme;
+using cfd::GasPrimitive;
+using cfd::Reconstruction;
+using cfd::TimeIntegrator;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGamma = 1.4;
+
+struct SmoothProblem {
+  std::string name;
+  double x_min, x_max, y_min, y_max, t_end;
+  std::function<GasPrimitive(double x, double y)> initial;
+  std::function<GasPrimitive(double x, double y)> exact;  // at t_end
+};
+
+/// rho = 1 + 0.2 sin(2 pi (x + y)), u = v = 1, p = 1 on the unit square: after t = 0.25 the wave
+/// has moved by (0.25, 0.25), half a wavelength along the diagonal, so the exact solution is
+/// rho = 1 - 0.2 sin(2 pi (x + y)) with the same uniform u, v and p.
+SmoothProblem density_wave() {
+  SmoothProblem problem{"density wave", 0.0, 1.0, 0.0, 1.0, 0.25, {}, {}};
+  problem.initial = [](double x, double y) {
+    return GasPrimitive{1.0 + 0.2 * std::sin(2.0 * kPi * (x + y)), 1.0, 1.0, 1.0};
+  };
+  problem.exact = [](double x, double y) {
+    return GasPrimitive{1.0 - 0.2 * std::sin(2.0 * kPi * (x + y)), 1.0, 1.0, 1.0};
+  };
+  return problem;
+}
+
+/// Isentropic vortex (Yee, Sandham & Djomehri 1999; Shu 1998) of strength 5 centred in the
+/// periodic box [-5, 5]^2, carried by a mean flow (1, 1) for t = 10: one crossing of the box,
+/// so the exact solution equals the initial field. R = 1, so T = p / rho.
+SmoothProblem isentropic_vortex() {
+  SmoothProblem problem{"isentropic vortex", -5.0, 5.0, -5.0, 5.0, 10.0, {}, {}};
+  problem.initial = [](double x, double y) {
+    constexpr double kStrength = 5.0;
+    const double r2 = x * x + y * y;
+    const double bump = std::exp(0.5 * (1.0 - r2));
+    const double du = kStrength / (2.0 * kPi) * bump;
+    const double dT =
+        -(kGamma - 1.0) * kStrength * kStrength / (8.0 * kGamma * kPi * kPi) * std::exp(1.0 - r2);
+    const double T = 1.0 + dT;
+    const double rho = std::pow(T, 1.0 / (kGamma - 1.0));
+    return GasPrimitive{rho, 1.0 - y * du, 1.0 + x * du, rho * T};
+  };
+  problem.exact = problem.initial;
+  return problem;
+}
+
+struct Scheme {
+  FluxScheme flux;
+  Reconstruction reconstruction;
+  std::string name;
+};
+
+struct Errors {
+  double l1_rho = 0.0, linf_rho = 0.0, l1_p = 0.0;
+};
+
+Errors run_and_measure(const SmoothProblem& problem, const Scheme& scheme, int n) {
+  cfd::GasSolverConfig config;
+  config.grid = {n, n, problem.x_min, problem.x_max, problem.y_min, problem.y_max};
+  config.gas = cfd::CaloricallyPerfectGas{kGamma, 1.0};
+  config.numerics.flux = scheme.flux;
+  config.numerics.reconstruction = scheme.reconstruction;
+  config.numerics.time_integrator = TimeIntegrator::rk3;
+  config.numerics.cfl = 0.5;
+  for (auto& bc : config.boundary) bc.type = BoundaryType::periodic;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  solver.set_state(problem.initial);
+  while (solver.time() < problem.t_end * (1.0 - 1e-14)) {
+    const double dt = std::min(solver.stable_time_step(), problem.t_end - solver.time());
+    solver.advance(dt);
+  }
+  const cfd::Grid& grid = solver.grid();
+  const double area = grid.cell_volume() / ((grid.x_max - grid.x_min) * (grid.y_max - grid.y_min));
+  Errors e;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i) {
+      const int c = solver.index(i, j);
+      const GasPrimitive exact =
+          problem.exact(grid.x_centre(solver.slab().i_begin + i), grid.y_centre(j));
+      const double d_rho = std::abs(solver.rho()[c] - exact.rho);
+      e.l1_rho += d_rho * area;
+      e.linf_rho = std::max(e.linf_rho, d_rho);
+      e.l1_p += std::abs(solver.p()[c] - exact.p) * area;
+    }
+  double sums[2] = {e.l1_rho, e.l1_p};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &e.linf_rho, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  e.l1_rho = sums[0], e.l1_p = sums[1];
+  return e;
+}
+
+struct Orders {
+  double l1_rho, linf_rho, l1_p;
+};
+
+/// Runs the grids, prints the table, returns the orders between the two finest grids.
+std::vector<Orders> study(const SmoothProblem& problem, const Scheme& scheme,
+                          const std::vector<int>& grids) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("%s, %s + RK3\n%6s %12s %6s %12s %6s %12s %6s\n", problem.name.c_str(),
+                scheme.name.c_str(), "n x n", "L1(rho)", "order", "Linf(rho)", "order", "L1(p)",
+                "order");
+  std::vector<Errors> errors;
+  std::vector<Orders> orders;
+  for (int n : grids) {
+    errors.push_back(run_and_measure(problem, scheme, n));
+    const Errors& f = errors.back();
+    if (errors.size() == 1) {
+      if (rank == 0)
+        std::printf("%6d %12.4e %6s %12.4e %6s %12.4e %6s\n", n, f.l1_rho, "", f.linf_rho, "",
+                    f.l1_p, "");
+      continue;
+    }
+    const Errors& c = errors[errors.size() - 2];
+    orders.push_back({std::log2(c.l1_rho / f.l1_rho), std::log2(c.linf_rho / f.linf_rho),
+                      std::log2(c.l1_p / f.l1_p)});
+    const Orders& o = orders.back();
+    if (rank == 0)
+      std::printf("%6d %12.4e %6.3f %12.4e %6.3f %12.4e %6.3f\n", n, f.l1_rho, o.l1_rho, f.linf_rho,
+                  o.linf_rho, f.l1_p, o.l1_p);
+  }
+  return orders;
+}
+
+const Scheme kSlau2Minmod{FluxScheme::slau2, Reconstruction::muscl_minmod, "SLAU2 + MUSCL-minmod"};
+const Scheme kSlau2VanLeer{FluxScheme::slau2, Reconstruction::muscl_van_leer,
+                           "SLAU2 + MUSCL-van Leer"};
+const Scheme kHllcMinmod{FluxScheme::hllc, Reconstruction::muscl_minmod, "HLLC + MUSCL-minmod"};
+const Scheme kSlau2FirstOrder{FluxScheme::slau2, Reconstruction::first_order,
+                              "SLAU2 + first order"};
+
+// Observed L1 orders of MUSCL-minmod (kappa = 1/3) lie between 2 and 3: the unlimited kappa = 1/3
+// scheme is third order in space, the limiter clips it to lower order only near the extrema
+// (where the Linf order drops to about 1.6). The upper bounds only catch a broken measurement.
+void expect_second_order(const std::vector<Orders>& orders) {
+  EXPECT_GT(orders.back().l1_rho, 1.8);
+  EXPECT_LT(orders.back().l1_rho, 3.1);
+}
+
+/// With uniform p and velocity, the moving contact keeps the pressure uniform to round-off.
+void expect_pressure_stays_uniform(const SmoothProblem& problem, const Scheme& scheme) {
+  const Errors e = run_and_measure(problem, scheme, 32);
+  EXPECT_LT(e.l1_p, 1e-12);
+}
+
+TEST(SmoothConvergence, DensityWaveMusclMinmodIsSecondOrder) {
+  expect_second_order(study(density_wave(), kSlau2Minmod, {16, 32, 64, 128}));
+  expect_pressure_stays_uniform(density_wave(), kSlau2Minmod);
+}
+
+TEST(SmoothConvergence, DensityWaveMusclVanLeerIsSecondOrder) {
+  expect_second_order(study(density_wave(), kSlau2VanLeer, {16, 32, 64, 128}));
+  expect_pressure_stays_uniform(density_wave(), kSlau2VanLeer);
+}
+
+TEST(SmoothConvergence, DensityWaveHllcMusclMinmodIsSecondOrder) {
+  expect_second_order(study(density_wave(), kHllcMinmod, {16, 32, 64}));
+  expect_pressure_stays_uniform(density_wave(), kHllcMinmod);
+}
+
+TEST(SmoothConvergence, DensityWaveFirstOrderIsFirstOrder) {
+  const std::vector<Orders> orders = study(density_wave(), kSlau2FirstOrder, {32, 64, 128});
+  EXPECT_GT(orders.back().l1_rho, 0.8);
+  EXPECT_LT(orders.back().l1_rho, 1.2);
+}
+
+TEST(SmoothConvergence, IsentropicVortexMusclIsSecondOrder) {
+  for (const Scheme& scheme : {kSlau2Minmod, kSlau2VanLeer}) {
+    SCOPED_TRACE(scheme.name);
+    const std::vector<Orders> orders = study(isentropic_vortex(), scheme, {20, 40, 80});
+    EXPECT_GT(orders.back().l1_rho, 1.8);
+    EXPECT_GT(orders.back().l1_p, 1.8);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int result = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return result;
+}

@@ -1,0 +1,248 @@
+#!/usr/bin/env python3
+"""Table of bad inputs for cfddem: each must stop with exit code 1 and a message that names the
+key (or the file, option or probe) at fault. The unedited base case must run (exit 0), so every
+failure below is caused by its edit alone.
+
+usage: check_bad_inputs.py --cfddem EXE --mpiexec MPIEXEC --workdir DIR
+"""
+
+import argparse
+import concurrent.futures
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+TIMEOUT_SECONDS = 60
+
+BASE_CASE = """\
+[grid]
+nx = 20
+x_min = 0.0
+x_max = 1.0
+
+[gas]
+model = "calorically_perfect"
+gamma = 1.4
+R = 1.0
+
+[numerics]
+flux = "slau2"
+reconstruction = "muscl"
+limiter = "minmod"
+kappa = 0.3333333333333333
+cfl = 0.5
+
+[boundary.x_min]
+type = "outflow"
+[boundary.x_max]
+type = "outflow"
+
+[initial]
+type = "riemann"
+x_split = 0.5
+left = { rho = 1.0, p = 1.0 }
+right = { rho = 0.125, p = 0.1 }
+
+[time]
+t_end = 0.01
+
+[probes]
+middle = [0.5, 0.0]
+"""
+
+
+def replace(old, new):
+    def edit(text):
+        if old not in text:
+            raise RuntimeError(f"edit: {old!r} not in the base case")
+        return text.replace(old, new, 1)
+    return edit
+
+
+def append(extra):
+    return lambda text: text + extra
+
+
+# name, edit of the case text (None: unchanged), extra command-line arguments (the case path is
+# CASE), MPI ranks, substrings the message must contain. Expected exit code 1 throughout.
+CASE = "@CASE@"
+BAD_INPUTS = [
+    ("unknown key", replace("cfl = 0.5", "cfl = 0.5\nflx = \"hllc\""), [CASE], 1,
+     ["case.toml", "unknown key 'numerics.flx'"]),
+    # Names the table 'output' rather than 'output.probe_intervall' at present (no key of [output]
+    # is read, as all have defaults); either is accepted here.
+    ("misspelt key in an optional table", append("[output]\nprobe_intervall = 1e-3\n"), [CASE], 1,
+     ["unknown key 'output"]),
+    ("unknown top-level table", append("[numerix]\ncfl = 0.4\n"), [CASE], 1,
+     ["unknown key 'numerix'"]),
+    ("wrong type: string for an integer", replace("nx = 20", "nx = \"20\""), [CASE], 1,
+     ["case.toml", "key 'grid.nx'", "expected an integer, got string"]),
+    ("wrong type: float for an integer", replace("nx = 20", "nx = 20.5"), [CASE], 1,
+     ["key 'grid.nx'", "expected an integer"]),
+    ("wrong type: string for a number", replace("t_end = 0.01", "t_end = \"soon\""), [CASE], 1,
+     ["key 'time.t_end'", "expected a number"]),
+    ("missing required grid.nx", replace("nx = 20\n", ""), [CASE], 1,
+     ["key 'grid.nx'", "missing"]),
+    ("missing required time.t_end", replace("t_end = 0.01\n", ""), [CASE], 1,
+     ["key 'time.t_end'", "missing"]),
+    ("missing initial state", replace("right = { rho = 0.125, p = 0.1 }\n", ""), [CASE], 1,
+     ["key 'initial.right'", "missing"]),
+    ("cfl = 0", replace("cfl = 0.5", "cfl = 0.0"), [CASE], 1, ["key 'numerics.cfl'"]),
+    ("cfl < 0", replace("cfl = 0.5", "cfl = -0.3"), [CASE], 1, ["key 'numerics.cfl'"]),
+    ("cfl > 1", replace("cfl = 0.5", "cfl = 1.5"), [CASE], 1, ["key 'numerics.cfl'"]),
+    ("nx = 0", replace("nx = 20", "nx = 0"), [CASE], 1, ["key 'grid.nx'", ">= 1"]),
+    ("nx < 0", replace("nx = 20", "nx = -4"), [CASE], 1, ["key 'grid.nx'"]),
+    ("x_max <= x_min", replace("x_max = 1.0", "x_max = 0.0"), [CASE], 1, ["key 'grid.x_max'"]),
+    ("unknown flux name", replace("flux = \"slau2\"", "flux = \"roe\""), [CASE], 1,
+     ["key 'numerics.flux'", "'roe'", "slau2, hllc, rusanov"]),
+    ("unknown limiter", replace("limiter = \"minmod\"", "limiter = \"superbee\""), [CASE], 1,
+     ["key 'numerics.limiter'", "'superbee'"]),
+    ("unknown time integrator", replace("cfl = 0.5", "cfl = 0.5\ntime_integrator = \"rk4\""),
+     [CASE], 1, ["key 'numerics.time_integrator'", "'rk4'"]),
+    ("kappa = 1", replace("kappa = 0.3333333333333333", "kappa = 1.0"), [CASE], 1,
+     ["key 'numerics.kappa'"]),
+    ("unknown gas model", replace("model = \"calorically_perfect\"", "model = \"ideal\""), [CASE], 1,
+     ["key 'gas.model'", "'ideal'"]),
+    ("gamma <= 1", replace("gamma = 1.4", "gamma = 1.0"), [CASE], 1, ["key 'gas.gamma'"]),
+    ("R <= 0", replace("R = 1.0", "R = -287.0"), [CASE], 1, ["key 'gas.R'"]),
+    ("gamma given to thermally perfect air",
+     replace("model = \"calorically_perfect\"", "model = \"thermally_perfect\""), [CASE], 1,
+     ["key 'gas.gamma'", "calorically perfect"]),
+    ("bad boundary type", replace("[boundary.x_min]\ntype = \"outflow\"",
+                                  "[boundary.x_min]\ntype = \"slip\""), [CASE], 1,
+     ["key 'boundary.x_min.type'", "'slip'"]),
+    ("periodic on one side only", replace("[boundary.x_min]\ntype = \"outflow\"",
+                                          "[boundary.x_min]\ntype = \"periodic\""), [CASE], 1,
+     ["key 'boundary.x_max.type'", "periodic"]),
+    ("inflow without a state", replace("[boundary.x_min]\ntype = \"outflow\"",
+                                       "[boundary.x_min]\ntype = \"inflow\""), [CASE], 1,
+     ["key 'boundary.x_min.state'", "missing"]),
+    ("shock_inflow with Mach <= 1",
+     replace("[boundary.x_min]\ntype = \"outflow\"",
+             "[boundary.x_min]\ntype = \"shock_inflow\"\nmach = 0.9\np_ambient = 1.0\n"
+             "T_ambient = 1.0"), [CASE], 1, ["key 'boundary.x_min.mach'", "Mach > 1"]),
+    ("state with rho, p and T", replace("left = { rho = 1.0, p = 1.0 }",
+                                        "left = { rho = 1.0, p = 1.0, T = 1.0 }"), [CASE], 1,
+     ["key 'initial.left'", "exactly two of rho, p and T"]),
+    ("negative pressure in a state", replace("right = { rho = 0.125, p = 0.1 }",
+                                             "right = { rho = 0.125, p = -0.1 }"), [CASE], 1,
+     ["key 'initial.right.p'", "> 0"]),
+    ("unknown key in a state table", replace("right = { rho = 0.125, p = 0.1 }",
+                                             "right = { rho = 0.125, p = 0.1, w = 3.0 }"), [CASE], 1,
+     ["unknown key 'initial.right.w'"]),
+    ("porosity alpha_g > 1",
+     append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 1.5\n"), [CASE], 1,
+     ["key 'porosity[0].alpha_g'", "(0, 1]"]),
+    ("porosity alpha_g = 0",
+     append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 0.0\n"), [CASE], 1,
+     ["key 'porosity[0].alpha_g'"]),
+    ("porosity box with x_max < x_min",
+     append("[[porosity]]\nx_min = 0.4\nx_max = 0.2\nalpha_g = 0.5\n"), [CASE], 1,
+     ["key 'porosity[0].x_max'"]),
+    ("probe outside the domain", replace("middle = [0.5, 0.0]", "middle = [1.5, 0.0]"), [CASE], 1,
+     ["probe 'middle'", "outside the domain"]),
+    ("probe with one coordinate", replace("middle = [0.5, 0.0]", "middle = [0.5]"), [CASE], 1,
+     ["key 'probes.middle'", "[x, y]"]),
+    ("TOML syntax error", replace("nx = 20", "nx = = 20"), [CASE], 1,
+     ["case.toml:2:", "TOML syntax error"]),
+    ("TOML duplicate key", replace("nx = 20", "nx = 20\nnx = 30"), [CASE], 1,
+     ["case.toml:3:", "TOML syntax error"]),
+    ("missing case file", None, ["does_not_exist.toml"], 1,
+     ["does_not_exist.toml", "cannot open case file"]),
+    ("no case file on the command line", None, [], 1, ["no case file", "usage"]),
+    ("two case files", None, [CASE, CASE], 1, ["more than one case file"]),
+    ("unknown option", None, [CASE, "--frobnicate"], 1, ["unknown option '--frobnicate'"]),
+    ("--set without '='", None, [CASE, "--set", "grid.nx"], 1,
+     ["--set grid.nx", "expected key=value"]),
+    ("--set without a value", None, [CASE, "--set"], 1, ["--set needs a value"]),
+    ("--out without a value", None, [CASE, "--out"], 1, ["--out needs a value"]),
+    ("--set of a bad value", None, [CASE, "--set", "grid.nx=abc"], 1,
+     ["key 'grid.nx'", "expected an integer, got string"]),
+    ("--set of an unknown key", None, [CASE, "--set", "numerics.flux_name=hllc"], 1,
+     ["unknown key 'numerics.flux_name'"]),
+    ("--set into a non-table", None, [CASE, "--set", "grid.nx.cells=3"], 1,
+     ["--set grid.nx.cells=3", "'nx' is not a table"]),
+    # Used to be silently ignored (the key 'porosity[0]' became a new, unread table).
+    ("--set into an array of tables",
+     append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 0.5\n"),
+     [CASE, "--set", "porosity[0].alpha_g=0.9"], 1,
+     ["--set porosity[0].alpha_g=0.9", "array of tables"]),
+    ("--set of an out-of-range cfl", None, [CASE, "--set", "numerics.cfl=0"], 1,
+     ["key 'numerics.cfl'"]),
+    # Slab split on 2 ranks gives 2 + 1 columns: rank 1 alone cannot hold the stencil. All ranks
+    # must agree on the error, or the other one waits forever in the first collective call.
+    ("grid too small for 2 ranks", replace("nx = 20", "nx = 3"), [CASE], 2,
+     ["grid.nx = 3", "too small for 2 MPI ranks"]),
+]
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--cfddem", required=True)
+    parser.add_argument("--mpiexec", required=True)
+    parser.add_argument("--workdir", required=True)
+    args = parser.parse_args()
+    shutil.rmtree(args.workdir, ignore_errors=True)
+    os.makedirs(args.workdir)
+
+    def run(number, name, text, arguments, ranks):
+        label = re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_")
+        directory = os.path.join(args.workdir, f"{number:02d}_{label}")
+        os.makedirs(directory)
+        case_path = os.path.join(directory, "case.toml")
+        with open(case_path, "w") as f:
+            f.write(text)
+        command = [args.cfddem] + [case_path if a == CASE else a for a in arguments]
+        if arguments == [CASE]:
+            command += ["--out", os.path.join(directory, "out")]
+        if ranks > 1:
+            command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
+        try:
+            result = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS,
+                                    cwd=directory)
+        except subprocess.TimeoutExpired:
+            return None, f"(no exit within {TIMEOUT_SECONDS} s: hang)"
+        return result.returncode, result.stdout + result.stderr
+
+    failures = []
+    code, output = run(0, "base case", BASE_CASE, [CASE], 1)
+    if code != 0:
+        print(f"FAIL: the unedited base case exited with {code}:\n{output}")
+        return 1
+    print("base case runs: exit 0")
+
+    # The runs are independent and mostly wait for MPI start-up: a few at a time.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(
+            lambda numbered: run(numbered[0], numbered[1][0],
+                                 numbered[1][1](BASE_CASE) if numbered[1][1] else BASE_CASE,
+                                 numbered[1][2], numbered[1][3]),
+            enumerate(BAD_INPUTS, start=1)))
+
+    print(f"{'bad input':42} {'exit':>4}  message")
+    for (name, _, _, _, substrings), (code, output) in zip(BAD_INPUTS, results):
+        message = " | ".join(line for line in output.splitlines() if "error" in line)[:150]
+        print(f"{name:42} {str(code):>4}  {message or output.strip()[:150]}")
+        problems = []
+        if code != 1:
+            problems.append(f"exit code {code}, expected 1")
+        missing = [s for s in substrings if s not in output]
+        if missing:
+            problems.append(f"message lacks {missing}")
+        if output.count("cfddem: error:") > 1:
+            problems.append("the error is printed more than once")
+        if problems:
+            failures.append(f"{name}: {'; '.join(problems)}\n    output: {output.strip()}")
+
+    print(f"{len(BAD_INPUTS)} bad inputs checked")
+    if failures:
+        print("FAIL:\n  " + "\n  ".join(failures))
+        return 1
+    print("PASS")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
