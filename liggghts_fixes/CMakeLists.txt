@@ -22,6 +22,7 @@ check_ipo_supported(RESULT CFDDEM_FIXES_IPO OUTPUT CFDDEM_FIXES_IPO_MESSAGE LANG
 add_library(cfddem_gas_models STATIC
   models/drag_models.cpp
   models/heat_models.cpp
+  models/tabulated_models.cpp
   models/prescribed_gas_field.cpp)
 target_include_directories(cfddem_gas_models PUBLIC ${CFDDEM_ROOT})
 target_compile_features(cfddem_gas_models PUBLIC cxx_std_17)

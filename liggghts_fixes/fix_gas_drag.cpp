@@ -5,6 +5,7 @@
 // clang-format off
 #include "atom.h"
 #include "error.h"
+#include "update.h"
 // clang-format on
 
 #include "liggghts_fixes/fix_args.h"
@@ -73,12 +74,17 @@ void FixGasDrag::evaluate_fresh_force(int i, const GasAtPoint& gas) {
 }
 
 void FixGasDrag::post_force(int /*vflag*/) {
+  if (refresh_due()) last_refresh_step_ = update->ntimestep;
   for_each_parcel([this](int i, const GasAtPoint& gas) { refresh_coefficient(i, gas); },
                   [this](int i, double nz) {
                     apply_force(i);
                     accumulate_force(i, nz, current_row(i));
                   });
 }
+
+bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == update->ntimestep; }
+
+double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 
 void FixGasDrag::refresh_coefficient(int i, const GasAtPoint& gas) {
   models::DragInput in;
@@ -89,7 +95,9 @@ void FixGasDrag::refresh_coefficient(int i, const GasAtPoint& gas) {
   in.diameter = 2.0 * atom->radius[i];
   const double* vi = atom->v[i];
   for (int k = 0; k < 3; ++k) in.u_rel[k] = gas.u[k] - vi[k];
-  const models::DragResult r = models::drag_force(law_, in, phi_cap_);
+  // Φ from the table (tabulated_models.h): the exact Φ costs a log and up to eight exp.
+  const models::DragResult r = models::drag_force_with(
+      in, phi_cap_, [this](double Re, double M) { return (*phi_table_)(law_, Re, M); });
 
   double* c = current_row(i);
   c[kRe] = r.Re;

@@ -10,6 +10,7 @@
 
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/models/drag_models.h"
+#include "liggghts_fixes/models/tabulated_models.h"
 
 namespace cfddem {
 
@@ -23,6 +24,11 @@ class FixGasDrag : public FixGasExchange {
   models::DragLaw law() const { return law_; }
   double phi_cap() const { return phi_cap_; }  // < 0: Ψ switched off
 
+  // For gas/heat/gunn on the same field and group (it needs the same Re): true if this step's
+  // post_force has refreshed every parcel of the group, so that reynolds(i) belongs to this step.
+  bool refreshed_this_step() const;
+  double reynolds(int i) const;
+
  private:
   void evaluate_fresh_force(int i, const GasAtPoint& gas) override;
   // Re-evaluates parcel i's K (and Re, M) from the gas and its current velocity; stores u_g.
@@ -31,7 +37,9 @@ class FixGasDrag : public FixGasExchange {
   void apply_force(int i);
 
   models::DragLaw law_ = models::DragLaw::ling;
+  LAMMPS_NS::bigint last_refresh_step_ = -1;
   double phi_cap_ = 0.3;
+  const models::TabulatedDragFactor* phi_table_ = &models::tabulated_drag_factor();
 };
 
 }  // namespace cfddem

@@ -48,6 +48,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // Zero every parcel's exchange sums and the step count (collective-free, local data only).
   void reset_exchange();
   FixGasField* gas_field() const { return field_; }
+  const std::string& gas_field_id() const { return field_id_; }
 
   // The gas exchange fix (any of the three styles) with this ID, or nullptr.
   static FixGasExchange* find(LAMMPS_NS::LAMMPS* instance, const char* id);

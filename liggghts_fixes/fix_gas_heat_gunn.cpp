@@ -13,8 +13,10 @@
 // clang-format on
 
 #include "liggghts_fixes/fix_args.h"
+#include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_field.h"
 #include "liggghts_fixes/models/heat_models.h"
+#include "liggghts_fixes/models/tabulated_models.h"
 
 namespace cfddem {
 
@@ -63,6 +65,14 @@ void FixGasHeatGunn::init() {
   FixGasExchange::init();
   temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
   if (!temp_fix_) error->fix_error(FLERR, this, "per-atom property Temp has been deleted");
+  re_source_ = nullptr;
+  const int me = modify->find_fix(id);
+  for (int k = 0; k < me && !re_source_; ++k) {
+    const auto* drag = dynamic_cast<const FixGasDrag*>(modify->fix[k]);
+    if (drag && drag->groupbit == groupbit && drag->gas_field_id() == gas_field_id()) {
+      re_source_ = drag;
+    }
+  }
   if (modify->n_fixes_style("heat/gran") > 0) {
     error->fix_error(FLERR, this,
                      "cannot be combined with heat/gran* fixes: both would integrate Temp");
@@ -80,16 +90,24 @@ void FixGasHeatGunn::post_force(int /*vflag*/) {
   const double dt = update->dt, inv_dt = 1.0 / dt;
   double** v = atom->v;
   const double* rmass = atom->rmass;
+  const models::TabulatedGunnNusselt& nusselt = models::tabulated_gunn_nusselt();
+  const FixGasDrag* shared_re =
+      re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
   for_each_parcel(
       [&](int i, const GasAtPoint& g) {
         double* c = current_row(i);
         const double d = 2.0 * atom->radius[i];
-        const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
-        const double Re =
-            g.rho * std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]) * d / g.mu;
+        double Re;
+        if (shared_re) {
+          Re = shared_re->reynolds(i);
+        } else {
+          const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
+          Re = g.rho * std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]) * d /
+               g.mu;
+        }
         const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
-        c[kNu] = models::gunn_nusselt_cbrt_pr(g.alpha_g, Re, cbrt_Pr);
+        c[kNu] = nusselt(g.alpha_g, Re, cbrt_Pr);  // Re^0.2, Re^0.7 tabulated
         c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
         c[kTg] = g.T;
         mark_evaluated(i);

@@ -13,6 +13,8 @@
 
 namespace cfddem {
 
+class FixGasDrag;
+
 class FixGasHeatGunn : public FixGasExchange {
  public:
   FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
@@ -31,6 +33,9 @@ class FixGasHeatGunn : public FixGasExchange {
   double T0_ = -1.0;           // initial temperature if Temp does not exist yet (< 0: unset)
   double prandtl_ = 0.7;       // < 0: Pr = mu cp / kappa from the gas
   LAMMPS_NS::Fix* temp_fix_ = nullptr;
+  // A gas/drag fix before this one on the same field and group: its Re of this step is ours
+  // (same gas, same parcel velocity), which saves a square root and a division per parcel.
+  const FixGasDrag* re_source_ = nullptr;
 };
 
 }  // namespace cfddem

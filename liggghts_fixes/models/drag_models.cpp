@@ -6,28 +6,12 @@
 namespace cfddem::models {
 namespace {
 
-// Below this Re every law is Stokes drag to within round-off; it also keeps ln Re finite.
-constexpr double kReStokes = 1e-12;
-
 // The four fitted curves of Parmar et al. (2010) share one shape:
 // (1 + a Re^b) + (Re/24) c / (1 + e / Re^g).
 // Powers are taken as exp(b ln Re) from one shared ln Re: the drag fix evaluates this for every
 // parcel every DEM step, and exp is several times cheaper than pow.
 double fitted_curve(double Re, double lnRe, double a, double b, double c, double e, double g) {
   return (1.0 + a * std::exp(b * lnRe)) + (Re * (c / 24.0)) / (1.0 + e * std::exp(-g * lnRe));
-}
-
-double phi_standard(double Re, double lnRe) {
-  return fitted_curve(Re, lnRe, 0.15, 0.687, 0.42, 42500.0, 1.16);
-}
-double phi_critical(double Re, double lnRe) {
-  return fitted_curve(Re, lnRe, 0.15, 0.684, 0.513, 483.0, 0.669);
-}
-double phi_mach1(double Re, double lnRe) {
-  return fitted_curve(Re, lnRe, 0.118, 0.813, 0.69, 3550.0, 0.793);
-}
-double phi_mach175(double Re, double lnRe) {
-  return fitted_curve(Re, lnRe, 0.107, 0.867, 0.646, 861.0, 0.634);
 }
 
 // Quadratic Lagrange interpolation in ln Re through the nodes C1, C2, C3 with values f1, f2, f3:
@@ -55,9 +39,39 @@ double lagrange_in_log_re(double lnRe, const LagrangeNodes& n, const double f[3]
 
 }  // namespace
 
+LingCurves ling_curves(double Re, double lnRe) {
+  return {fitted_curve(Re, lnRe, 0.15, 0.687, 0.42, 42500.0, 1.16),
+          fitted_curve(Re, lnRe, 0.15, 0.684, 0.513, 483.0, 0.669),
+          fitted_curve(Re, lnRe, 0.118, 0.813, 0.69, 3550.0, 0.793),
+          fitted_curve(Re, lnRe, 0.107, 0.867, 0.646, 861.0, 0.634)};
+}
+
+double ling_blend(double M, double lnRe, const LingCurves& c) {
+  M = std::max(M, 0.0);
+  if (M <= 0.6) return c.standard + (c.critical - c.standard) * (M / 0.6);
+  if (M <= 1.0) {
+    const double M2 = M * M, M3 = M2 * M;
+    const double f[3] = {-1.884 + 8.422 * M - 13.70 * M2 + 8.162 * M3,
+                         -2.228 + 10.35 * M - 16.96 * M2 + 9.840 * M3,
+                         4.362 - 16.91 * M + 19.84 * M2 - 6.296 * M3};
+    const double xi = lagrange_in_log_re(lnRe, kSubsonicNodes, f);
+    return c.critical + (c.mach1 - c.critical) * xi;
+  }
+  if (M < 1.75) {
+    const double M2 = M * M, M3 = M2 * M;
+    const double f[3] = {
+        -2.963 + 4.392 * M - 1.169 * M2 - 0.027 * M3 - 0.233 * std::exp((1.0 - M) / 0.011),
+        -6.617 + 12.11 * M - 6.501 * M2 + 1.182 * M3 - 0.174 * std::exp((1.0 - M) / 0.010),
+        -5.866 + 11.57 * M - 6.665 * M2 + 1.312 * M3 - 0.350 * std::exp((1.0 - M) / 0.012)};
+    const double eta = lagrange_in_log_re(lnRe, kSupersonicNodes, f);
+    return c.mach1 + (c.mach175 - c.mach1) * eta;
+  }
+  return c.mach175;
+}
+
 double clift_gauvin_factor(double Re) {
   if (Re < kReStokes) return 1.0;
-  return phi_standard(Re, std::log(Re));
+  return ling_curves(Re, std::log(Re)).standard;
 }
 
 double schiller_naumann_factor(double Re) {
@@ -67,32 +81,8 @@ double schiller_naumann_factor(double Re) {
 
 double ling_drag_factor(double Re, double M) {
   if (Re < kReStokes) return 1.0;
-  M = std::max(M, 0.0);
   const double lnRe = std::log(Re);
-  if (M <= 0.6) {
-    const double std_curve = phi_standard(Re, lnRe);
-    return std_curve + (phi_critical(Re, lnRe) - std_curve) * (M / 0.6);
-  }
-  if (M <= 1.0) {
-    const double M2 = M * M, M3 = M2 * M;
-    const double f[3] = {-1.884 + 8.422 * M - 13.70 * M2 + 8.162 * M3,
-                         -2.228 + 10.35 * M - 16.96 * M2 + 9.840 * M3,
-                         4.362 - 16.91 * M + 19.84 * M2 - 6.296 * M3};
-    const double xi = lagrange_in_log_re(lnRe, kSubsonicNodes, f);
-    const double cr = phi_critical(Re, lnRe);
-    return cr + (phi_mach1(Re, lnRe) - cr) * xi;
-  }
-  if (M < 1.75) {
-    const double M2 = M * M, M3 = M2 * M;
-    const double f[3] = {
-        -2.963 + 4.392 * M - 1.169 * M2 - 0.027 * M3 - 0.233 * std::exp((1.0 - M) / 0.011),
-        -6.617 + 12.11 * M - 6.501 * M2 + 1.182 * M3 - 0.174 * std::exp((1.0 - M) / 0.010),
-        -5.866 + 11.57 * M - 6.665 * M2 + 1.312 * M3 - 0.350 * std::exp((1.0 - M) / 0.012)};
-    const double eta = lagrange_in_log_re(lnRe, kSupersonicNodes, f);
-    const double m1 = phi_mach1(Re, lnRe);
-    return m1 + (phi_mach175(Re, lnRe) - m1) * eta;
-  }
-  return phi_mach175(Re, lnRe);
+  return ling_blend(M, lnRe, ling_curves(Re, lnRe));
 }
 
 double volume_fraction_factor(double phi, double phi_cap) {
@@ -116,17 +106,7 @@ double drag_factor(DragLaw law, double Re, double M) {
 }
 
 DragResult drag_force(DragLaw law, const DragInput& in, double phi_cap) {
-  DragResult out;
-  const double slip =
-      std::sqrt(in.u_rel[0] * in.u_rel[0] + in.u_rel[1] * in.u_rel[1] + in.u_rel[2] * in.u_rel[2]);
-  out.Re = in.rho_g * slip * in.diameter / in.mu_g;
-  out.M = in.sound_speed > 0.0 ? slip / in.sound_speed : 0.0;
-  out.Phi = drag_factor(law, out.Re, out.M);
-  out.Psi = phi_cap < 0.0 ? 1.0 : volume_fraction_factor(1.0 - in.alpha_g, phi_cap);
-  constexpr double kPi = 3.14159265358979323846;
-  out.coefficient = 3.0 * kPi * in.mu_g * in.diameter * out.Phi * out.Psi;
-  for (int k = 0; k < 3; ++k) out.force[k] = out.coefficient * in.u_rel[k];
-  return out;
+  return drag_force_with(in, phi_cap, [law](double Re, double M) { return drag_factor(law, Re, M); });
 }
 
 }  // namespace cfddem::models

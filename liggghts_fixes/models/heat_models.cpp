@@ -9,7 +9,6 @@ double gunn_nusselt(double alpha_g, double Re, double Pr) {
 }
 
 double gunn_nusselt_cbrt_pr(double alpha_g, double Re, double cbrt_Pr) {
-  const double a = alpha_g;
   // Re^0.2 and Re^0.7 from one log (cheaper than two pow calls per parcel and step).
   double re02 = 0.0, re07 = 0.0;
   if (Re > 0.0) {
@@ -17,8 +16,7 @@ double gunn_nusselt_cbrt_pr(double alpha_g, double Re, double cbrt_Pr) {
     re02 = std::exp(0.2 * lnRe);
     re07 = std::exp(0.7 * lnRe);
   }
-  return (7.0 - 10.0 * a + 5.0 * a * a) * (1.0 + 0.7 * re02 * cbrt_Pr) +
-         (1.33 - 2.4 * a + 1.2 * a * a) * re07 * cbrt_Pr;
+  return gunn_nusselt_from_powers(alpha_g, re02, re07, cbrt_Pr);
 }
 
 double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p) {

@@ -10,6 +10,12 @@ namespace cfddem::models {
 double gunn_nusselt(double alpha_g, double Re, double Pr);
 // The same with Pr^(1/3) precomputed (the heat fix's constant-Pr case).
 double gunn_nusselt_cbrt_pr(double alpha_g, double Re, double cbrt_Pr);
+// The same from Re^0.2 and Re^0.7 (given exactly, or from the table of tabulated_models.h).
+inline double gunn_nusselt_from_powers(double alpha_g, double re02, double re07, double cbrt_Pr) {
+  const double a = alpha_g;
+  return (7.0 - 10.0 * a + 5.0 * a * a) * (1.0 + 0.7 * re02 * cbrt_Pr) +
+         (1.33 - 2.4 * a + 1.2 * a * a) * re07 * cbrt_Pr;
+}
 
 // h = Nu κ/d and Q = π d² h (T_g - T_p): heat rate into the sphere [W].
 double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p);

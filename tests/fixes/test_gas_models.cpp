@@ -1,11 +1,14 @@
 // Unit tests of the plain-C++ gas–particle correlations (DESIGN.md §3 check values).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/models/heat_models.h"
 #include "liggghts_fixes/models/prescribed_gas_field.h"
+#include "liggghts_fixes/models/tabulated_models.h"
 
 using namespace cfddem::models;
 
@@ -125,4 +128,53 @@ TEST(PrescribedField, UniformStateLinearPressure) {
   // Sutherland fits reproduce the air values of DESIGN.md at 300 K.
   EXPECT_NEAR(sutherland_viscosity_air(300.0), 1.846e-5, 0.01e-5);
   EXPECT_NEAR(sutherland_conductivity_air(300.0), 0.0263, 0.0005);
+}
+
+// The fixes evaluate Φ and Nu from tables (tabulated_models.h); the exact models stay the
+// reference. Linear interpolation on 128 nodes per octave of Re: the relative error is below
+// ~2e-6 by the cell width, so 1e-5 (ten times below the 1e-4 of the check values) is the stated
+// tolerance, over Re 1e-3..1e6 and M 0..3 on a grid that does not align with the table nodes.
+TEST(TabulatedModels, DragFactorMatchesExactModels) {
+  const TabulatedDragFactor& table = tabulated_drag_factor();
+  double worst = 0.0;
+  for (double log_re = -3.0; log_re <= 6.0; log_re += 0.0007) {
+    const double Re = std::pow(10.0, log_re);
+    for (double M = 0.0; M <= 3.0; M += 0.0123) {
+      const double exact = ling_drag_factor(Re, M);
+      worst = std::max(worst, std::fabs(table(DragLaw::ling, Re, M) - exact) / exact);
+    }
+    for (double M : {0.6, 1.0, 1.75}) {
+      const double exact = ling_drag_factor(Re, M);
+      worst = std::max(worst, std::fabs(table(DragLaw::ling, Re, M) - exact) / exact);
+    }
+    const double cg = clift_gauvin_factor(Re);
+    worst = std::max(worst, std::fabs(table(DragLaw::clift_gauvin, Re, 0.4) - cg) / cg);
+    EXPECT_EQ(table(DragLaw::schiller_naumann, Re, 0.4), schiller_naumann_factor(Re));
+    EXPECT_EQ(table(DragLaw::stokes, Re, 0.4), 1.0);
+  }
+  std::printf("tabulated Φ: largest relative error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
+  // Outside the table (and at the nodes' ends) the exact model is used.
+  for (double Re : {0.0, 1e-13, 1e-4, 2e6, 1e8}) {
+    EXPECT_EQ(table(DragLaw::ling, Re, 0.8), ling_drag_factor(Re, 0.8)) << Re;
+  }
+}
+
+TEST(TabulatedModels, GunnNusseltMatchesExactModel) {
+  const TabulatedGunnNusselt& table = tabulated_gunn_nusselt();
+  double worst = 0.0;
+  for (double log_re = -3.0; log_re <= 6.0; log_re += 0.0007) {
+    const double Re = std::pow(10.0, log_re);
+    for (double alpha : {0.4, 0.7, 1.0}) {
+      for (double cbrt_Pr : {std::cbrt(0.7), 1.0}) {
+        const double exact = gunn_nusselt_cbrt_pr(alpha, Re, cbrt_Pr);
+        worst = std::max(worst, std::fabs(table(alpha, Re, cbrt_Pr) - exact) / exact);
+      }
+    }
+  }
+  std::printf("tabulated Nu: largest relative error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
+  for (double Re : {0.0, 1e-4, 2e6}) {
+    EXPECT_EQ(table(0.8, Re, 0.9), gunn_nusselt_cbrt_pr(0.8, Re, 0.9)) << Re;
+  }
 }
