@@ -116,7 +116,17 @@ void CaseFile::fail(const std::string& key, const std::string& what) const {
   throw CaseError(name_ + ": key '" + key + "': " + what);
 }
 
-bool CaseFile::has(const std::string& key) const { return root_.at_path(key).node() != nullptr; }
+bool CaseFile::has(const std::string& key) const {
+  // Asking for an optional key makes its table known, so that a misspelt sibling is reported by
+  // its own name (not as an unknown table).
+  const auto parts = split_key(key);
+  std::string prefix;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    prefix = prefix.empty() ? parts[k] : prefix + "." + parts[k];
+    if (root_.at_path(prefix).node() != nullptr) used_.insert(prefix);
+  }
+  return root_.at_path(key).node() != nullptr;
+}
 
 double CaseFile::get_double(const std::string& key) const {
   const toml::node& node = require(key);
