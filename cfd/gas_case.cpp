@@ -174,6 +174,11 @@ GasCase read_gas_case(const CaseFile& file) {
       file.fail(std::string("boundary.") + side_name(2 * axis + 1) + ".type",
                 "periodic must be set on both opposite sides");
   gas_case.initial_state = read_initial_state(file, config.gas, gas_case.t_impact);
+  if (file.has("parallel.x_cuts")) config.x_cuts = file.get_double_array("parallel.x_cuts");
+  for (size_t k = 0; k < config.x_cuts.size(); ++k)
+    if (!(config.x_cuts[k] > config.grid.x_min && config.x_cuts[k] < config.grid.x_max) ||
+        (k > 0 && !(config.x_cuts[k] > config.x_cuts[k - 1])))
+      file.fail("parallel.x_cuts", "cuts must increase strictly inside (grid.x_min, grid.x_max)");
   for (size_t k = 0; k < file.array_size("porosity"); ++k) {
     const std::string key = "porosity[" + std::to_string(k) + "]";
     PorosityBox box;

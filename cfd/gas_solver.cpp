@@ -62,7 +62,8 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm) : config_(std::move(
   MPI_Comm_size(comm_, &ranks_);
   const Grid& grid = config_.grid;
   if (grid.nx < 1 || grid.ny < 1) throw std::invalid_argument("grid needs nx >= 1 and ny >= 1");
-  slab_ = Slab::of_rank(grid, rank_, ranks_);
+  slabs_ = decompose(grid, ranks_, config_.x_cuts);
+  slab_ = slabs_[rank_];
   const bool periodic_x = config_.boundary[kXMin].type == BoundaryType::periodic;
   if (periodic_x != (config_.boundary[kXMax].type == BoundaryType::periodic) ||
       (config_.boundary[kYMin].type == BoundaryType::periodic) !=

@@ -57,6 +57,7 @@ struct GasSolverConfig {
   GasModel gas = CaloricallyPerfectGas{};
   Numerics numerics;
   std::array<BoundaryCondition, 4> boundary;
+  std::vector<double> x_cuts;  // slab boundaries between ranks [m]; empty: even split
 };
 
 /// Thrown when a cell's state becomes unphysical; the message gives time, cell and state.
@@ -105,6 +106,7 @@ class GasSolver {
   // ---- what the coupling (and the outputs) read and write -----------------------------------
   const Grid& grid() const { return config_.grid; }
   const Slab& slab() const { return slab_; }
+  const Slab& slab_of(int rank) const { return slabs_[rank]; }
   const GasSolverConfig& config() const { return config_; }
   MPI_Comm comm() const { return comm_; }
   int rank() const { return rank_; }
@@ -163,6 +165,7 @@ class GasSolver {
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1, left_rank_ = MPI_PROC_NULL, right_rank_ = MPI_PROC_NULL;
   Slab slab_;
+  std::vector<Slab> slabs_;
   int row_stride_ = 0, cells_with_ghosts_ = 0;
   double time_ = 0.0, step_start_time_ = 0.0;
   long steps_ = 0;

@@ -1,8 +1,10 @@
 #pragma once
 // The structured Cartesian grid and its split into x-slabs, one per MPI rank.
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cfd {
 
@@ -42,5 +44,29 @@ struct Slab {
     return i_global >= i_begin && i_global < i_begin + nx_local;
   }
 };
+
+/// The slabs of all ranks: even (of_rank) without cuts, else split at the cell faces nearest to
+/// the x positions `x_cuts` (ranks - 1 of them, increasing), e.g. to balance gas and DEM work.
+/// A serial run ignores the cuts, so one case file serves both.
+inline std::vector<Slab> decompose(const Grid& grid, int ranks, const std::vector<double>& x_cuts) {
+  std::vector<Slab> slabs;
+  if (x_cuts.empty() || ranks == 1) {
+    for (int r = 0; r < ranks; ++r) slabs.push_back(Slab::of_rank(grid, r, ranks));
+    return slabs;
+  }
+  if (static_cast<int>(x_cuts.size()) != ranks - 1)
+    throw std::invalid_argument("parallel.x_cuts has " + std::to_string(x_cuts.size()) + " cuts for " +
+                                std::to_string(ranks) + " MPI ranks (needs ranks - 1)");
+  int first = 0;
+  for (int r = 0; r < ranks; ++r) {
+    const int end = r + 1 < ranks ? static_cast<int>(std::lround((x_cuts[r] - grid.x_min) / grid.dx())) : grid.nx;
+    if (end - first < kGhostLayers)
+      throw std::invalid_argument("parallel.x_cuts leaves rank " + std::to_string(r) + " fewer than " +
+                                  std::to_string(kGhostLayers) + " columns (cuts must increase inside the domain)");
+    slabs.push_back(Slab{first, end - first});
+    first = end;
+  }
+  return slabs;
+}
 
 }  // namespace cfd

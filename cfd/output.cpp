@@ -80,7 +80,7 @@ std::vector<double> gather_row(const GasSolver& solver, int columns, Fill fill) 
   for (int i = 0; i < slab.nx_local; ++i) fill(i, &local[static_cast<size_t>(columns) * i]);
   std::vector<int> counts(solver.ranks()), offsets(solver.ranks());
   for (int r = 0; r < solver.ranks(); ++r) {
-    const Slab other = Slab::of_rank(grid, r, solver.ranks());
+    const Slab& other = solver.slab_of(r);
     counts[r] = columns * other.nx_local;
     offsets[r] = columns * other.i_begin;
   }

@@ -12,10 +12,12 @@
 
 // clang-format off
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "fix.h"
 #include "fix_property_atom.h"
 #include "input.h"
+#include "irregular.h"
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
@@ -93,6 +95,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, co
   lmp_->input->file(settings_.script.c_str());
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script + "' did not create a simulation box");
+  align_decomposition();
   find_fixes();
   check_resolution();
   check_decomposition();
@@ -152,6 +155,35 @@ void DemCoupling::check_resolution() const {
   }
 }
 
+void DemCoupling::stop_if_unreachable(long unreachable) const {
+  // A parcel inside the gas domain but beyond this rank's slab and halo cannot deposit: stop on
+  // every rank rather than lose what it carries.
+  MPI_Allreduce(MPI_IN_PLACE, &unreachable, 1, MPI_LONG, MPI_SUM, solver_.comm());
+  if (unreachable > 0)
+    throw std::runtime_error("at t = " + std::to_string(solver_.time()) + " s, " + std::to_string(unreachable) +
+                             " parcels are beyond their rank's gas slab and halo (LIGGGHTS sub-domains do not "
+                             "match the gas slabs)");
+}
+
+void DemCoupling::align_decomposition() {
+  // LIGGGHTS cuts its box evenly by default; move its cuts onto the gas slab boundaries (which may
+  // be uneven, parallel.x_cuts) and send the parcels to their new owners.
+  if (solver_.ranks() == 1) return;
+  if (lmp_->comm->procgrid[0] != solver_.ranks())
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "': the processor grid must be slabs in x ('processors * 1 1', set by cfddem)");
+  const cfd::Grid& grid = solver_.grid();
+  const double box_lo = lmp_->domain->boxlo[0], box_length = lmp_->domain->prd[0];
+  for (int r = 1; r < solver_.ranks(); ++r) {
+    const double cut = grid.x_min + solver_.slab_of(r).i_begin * grid.dx();
+    lmp_->comm->xsplit[r] = std::clamp((cut - box_lo) / box_length, 0.0, 1.0);
+  }
+  lmp_->comm->uniform = 0;  // as LAMMPS' balance command: owners are found from xsplit, not by division
+  lmp_->domain->set_local_box();
+  LAMMPS_NS::Irregular irregular(lmp_);
+  irregular.migrate_atoms();
+}
+
 void DemCoupling::check_decomposition() const {
   // Each rank's LIGGGHTS sub-domain must lie within its gas slab plus the half cell that the
   // stencils can reach beyond it, else parcels would need gas data from another rank.
@@ -182,13 +214,18 @@ void DemCoupling::compute_alpha_g() {
   const cfd::Grid& grid = solver_.grid();
   LAMMPS_NS::Atom* atom = lmp_->atom;
   CellStencil stencil;
+  long unreachable = 0;
   if (settings_.two_way && settings_.alpha_g_feedback)
     for (int i = 0; i < atom->nlocal; ++i) {
       const double* x = atom->x[i];
       if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
-      if (!field_->stencils().build(x[0], x[1], stencil)) continue;
+      if (!field_->stencils().build(x[0], x[1], stencil)) {
+        ++unreachable;
+        continue;
+      }
       volume_deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
     }
+  stop_if_unreachable(unreachable);
   solver_.fold_ghost_deposits(volume_deposits_.particle_volume);
   alpha_g_.assign(solver_.rho().size(), 1.0);
   const double cell_volume = grid.cell_volume();
@@ -236,6 +273,7 @@ void DemCoupling::deposit(double dt_cfd) {
   deposits_.clear();
   CellStencil stencil;
   ExchangeTotals step_totals;
+  long unreachable = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     // Sums over the sub-steps of n_z x (per-step force, work, heat): the mean over the gas step
     // is the sum / steps, the transferred impulse or energy the sum x dt_dem.
@@ -259,12 +297,16 @@ void DemCoupling::deposit(double dt_cfd) {
       step_totals.heat += q * dt_dem;
     }
     const double* x = atom->x[i];
-    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max ||
-        !field_->stencils().build(x[0], x[1], stencil))
+    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
       continue;
+    if (!field_->stencils().build(x[0], x[1], stencil)) {
+      ++unreachable;
+      continue;
+    }
     // The gas loses what the parcels gained.
     deposits_.add(stencil, 0.0, -fx / steps, -fy / steps, -power / steps);
   }
+  stop_if_unreachable(unreachable);
   for (auto* fix : {drag_, pressure_gradient_, heat_})
     if (fix != nullptr) fix->reset_exchange();
   totals_.drag_impulse_x += step_totals.drag_impulse_x;

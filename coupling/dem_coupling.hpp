@@ -102,6 +102,8 @@ class DemCoupling {
  private:
   void find_fixes();
   void check_resolution() const;
+  void align_decomposition();
+  void stop_if_unreachable(long unreachable) const;
   void check_decomposition() const;
   void deposit(double dt_cfd);
   void compute_alpha_g();

@@ -199,6 +199,12 @@ def ranks_dilute(build, out):
     compare_ranks(build, out, ["initial.state.v=-20.0"], 1e-6)
 
 
+def ranks_uneven_slabs(build, out):
+    """Uneven slabs (parallel.x_cuts, shared by the gas and LIGGGHTS): still the 1-rank result.
+    Bound 1e-11: fused multiply-adds may round differently in a differently split loop."""
+    compare_ranks(build, out, ["initial.state.v=-20.0", "parallel.x_cuts=[0.012]"], 1e-11)
+
+
 def ranks_colliding(build, out):
     """A shock through a colliding curtain: contact order differs between decompositions, so
     agreement is to a stated 1e-3 on probe values."""
@@ -218,14 +224,14 @@ def bad_inputs(build, out):
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
-    # On two ranks, a LIGGGHTS box wider than the gas domain splits differently from the gas.
-    result = run(build, os.path.join(out, "decomposition"), "dem.variables.x_hi=0.06", ranks=2, expect_exit=1)
-    check("do not match the gas slabs" in result.stderr, "mismatched decomposition is refused: "
-          + result.stderr.strip()[:120])
+    # Uneven slabs must be cut where the gas has cell faces, and leave every rank some columns.
+    result = run(build, os.path.join(out, "cuts"), "parallel.x_cuts=[0.0399]", ranks=2, expect_exit=1)
+    check("fewer than 2 columns" in result.stderr, "bad parallel.x_cuts refused: " + result.stderr.strip()[:120])
 
 
 CHECKS = {f.__name__: f for f in (drag_momentum_exact, drag_momentum_with_alpha, heat_exact, energy_total,
-                                  static_bed, dilute_cloud_ode, ranks_dilute, ranks_colliding, bad_inputs)}
+                                  static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
+                                  bad_inputs)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
