@@ -2,14 +2,14 @@
 // A TOML case file that knows which keys were read, so that a misspelt or unknown key is an error
 // instead of being silently ignored. Every error names the file and the dotted key.
 
+#include <toml++/toml.h>
+
 #include <array>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace cfd {
 

@@ -10,7 +10,8 @@ double PorosityBox::alpha_at(double x, double y) const {
   // Indicator of the box, smoothed by tanh over edge_width in each direction.
   auto inside = [this](double s, double lo, double hi) {
     if (edge_width <= 0.0) return (s >= lo && s <= hi) ? 1.0 : 0.0;
-    return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) * (1.0 + std::tanh((hi - s) / edge_width));
+    return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) *
+           (1.0 + std::tanh((hi - s) / edge_width));
   };
   return 1.0 - (1.0 - alpha_g) * inside(x, x_min, x_max) * inside(y, y_min, y_max);
 }
@@ -22,12 +23,13 @@ double GasCase::alpha_g_at(double x, double y) const {
 }
 
 GasModel read_gas_model(const CaseFile& file) {
-  const std::string model =
-      file.get_choice("gas.model", {"calorically_perfect", "thermally_perfect"}, "calorically_perfect");
+  const std::string model = file.get_choice(
+      "gas.model", {"calorically_perfect", "thermally_perfect"}, "calorically_perfect");
   if (model == "thermally_perfect") {
     if (file.has("gas.gamma") || file.has("gas.R"))
-      file.fail(file.has("gas.gamma") ? "gas.gamma" : "gas.R",
-                "only a calorically perfect gas takes gamma and R (thermally perfect air has its own)");
+      file.fail(
+          file.has("gas.gamma") ? "gas.gamma" : "gas.R",
+          "only a calorically perfect gas takes gamma and R (thermally perfect air has its own)");
     return ThermallyPerfectAir{};
   }
   CaloricallyPerfectGas gas;
@@ -38,11 +40,12 @@ GasModel read_gas_model(const CaseFile& file) {
 }
 
 GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const GasModel& gas) {
-  if (!file.has(key)) file.fail(key, "missing (required): a state table {p, T, u, v} or {rho, p, ...}");
+  if (!file.has(key))
+    file.fail(key, "missing (required): a state table {p, T, u, v} or {rho, p, ...}");
   const double R = std::visit([](const auto& g) { return g.gas_constant(); }, gas);
-  const bool has_rho = file.has(key + ".rho"), has_p = file.has(key + ".p"), has_T = file.has(key + ".T");
-  if (has_rho + has_p + has_T != 2)
-    file.fail(key, "give exactly two of rho, p and T");
+  const bool has_rho = file.has(key + ".rho"), has_p = file.has(key + ".p"),
+             has_T = file.has(key + ".T");
+  if (has_rho + has_p + has_T != 2) file.fail(key, "give exactly two of rho, p and T");
   GasPrimitive state;
   const double rho = has_rho ? file.get_positive(key + ".rho") : 0.0;
   const double p = has_p ? file.get_positive(key + ".p") : 0.0;
@@ -74,7 +77,9 @@ Grid read_grid(const CaseFile& file) {
 Numerics read_numerics(const CaseFile& file) {
   Numerics numerics;
   const std::string flux = file.get_choice("numerics.flux", {"slau2", "hllc", "rusanov"}, "slau2");
-  numerics.flux = flux == "slau2" ? FluxScheme::slau2 : flux == "hllc" ? FluxScheme::hllc : FluxScheme::rusanov;
+  numerics.flux = flux == "slau2"  ? FluxScheme::slau2
+                  : flux == "hllc" ? FluxScheme::hllc
+                                   : FluxScheme::rusanov;
   const std::string reconstruction =
       file.get_choice("numerics.reconstruction", {"muscl", "first_order"}, "muscl");
   const std::string limiter = file.get_choice("numerics.limiter", {"minmod", "van_leer"}, "minmod");
@@ -93,11 +98,13 @@ Numerics read_numerics(const CaseFile& file) {
 }
 
 // A shock of Mach `mach` into the ambient state, moving towards +x (or -x if `leftward`).
-GasPrimitive post_shock_primitive(const GasModel& gas, double mach, double p1, double T1, bool leftward) {
+GasPrimitive post_shock_primitive(const GasModel& gas, double mach, double p1, double T1,
+                                  bool leftward) {
   return std::visit(
       [&](const auto& g) {
         const NormalShock shock = moving_normal_shock(g, mach, p1, T1);
-        return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0, shock.post.p};
+        return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0,
+                            shock.post.p};
       },
       gas);
 }
@@ -110,7 +117,8 @@ double read_mach(const CaseFile& file, const std::string& key) {
 
 BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& gas) {
   const std::string key = std::string("boundary.") + side_name(side);
-  const std::string type = file.get_choice(key + ".type", {"wall", "inflow", "shock_inflow", "outflow", "periodic"}, "wall");
+  const std::string type = file.get_choice(
+      key + ".type", {"wall", "inflow", "shock_inflow", "outflow", "periodic"}, "wall");
   BoundaryCondition bc;
   if (type == "wall") bc.type = BoundaryType::wall;
   if (type == "outflow") bc.type = BoundaryType::outflow;
@@ -129,9 +137,11 @@ BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& 
   return bc;
 }
 
-std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file, const GasModel& gas,
-                                                              double& t_impact) {
-  const std::string type = file.get_choice("initial.type", {"uniform", "riemann", "shock"}, "uniform");
+std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file,
+                                                               const GasModel& gas,
+                                                               double& t_impact) {
+  const std::string type =
+      file.get_choice("initial.type", {"uniform", "riemann", "shock"}, "uniform");
   if (type == "uniform") {
     const GasPrimitive state = read_gas_state(file, "initial.state", gas);
     return [state](double, double) { return state; };
@@ -146,14 +156,18 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
   const double mach = read_mach(file, "initial.mach");
   const double x_shock = file.get_double("initial.x_shock");
   const GasPrimitive ambient = read_gas_state(file, "initial.ambient", gas);
-  if (ambient.u != 0.0 || ambient.v != 0.0) file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
-  const double T1 = ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
+  if (ambient.u != 0.0 || ambient.v != 0.0)
+    file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
+  const double T1 =
+      ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
   const GasPrimitive post = post_shock_primitive(gas, mach, ambient.p, T1, false);
   if (file.has("initial.impact_x")) {
     const double impact_x = file.get_double("initial.impact_x");
-    if (!(impact_x > x_shock)) file.fail("initial.impact_x", "must lie ahead of (> ) initial.x_shock");
-    const double speed =
-        std::visit([&](const auto& g) { return moving_normal_shock(g, mach, ambient.p, T1).shock_speed; }, gas);
+    if (!(impact_x > x_shock))
+      file.fail("initial.impact_x", "must lie ahead of (> ) initial.x_shock");
+    const double speed = std::visit(
+        [&](const auto& g) { return moving_normal_shock(g, mach, ambient.p, T1).shock_speed; },
+        gas);
     t_impact = (impact_x - x_shock) / speed;
   }
   return [=](double x, double) { return x < x_shock ? post : ambient; };
@@ -167,7 +181,8 @@ GasCase read_gas_case(const CaseFile& file) {
   config.grid = read_grid(file);
   config.gas = read_gas_model(file);
   config.numerics = read_numerics(file);
-  for (int side = 0; side < 4; ++side) config.boundary[side] = read_boundary(file, side, config.gas);
+  for (int side = 0; side < 4; ++side)
+    config.boundary[side] = read_boundary(file, side, config.gas);
   for (int axis = 0; axis < 2; ++axis)
     if ((config.boundary[2 * axis].type == BoundaryType::periodic) !=
         (config.boundary[2 * axis + 1].type == BoundaryType::periodic))
@@ -188,7 +203,8 @@ GasCase read_gas_case(const CaseFile& file) {
     box.y_max = file.get_double(key + ".y_max", config.grid.y_max);
     box.alpha_g = file.get_double(key + ".alpha_g");
     box.edge_width = file.get_double(key + ".edge_width", 0.0);
-    if (!(box.alpha_g > 0.0 && box.alpha_g <= 1.0)) file.fail(key + ".alpha_g", "must be in (0, 1]");
+    if (!(box.alpha_g > 0.0 && box.alpha_g <= 1.0))
+      file.fail(key + ".alpha_g", "must be in (0, 1]");
     if (!(box.x_max > box.x_min)) file.fail(key + ".x_max", "must be > x_min");
     if (!(box.y_max > box.y_min)) file.fail(key + ".y_max", "must be > y_min");
     if (box.edge_width < 0.0) file.fail(key + ".edge_width", "must be >= 0");

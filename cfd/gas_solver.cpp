@@ -57,7 +57,8 @@ const char* side_name(int side) {
   return names[side];
 }
 
-GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm) : config_(std::move(config)), comm_(comm) {
+GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm)
+    : config_(std::move(config)), comm_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
   const Grid& grid = config_.grid;
@@ -75,8 +76,8 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm) : config_(std::move(
 
   row_stride_ = slab_.nx_local + 2 * G;
   cells_with_ghosts_ = row_stride_ * (grid.ny + 2 * G);
-  for (auto* field : {&rho_, &u_, &v_, &p_, &T_, &source_mx_, &source_my_, &source_e_,
-                      &alpha_g_rate_})
+  for (auto* field :
+       {&rho_, &u_, &v_, &p_, &T_, &source_mx_, &source_my_, &source_e_, &alpha_g_rate_})
     field->assign(cells_with_ghosts_, 0.0);
   alpha_g_.assign(cells_with_ghosts_, 1.0);
   for (int k = 0; k < 4; ++k) {
@@ -133,8 +134,7 @@ void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& sta
             conserved_[0][c] = a * s.rho;
             conserved_[1][c] = a * s.rho * s.u;
             conserved_[2][c] = a * s.rho * s.v;
-            conserved_[3][c] =
-                a * s.rho * (gas.internal_energy(T) + 0.5 * (s.u * s.u + s.v * s.v));
+            conserved_[3][c] = a * s.rho * (gas.internal_energy(T) + 0.5 * (s.u * s.u + s.v * s.v));
           }
       },
       config_.gas);
@@ -152,8 +152,8 @@ double GasSolver::stable_time_step() const {
           for (int i = 0; i < slab_.nx_local; ++i) {
             const int c = index(i, j);
             const double sound = gas.sound_speed(T_[c]);
-            max_rate = std::max(max_rate, (std::abs(u_[c]) + sound) * inv_dx +
-                                              (std::abs(v_[c]) + sound) * inv_dy);
+            max_rate = std::max(
+                max_rate, (std::abs(u_[c]) + sound) * inv_dx + (std::abs(v_[c]) + sound) * inv_dy);
           }
       },
       config_.gas);
@@ -183,7 +183,8 @@ void GasSolver::advance(double dt) {
     if (s > 0) update_primitives(stage_time);
     residual();
     for (int side = 0; side < 4; ++side)
-      for (int k = 0; k < 4; ++k) boundary_inflow_[side][k] += dt * stage.flux_weight * boundary_rate_[side][k];
+      for (int k = 0; k < 4; ++k)
+        boundary_inflow_[side][k] += dt * stage.flux_weight * boundary_rate_[side][k];
     for (int k = 0; k < 4; ++k) source_integral_[k] += dt * stage.flux_weight * source_rate_[k];
     const double t0 = wall_seconds();
     for (int k = 0; k < 4; ++k) {
@@ -223,13 +224,15 @@ void GasSolver::update_primitives(double stage_time) {
             const double T = gas.temperature_from_internal_energy(e, T_[c]);
             const double p = rho * R * T;
             if (!(rho > 0.0 && p > 0.0 && std::isfinite(p) && std::isfinite(u) &&
-                  std::isfinite(v)) && failure.empty()) {
+                  std::isfinite(v)) &&
+                failure.empty()) {
               std::ostringstream message;
-              message << "unphysical gas state at t = " << stage_time << " s in cell (i = "
-                      << slab_.i_begin + i << ", j = " << j << ") at x = "
-                      << grid.x_centre(slab_.i_begin + i) << " m, y = " << grid.y_centre(j)
-                      << " m: rho = " << rho << " kg/m^3, u = " << u << " m/s, v = " << v
-                      << " m/s, p = " << p << " Pa, T = " << T << " K, alpha_g = " << alpha;
+              message << "unphysical gas state at t = " << stage_time
+                      << " s in cell (i = " << slab_.i_begin + i << ", j = " << j
+                      << ") at x = " << grid.x_centre(slab_.i_begin + i)
+                      << " m, y = " << grid.y_centre(j) << " m: rho = " << rho
+                      << " kg/m^3, u = " << u << " m/s, v = " << v << " m/s, p = " << p
+                      << " Pa, T = " << T << " K, alpha_g = " << alpha;
               failure = message.str();
             }
             rho_[c] = rho, u_[c] = u, v_[c] = v, p_[c] = p, T_[c] = T;
@@ -263,8 +266,8 @@ void GasSolver::exchange_halos() {
   // Two shifts: owned columns next to each edge go to the neighbour's ghost columns.
   for (int direction = 0; direction < 2; ++direction) {
     const bool to_right = direction == 0;
-    const int send_first = to_right ? nxl - G : 0;   // owned columns sent
-    const int recv_first = to_right ? -G : nxl;      // ghost columns received
+    const int send_first = to_right ? nxl - G : 0;  // owned columns sent
+    const int recv_first = to_right ? -G : nxl;     // ghost columns received
     const int dest = to_right ? right_rank_ : left_rank_;
     const int source = to_right ? left_rank_ : right_rank_;
     int n = 0;
@@ -287,7 +290,8 @@ void GasSolver::fill_physical_boundaries() {
   std::array<std::vector<double>*, 5> fields = {&rho_, &u_, &v_, &p_, &alpha_g_};
   // Ghost cell g takes its value from the interior: `mirror` is its image across the boundary
   // (or, for periodic sides, the wrapped cell), `edge` the interior cell next to the boundary.
-  auto fill = [&](const BoundaryCondition& bc, int g, int mirror, int edge, std::vector<double>& normal_velocity) {
+  auto fill = [&](const BoundaryCondition& bc, int g, int mirror, int edge,
+                  std::vector<double>& normal_velocity) {
     switch (bc.type) {
       case BoundaryType::wall:
         for (auto* f : fields) (*f)[g] = (*f)[mirror];
@@ -320,7 +324,8 @@ void GasSolver::fill_physical_boundaries() {
   for (int i = -G; i < nxl + G; ++i)
     for (int k = 0; k < G; ++k) {
       const int inside = std::min(k, ny - 1);  // a 1-D run has a single row to mirror
-      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0), v_);
+      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0),
+           v_);
       fill(bc[kYMax], index(i, ny + k), index(i, periodic_y ? wrap(ny + k) : ny - 1 - inside),
            index(i, ny - 1), v_);
     }
@@ -371,7 +376,8 @@ void GasSolver::residual_kernel() {
   const bool left_side = left_rank_ == MPI_PROC_NULL, right_side = right_rank_ == MPI_PROC_NULL;
   const bool bottom_top = config_.boundary[kYMin].type != BoundaryType::periodic;
   for (auto& side : boundary_rate_) side.fill(0.0);
-  double pressure_term_x = 0.0, pressure_term_y = 0.0;  // sum over cells of p_c sum_f alpha_f n_f / h
+  double pressure_term_x = 0.0,
+         pressure_term_y = 0.0;  // sum over cells of p_c sum_f alpha_f n_f / h
   // Inflow through a physical side: +flux at x_min/y_min, -flux at x_max/y_max.
   auto add_boundary = [&](int side, int f, double sign) {
     for (int k = 0; k < 4; ++k) boundary_rate_[side][k] += sign * line.flux[k][f] * cell_volume;
@@ -455,17 +461,23 @@ GasSolver::ResidualKernel GasSolver::select_kernel() const {
     using Gas = decltype(gas_tag);
     using FluxFunction = decltype(flux_tag);
     switch (config_.numerics.reconstruction) {
-      case Reconstruction::first_order: return &GasSolver::residual_kernel<Gas, FluxFunction, FirstOrder>;
-      case Reconstruction::muscl_minmod: return &GasSolver::residual_kernel<Gas, FluxFunction, MusclMinmod>;
-      case Reconstruction::muscl_van_leer: return &GasSolver::residual_kernel<Gas, FluxFunction, MusclVanLeer>;
+      case Reconstruction::first_order:
+        return &GasSolver::residual_kernel<Gas, FluxFunction, FirstOrder>;
+      case Reconstruction::muscl_minmod:
+        return &GasSolver::residual_kernel<Gas, FluxFunction, MusclMinmod>;
+      case Reconstruction::muscl_van_leer:
+        return &GasSolver::residual_kernel<Gas, FluxFunction, MusclVanLeer>;
     }
     return nullptr;
   };
   auto with_flux = [&](auto gas_tag) -> ResidualKernel {
     switch (config_.numerics.flux) {
-      case FluxScheme::slau2: return with_reconstruction(gas_tag, Slau2{});
-      case FluxScheme::hllc: return with_reconstruction(gas_tag, Hllc{});
-      case FluxScheme::rusanov: return with_reconstruction(gas_tag, Rusanov{});
+      case FluxScheme::slau2:
+        return with_reconstruction(gas_tag, Slau2{});
+      case FluxScheme::hllc:
+        return with_reconstruction(gas_tag, Hllc{});
+      case FluxScheme::rusanov:
+        return with_reconstruction(gas_tag, Rusanov{});
     }
     return nullptr;
   };
@@ -502,7 +514,8 @@ void GasSolver::fold_ghost_deposits(std::vector<double>& field) const {
     }
     int n = 0;
     for (int j = -G; j < rows - G; ++j)
-      for (int k = 0; k < G; ++k) send[n++] = dest == MPI_PROC_NULL ? 0.0 : field[index(ghost_first + k, j)];
+      for (int k = 0; k < G; ++k)
+        send[n++] = dest == MPI_PROC_NULL ? 0.0 : field[index(ghost_first + k, j)];
     MPI_Sendrecv(send.data(), n, MPI_DOUBLE, dest, 10 + direction, receive.data(), n, MPI_DOUBLE,
                  source, 10 + direction, comm_, MPI_STATUS_IGNORE);
     if (dest != MPI_PROC_NULL)

@@ -143,8 +143,9 @@ class GasSolver {
   /// (Side order; per unit depth; collective). With the sources, it closes the totals' budget.
   std::array<ConservedTotals, 4> boundary_inflow() const;
   /// Time integral since the start of the volume terms: momentum from f_gp and the
-  /// non-conservative p grad alpha_g part of alpha_g grad p, energy from s_gp + q_gp - p d(alpha_g)/dt
-  /// (per unit depth; collective). end - start = sum of boundary_inflow() + source_integral().
+  /// non-conservative p grad alpha_g part of alpha_g grad p, energy from s_gp + q_gp - p
+  /// d(alpha_g)/dt (per unit depth; collective). end - start = sum of boundary_inflow() +
+  /// source_integral().
   ConservedTotals source_integral() const;
   const GasTimers& timers() const { return timers_; }
   const GasModel& gas() const { return config_.gas; }
@@ -176,7 +177,8 @@ class GasSolver {
   std::vector<double> source_mx_, source_my_, source_e_;
   std::vector<double> halo_send_, halo_recv_;
   FaceLine face_line_;
-  std::array<std::array<double, 4>, 4> boundary_rate_{}, boundary_inflow_{};  // [side][mass..energy]
+  std::array<std::array<double, 4>, 4> boundary_rate_{},
+      boundary_inflow_{};  // [side][mass..energy]
   std::array<double, 4> source_rate_{}, source_integral_{};
   mutable GasTimers timers_;
 };

@@ -55,14 +55,18 @@ inline std::vector<Slab> decompose(const Grid& grid, int ranks, const std::vecto
     return slabs;
   }
   if (static_cast<int>(x_cuts.size()) != ranks - 1)
-    throw std::invalid_argument("parallel.x_cuts has " + std::to_string(x_cuts.size()) + " cuts for " +
-                                std::to_string(ranks) + " MPI ranks (needs ranks - 1)");
+    throw std::invalid_argument("parallel.x_cuts has " + std::to_string(x_cuts.size()) +
+                                " cuts for " + std::to_string(ranks) +
+                                " MPI ranks (needs ranks - 1)");
   int first = 0;
   for (int r = 0; r < ranks; ++r) {
-    const int end = r + 1 < ranks ? static_cast<int>(std::lround((x_cuts[r] - grid.x_min) / grid.dx())) : grid.nx;
+    const int end = r + 1 < ranks
+                        ? static_cast<int>(std::lround((x_cuts[r] - grid.x_min) / grid.dx()))
+                        : grid.nx;
     if (end - first < kGhostLayers)
-      throw std::invalid_argument("parallel.x_cuts leaves rank " + std::to_string(r) + " fewer than " +
-                                  std::to_string(kGhostLayers) + " columns (cuts must increase inside the domain)");
+      throw std::invalid_argument("parallel.x_cuts leaves rank " + std::to_string(r) +
+                                  " fewer than " + std::to_string(kGhostLayers) +
+                                  " columns (cuts must increase inside the domain)");
     slabs.push_back(Slab{first, end - first});
     first = end;
   }

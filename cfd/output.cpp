@@ -30,12 +30,14 @@ ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
     : probes_(std::move(probes)) {
   const Grid& grid = solver.grid();
   for (const auto& probe : probes_) {
-    if (probe.x < grid.x_min || probe.x > grid.x_max || probe.y < grid.y_min || probe.y > grid.y_max)
-      throw std::invalid_argument("probe '" + probe.name + "' at (" + std::to_string(probe.x) + ", " +
-                                  std::to_string(probe.y) + ") lies outside the domain");
+    if (probe.x < grid.x_min || probe.x > grid.x_max || probe.y < grid.y_min ||
+        probe.y > grid.y_max)
+      throw std::invalid_argument("probe '" + probe.name + "' at (" + std::to_string(probe.x) +
+                                  ", " + std::to_string(probe.y) + ") lies outside the domain");
     const int i = std::min(grid.nx - 1, static_cast<int>((probe.x - grid.x_min) / grid.dx()));
     const int j = std::min(grid.ny - 1, static_cast<int>((probe.y - grid.y_min) / grid.dy()));
-    local_cell_.push_back(solver.slab().owns_column(i) ? solver.index(i - solver.slab().i_begin, j) : -1);
+    local_cell_.push_back(solver.slab().owns_column(i) ? solver.index(i - solver.slab().i_begin, j)
+                                                       : -1);
   }
   values_.resize(6 * probes_.size());
   file_ = open_on_root(solver, path);
@@ -54,8 +56,8 @@ ProbeRecorder::~ProbeRecorder() {
 
 void ProbeRecorder::record(const GasSolver& solver) {
   std::fill(values_.begin(), values_.end(), 0.0);
-  const std::array<const std::vector<double>*, 6> fields = {&solver.p(), &solver.T(), &solver.u(),
-                                                            &solver.v(), &solver.rho(), &solver.alpha_g()};
+  const std::array<const std::vector<double>*, 6> fields = {
+      &solver.p(), &solver.T(), &solver.u(), &solver.v(), &solver.rho(), &solver.alpha_g()};
   for (size_t k = 0; k < probes_.size(); ++k)
     if (local_cell_[k] >= 0)
       for (int f = 0; f < 6; ++f) values_[6 * k + f] = (*fields[f])[local_cell_[k]];
@@ -95,7 +97,8 @@ std::vector<double> gather_row(const GasSolver& solver, int columns, Fill fill) 
 RowHistory::RowHistory(const GasSolver& solver, double y, const std::string& path) {
   const Grid& grid = solver.grid();
   if (y < grid.y_min || y > grid.y_max)
-    throw std::invalid_argument("output.row_history_y = " + std::to_string(y) + " lies outside the domain");
+    throw std::invalid_argument("output.row_history_y = " + std::to_string(y) +
+                                " lies outside the domain");
   row_ = std::min(grid.ny - 1, static_cast<int>((y - grid.y_min) / grid.dy()));
   file_ = open_on_root(solver, path);
   if (file_ == nullptr) return;
@@ -109,8 +112,8 @@ RowHistory::~RowHistory() {
 }
 
 void RowHistory::record(const GasSolver& solver) {
-  const std::vector<double> p =
-      gather_row(solver, 1, [&](int i, double* out) { out[0] = solver.p()[solver.index(i, row_)]; });
+  const std::vector<double> p = gather_row(
+      solver, 1, [&](int i, double* out) { out[0] = solver.p()[solver.index(i, row_)]; });
   if (file_ == nullptr) return;
   std::fprintf(file_, "%.10e", solver.time());
   for (double value : p) std::fprintf(file_, ",%.7e", value);

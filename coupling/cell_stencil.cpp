@@ -43,8 +43,8 @@ bool StencilBuilder::build(double x, double y, CellStencil& s) const {
     return true;
   }
   const double eta = cy - j;
-  const int c00 = solver_.index(i, j), c10 = solver_.index(i + 1, j),
-            c01 = solver_.index(i, j + 1), c11 = solver_.index(i + 1, j + 1);
+  const int c00 = solver_.index(i, j), c10 = solver_.index(i + 1, j), c01 = solver_.index(i, j + 1),
+            c11 = solver_.index(i + 1, j + 1);
   s.count = 3;
   s.gradient_count = 3;
   if (xi >= eta) {  // lower-right triangle (00, 10, 11)

@@ -4,7 +4,8 @@
 //
 //   triangle (default): barycentric weights on the triangulated mesh of cell centres (each quad
 //                       of four centres split along its rising diagonal); exact for linear fields.
-//   cell:               the containing cell alone (the nearest-cell sums of the paper's eqs. 24-27).
+//   cell:               the containing cell alone (the nearest-cell sums of the paper's eqs.
+//   24-27).
 //
 // Near the domain edge the stencil uses the first ghost layer, whose values the boundary
 // conditions set (a mirror image at walls); deposits there are folded back by

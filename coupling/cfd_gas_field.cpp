@@ -18,8 +18,9 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
           const double py = std::clamp(x[3 * k + 1], grid.y_min, grid.y_max);
           if (!stencils_.build(px, py, stencil)) {
             std::ostringstream message;
-            message << "parcel at (" << x[3 * k] << ", " << x[3 * k + 1] << ") m is outside MPI rank "
-                    << solver_.rank() << "'s gas slab and halo: the LIGGGHTS decomposition must"
+            message << "parcel at (" << x[3 * k] << ", " << x[3 * k + 1]
+                    << ") m is outside MPI rank " << solver_.rank()
+                    << "'s gas slab and halo: the LIGGGHTS decomposition must"
                     << " match the gas slabs (use 'processors * 1 1' and the same x extent)";
             throw std::runtime_error(message.str());
           }

@@ -58,15 +58,19 @@ double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius *
 bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   if (!file.has("dem")) return false;
   const std::string script = file.get_string("dem.script");
-  settings.script = (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
-  if (!std::ifstream(settings.script)) file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
+  settings.script =
+      (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
+  if (!std::ifstream(settings.script))
+    file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
   settings.interpolation =
-      file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell" ? Interpolation::cell
-                                                                                      : Interpolation::triangle;
+      file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell"
+          ? Interpolation::cell
+          : Interpolation::triangle;
   settings.two_way = file.get_bool("dem.two_way", true);
   settings.alpha_g_feedback = file.get_bool("dem.alpha_g_feedback", true);
   settings.alpha_g_min = file.get_double("dem.alpha_g_min", settings.alpha_g_min);
-  if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0)) file.fail("dem.alpha_g_min", "must be in (0, 1)");
+  if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0))
+    file.fail("dem.alpha_g_min", "must be in (0, 1)");
   settings.particle_interval = file.get_double("dem.particle_interval", 0.0);
   settings.dump_interval = file.get_double("dem.dump_interval", 0.0);
   if (settings.particle_interval < 0.0) file.fail("dem.particle_interval", "must be >= 0");
@@ -77,11 +81,14 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   return true;
 }
 
-DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir)
+DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
+                         const std::string& output_dir)
     : settings_(settings), solver_(solver), output_dir_(output_dir) {
   g_liggghts_screen = output_dir_ + "/liggghts.screen";
-  std::vector<std::string> args = {"liggghts", "-log", output_dir_ + "/liggghts.log", "-screen", g_liggghts_screen};
-  for (const auto& [name, value] : settings_.variables) args.insert(args.end(), {"-var", name, value});
+  std::vector<std::string> args = {"liggghts", "-log", output_dir_ + "/liggghts.log", "-screen",
+                                   g_liggghts_screen};
+  for (const auto& [name, value] : settings_.variables)
+    args.insert(args.end(), {"-var", name, value});
   std::vector<char*> argv;
   for (auto& arg : args) argv.push_back(arg.data());
   static bool handler_installed = false;
@@ -94,7 +101,8 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, co
   if (solver_.ranks() > 1) lmp_->input->one("processors * 1 1");
   lmp_->input->file(settings_.script.c_str());
   if (lmp_->domain->box_exist == 0)
-    throw std::runtime_error("LIGGGHTS script '" + settings_.script + "' did not create a simulation box");
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "' did not create a simulation box");
   align_decomposition();
   find_fixes();
   check_resolution();
@@ -124,14 +132,16 @@ void DemCoupling::find_fixes() {
     if (style == "gas/field/prescribed")
       throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': fix " + id +
                                " is gas/field/prescribed; a coupled run needs gas/field/external");
-    if (style == "gas/field/external") field_fixes_.push_back(cfddem::FixGasField::find(lmp_, id.c_str()));
-    cfddem::FixGasExchange** slot = style == "gas/drag"               ? &drag_
+    if (style == "gas/field/external")
+      field_fixes_.push_back(cfddem::FixGasField::find(lmp_, id.c_str()));
+    cfddem::FixGasExchange** slot = style == "gas/drag"                ? &drag_
                                     : style == "gas/pressure_gradient" ? &pressure_gradient_
                                     : style == "gas/heat/gunn"         ? &heat_
                                                                        : nullptr;
     if (slot == nullptr) continue;
     if (*slot != nullptr)
-      throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " + style + " fix");
+      throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " +
+                               style + " fix");
     *slot = cfddem::FixGasExchange::find(lmp_, id.c_str());
   }
   if (field_fixes_.empty())
@@ -141,15 +151,16 @@ void DemCoupling::find_fixes() {
 
 void DemCoupling::check_resolution() const {
   double radius_max = 0.0;
-  for (int i = 0; i < lmp_->atom->nlocal; ++i) radius_max = std::max(radius_max, lmp_->atom->radius[i]);
+  for (int i = 0; i < lmp_->atom->nlocal; ++i)
+    radius_max = std::max(radius_max, lmp_->atom->radius[i]);
   MPI_Allreduce(MPI_IN_PLACE, &radius_max, 1, MPI_DOUBLE, MPI_MAX, solver_.comm());
   const cfd::Grid& grid = solver_.grid();
   const double h = grid.is_1d() ? grid.dx() : std::min(grid.dx(), grid.dy());
   // Unresolved particles (UDPM): a cell must be larger than a particle, sqrt(2) h > d_p.
   if (std::sqrt(2.0) * h <= 2.0 * radius_max) {
     std::ostringstream message;
-    message << "grid too fine for unresolved particles: sqrt(2) * cell size = " << std::sqrt(2.0) * h
-            << " m <= particle diameter " << 2.0 * radius_max
+    message << "grid too fine for unresolved particles: sqrt(2) * cell size = "
+            << std::sqrt(2.0) * h << " m <= particle diameter " << 2.0 * radius_max
             << " m (coarsen grid.nx/grid.ny or use smaller particles)";
     throw std::runtime_error(message.str());
   }
@@ -160,9 +171,10 @@ void DemCoupling::stop_if_unreachable(long unreachable) const {
   // every rank rather than lose what it carries.
   MPI_Allreduce(MPI_IN_PLACE, &unreachable, 1, MPI_LONG, MPI_SUM, solver_.comm());
   if (unreachable > 0)
-    throw std::runtime_error("at t = " + std::to_string(solver_.time()) + " s, " + std::to_string(unreachable) +
-                             " parcels are beyond their rank's gas slab and halo (LIGGGHTS sub-domains do not "
-                             "match the gas slabs)");
+    throw std::runtime_error(
+        "at t = " + std::to_string(solver_.time()) + " s, " + std::to_string(unreachable) +
+        " parcels are beyond their rank's gas slab and halo (LIGGGHTS sub-domains do not "
+        "match the gas slabs)");
 }
 
 void DemCoupling::align_decomposition() {
@@ -170,15 +182,17 @@ void DemCoupling::align_decomposition() {
   // be uneven, parallel.x_cuts) and send the parcels to their new owners.
   if (solver_.ranks() == 1) return;
   if (lmp_->comm->procgrid[0] != solver_.ranks())
-    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
-                             "': the processor grid must be slabs in x ('processors * 1 1', set by cfddem)");
+    throw std::runtime_error(
+        "LIGGGHTS script '" + settings_.script +
+        "': the processor grid must be slabs in x ('processors * 1 1', set by cfddem)");
   const cfd::Grid& grid = solver_.grid();
   const double box_lo = lmp_->domain->boxlo[0], box_length = lmp_->domain->prd[0];
   for (int r = 1; r < solver_.ranks(); ++r) {
     const double cut = grid.x_min + solver_.slab_of(r).i_begin * grid.dx();
     lmp_->comm->xsplit[r] = std::clamp((cut - box_lo) / box_length, 0.0, 1.0);
   }
-  lmp_->comm->uniform = 0;  // as LAMMPS' balance command: owners are found from xsplit, not by division
+  lmp_->comm->uniform =
+      0;  // as LAMMPS' balance command: owners are found from xsplit, not by division
   lmp_->domain->set_local_box();
   LAMMPS_NS::Irregular irregular(lmp_);
   irregular.migrate_atoms();
@@ -193,14 +207,18 @@ void DemCoupling::check_decomposition() const {
   const double* sublo = lmp_->domain->sublo;
   const double* subhi = lmp_->domain->subhi;
   const bool first = solver_.rank() == 0, last = solver_.rank() == solver_.ranks() - 1;
-  int bad = ((!first && sublo[0] < slab_lo - 0.5 * grid.dx()) || (!last && subhi[0] > slab_hi + 0.5 * grid.dx()))
-                ? 1 : 0;
+  int bad = ((!first && sublo[0] < slab_lo - 0.5 * grid.dx()) ||
+             (!last && subhi[0] > slab_hi + 0.5 * grid.dx()))
+                ? 1
+                : 0;
   MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, solver_.comm());
   if (bad != 0) {
     std::ostringstream message;
-    message << "LIGGGHTS sub-domains do not match the gas slabs (rank " << solver_.rank() << ": LIGGGHTS x in ["
-            << sublo[0] << ", " << subhi[0] << "], gas slab [" << slab_lo << ", " << slab_hi
-            << "]): give the LIGGGHTS box the gas domain's x extent, keep 'processors * 1 1', and use a grid.nx "
+    message << "LIGGGHTS sub-domains do not match the gas slabs (rank " << solver_.rank()
+            << ": LIGGGHTS x in [" << sublo[0] << ", " << subhi[0] << "], gas slab [" << slab_lo
+            << ", " << slab_hi
+            << "]): give the LIGGGHTS box the gas domain's x extent, keep 'processors * 1 1', and "
+               "use a grid.nx "
                "divisible by the number of ranks";
     throw std::runtime_error(message.str());
   }
@@ -218,12 +236,14 @@ void DemCoupling::compute_alpha_g() {
   if (settings_.two_way && settings_.alpha_g_feedback)
     for (int i = 0; i < atom->nlocal; ++i) {
       const double* x = atom->x[i];
-      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
+      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
+        continue;
       if (!field_->stencils().build(x[0], x[1], stencil)) {
         ++unreachable;
         continue;
       }
-      volume_deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
+      volume_deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0,
+                           0.0, 0.0);
     }
   stop_if_unreachable(unreachable);
   solver_.fold_ghost_deposits(volume_deposits_.particle_volume);
@@ -240,7 +260,8 @@ void DemCoupling::compute_alpha_g() {
   MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
   if (clamped > 0 && clamped_cell_steps_ == 0 && solver_.rank() == 0)
     std::fprintf(stderr,
-                 "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld cells, held "
+                 "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld "
+                 "cells, held "
                  "at the limit (warned once; summary.json counts alpha_g_clamped_cell_steps)\n",
                  solver_.time(), settings_.alpha_g_min, clamped);
   clamped_cell_steps_ += clamped;
@@ -297,7 +318,8 @@ void DemCoupling::deposit(double dt_cfd) {
       step_totals.heat += q * dt_dem;
     }
     const double* x = atom->x[i];
-    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
+    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min ||
+        x[1] > grid.y_max)
       continue;
     if (!field_->stencils().build(x[0], x[1], stencil)) {
       ++unreachable;
@@ -343,8 +365,10 @@ void DemCoupling::deposit(double dt_cfd) {
 
 DemCoupling::ParcelRow DemCoupling::parcel_row(int i) const {
   // The fixes' per-atom arrays start with this step's per-real-particle values (Fx ... / Q ...).
-  LAMMPS_NS::Fix* temperature =
-      heat_ ? lmp_->modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, "cfddem", false) : nullptr;
+  LAMMPS_NS::Fix* temperature = heat_
+                                    ? lmp_->modify->find_fix_property(
+                                          "Temp", "property/atom", "scalar", 0, 0, "cfddem", false)
+                                    : nullptr;
   ParcelRow row;
   row.drag_x = drag_ ? drag_->array_atom[i][0] : 0.0;
   row.pgrad_x = pressure_gradient_ ? pressure_gradient_->array_atom[i][0] : 0.0;
@@ -361,17 +385,20 @@ void DemCoupling::record_initial_heights() {
   // Every rank keeps all initial heights, indexed by atom ID: parcels migrate between ranks.
   LAMMPS_NS::Atom* atom = lmp_->atom;
   std::vector<double> local;
-  for (int i = 0; i < atom->nlocal; ++i) local.insert(local.end(), {static_cast<double>(atom->tag[i]), atom->x[i][1]});
+  for (int i = 0; i < atom->nlocal; ++i)
+    local.insert(local.end(), {static_cast<double>(atom->tag[i]), atom->x[i][1]});
   int count = static_cast<int>(local.size());
   std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, solver_.comm());
   int total = 0;
   for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
   std::vector<double> all(total);
-  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, solver_.comm());
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, solver_.comm());
   double max_id = 0.0;
   for (int k = 0; k < total; k += 2) max_id = std::max(max_id, all[k]);
-  initial_y_by_id_.assign(static_cast<size_t>(max_id) + 1, std::numeric_limits<double>::quiet_NaN());
+  initial_y_by_id_.assign(static_cast<size_t>(max_id) + 1,
+                          std::numeric_limits<double>::quiet_NaN());
   for (int k = 0; k < total; k += 2) initial_y_by_id_[static_cast<size_t>(all[k])] = all[k + 1];
 }
 
@@ -383,9 +410,11 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
   for (int i = 0; i < atom->nlocal; ++i) {
     const ParcelRow row = parcel_row(i);
     const auto id = static_cast<size_t>(atom->tag[i]);
-    const double y0 = id < initial_y_by_id_.size() ? initial_y_by_id_[id] : std::numeric_limits<double>::quiet_NaN();
-    local.insert(local.end(), {static_cast<double>(id), atom->x[i][0], atom->x[i][1], y0, atom->v[i][0], atom->v[i][1],
-                               row.T, row.drag_x, row.pgrad_x, row.contact_x, row.heat, row.re});
+    const double y0 = id < initial_y_by_id_.size() ? initial_y_by_id_[id]
+                                                   : std::numeric_limits<double>::quiet_NaN();
+    local.insert(local.end(),
+                 {static_cast<double>(id), atom->x[i][0], atom->x[i][1], y0, atom->v[i][0],
+                  atom->v[i][1], row.T, row.drag_x, row.pgrad_x, row.contact_x, row.heat, row.re});
   }
   int count = static_cast<int>(local.size());
   std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
@@ -393,7 +422,8 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
   int total = 0;
   for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
   std::vector<double> all(solver_.rank() == 0 ? total : 0);
-  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, solver_.comm());
+  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, solver_.comm());
   if (solver_.rank() != 0) return;
   std::FILE* file = std::fopen(path.c_str(), "w");
   if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
@@ -409,7 +439,22 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
 ParticleStatistics DemCoupling::statistics() const {
   LAMMPS_NS::Atom* atom = lmp_->atom;
   // n_z-weighted sums, so that means are per real particle.
-  enum { kWeight, kU, kT, kDrag, kPgrad, kContact, kHeat, kRe, kPx, kPy, kKe, kDragX, kDragY, kCount };
+  enum {
+    kWeight,
+    kU,
+    kT,
+    kDrag,
+    kPgrad,
+    kContact,
+    kHeat,
+    kRe,
+    kPx,
+    kPy,
+    kKe,
+    kDragX,
+    kDragY,
+    kCount
+  };
   double sums[kCount] = {};
   double upf = std::numeric_limits<double>::max(), dpf = -upf;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -427,7 +472,8 @@ ParticleStatistics DemCoupling::statistics() const {
     sums[kPx] += nz * m * v[0];
     sums[kPy] += nz * m * v[1];
     sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (drag_ != nullptr) sums[kDragX] += nz * drag_->array_atom[i][0], sums[kDragY] += nz * drag_->array_atom[i][1];
+    if (drag_ != nullptr)
+      sums[kDragX] += nz * drag_->array_atom[i][0], sums[kDragY] += nz * drag_->array_atom[i][1];
     upf = std::min(upf, atom->x[i][0]);
     dpf = std::max(dpf, atom->x[i][0]);
   }
@@ -439,7 +485,8 @@ ParticleStatistics DemCoupling::statistics() const {
   MPI_Allreduce(MPI_IN_PLACE, &dpf, 1, MPI_DOUBLE, MPI_MAX, comm);
   ParticleStatistics s;
   s.parcels = parcels;
-  const double w = sums[kWeight] > 0.0 ? 1.0 / sums[kWeight] : std::numeric_limits<double>::quiet_NaN();
+  const double w =
+      sums[kWeight] > 0.0 ? 1.0 / sums[kWeight] : std::numeric_limits<double>::quiet_NaN();
   s.upf = upf, s.dpf = dpf;
   s.u_mean = sums[kU] * w, s.T_mean = sums[kT] * w, s.drag_x_mean = sums[kDrag] * w;
   s.pgrad_x_mean = sums[kPgrad] * w, s.contact_x_mean = sums[kContact] * w;
@@ -451,8 +498,8 @@ ParticleStatistics DemCoupling::statistics() const {
 }
 
 void DemCoupling::write_dump_every(long dem_steps) {
-  std::string command = "dump cfddem_parcels all custom " + std::to_string(dem_steps) + " " + output_dir_ +
-                        "/parcels_*.dump id type x y z vx vy vz radius";
+  std::string command = "dump cfddem_parcels all custom " + std::to_string(dem_steps) + " " +
+                        output_dir_ + "/parcels_*.dump id type x y z vx vy vz radius";
   if (heat_ != nullptr) command += " f_Temp";
   lmp_->input->one(command.c_str());
 }

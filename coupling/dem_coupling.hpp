@@ -33,15 +33,15 @@ class FixGasField;
 namespace coupling {
 
 struct DemSettings {
-  std::string script;                           // LIGGGHTS input, path resolved from the case file
+  std::string script;  // LIGGGHTS input, path resolved from the case file
   Interpolation interpolation = Interpolation::triangle;
-  bool two_way = true;                          // false: gas -> parcels only
-  bool alpha_g_feedback = true;                 // false: parcels exchange momentum/energy only
-                                                // (alpha_g = 1, for dilute scenes and tests)
-  double alpha_g_min = 0.36;                    // close-packing floor of alpha_g (alpha_p <= 0.64)
-  double particle_interval = 0.0;               // s between particles.csv lines; 0 = every step
-  double dump_interval = 0.0;                   // s between LIGGGHTS parcel dumps; 0 = none
-  std::map<std::string, std::string> variables; // passed to the script as -var NAME VALUE
+  bool two_way = true;                           // false: gas -> parcels only
+  bool alpha_g_feedback = true;                  // false: parcels exchange momentum/energy only
+                                                 // (alpha_g = 1, for dilute scenes and tests)
+  double alpha_g_min = 0.36;                     // close-packing floor of alpha_g (alpha_p <= 0.64)
+  double particle_interval = 0.0;                // s between particles.csv lines; 0 = every step
+  double dump_interval = 0.0;                    // s between LIGGGHTS parcel dumps; 0 = none
+  std::map<std::string, std::string> variables;  // passed to the script as -var NAME VALUE
 };
 
 /// Reads [dem]; returns false if the case has none (a gas-only run).
@@ -57,7 +57,7 @@ struct ParticleStatistics {
   // Velocity Verlet applies each step's drag half at the end of its step and half at the start
   // of the next: dt/2 sum n_z F_drag is already given up by the gas but not yet in v.
   double pending_drag_impulse_x = 0.0, pending_drag_impulse_y = 0.0;
-  double kinetic_energy = 0.0;                // sum of n_z m_p |v|^2 / 2 (per unit depth)
+  double kinetic_energy = 0.0;  // sum of n_z m_p |v|^2 / 2 (per unit depth)
 };
 
 /// Exchange totals since the start of the run (per unit depth, SI): what the gas gave up.

@@ -26,7 +26,8 @@ void CellDeposits::add(const CellStencil& stencil, double volume, double fx, dou
 }
 
 void CellDeposits::fold(const cfd::GasSolver& solver) {
-  for (auto* field : {&particle_volume, &force_x, &force_y, &power}) solver.fold_ghost_deposits(*field);
+  for (auto* field : {&particle_volume, &force_x, &force_y, &power})
+    solver.fold_ghost_deposits(*field);
 }
 
 }  // namespace coupling

@@ -52,9 +52,11 @@ CommandLine parse_command_line(int argc, char** argv) {
     else if (line.case_path.empty())
       line.case_path = arg;
     else
-      throw cfd::CaseError("command line: more than one case file ('" + line.case_path + "', '" + arg + "')");
+      throw cfd::CaseError("command line: more than one case file ('" + line.case_path + "', '" +
+                           arg + "')");
   }
-  if (line.case_path.empty()) throw cfd::CaseError(std::string("command line: no case file\n") + kUsage);
+  if (line.case_path.empty())
+    throw cfd::CaseError(std::string("command line: no case file\n") + kUsage);
   return line;
 }
 

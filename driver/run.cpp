@@ -28,14 +28,17 @@ std::string format_seconds(double seconds) {
 
 class Run::Impl {
  public:
-  Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem, MPI_Comm comm)
+  Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
+       MPI_Comm comm)
       : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
     if (solver_.rank() == 0) std::filesystem::create_directories(settings_.output_dir);
     MPI_Barrier(comm);
     const double t0 = MPI_Wtime();
     if (dem != nullptr) {
       if (!gas_case.porosity.empty())
-        throw cfd::CaseError("[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the parcels");
+        throw cfd::CaseError(
+            "[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the "
+            "parcels");
       dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
       solver_.set_alpha_g(dem_->parcel_alpha_g());
       particle_interval_ = dem->particle_interval;
@@ -44,7 +47,9 @@ class Run::Impl {
         throw std::runtime_error(path("particles.csv") + ": cannot open for writing");
       if (solver_.rank() != 0) std::fclose(particles_), particles_ = nullptr;
       if (particles_ != nullptr)
-        std::fprintf(particles_, "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,re_mean\n");
+        std::fprintf(particles_,
+                     "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,"
+                     "re_mean\n");
     } else {
       solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
     }
@@ -53,7 +58,8 @@ class Run::Impl {
     probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
     fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
     if (settings_.row_history_interval >= 0.0)
-      row_history_ = std::make_unique<cfd::RowHistory>(solver_, settings_.row_history_y, path("row_history.csv"));
+      row_history_ = std::make_unique<cfd::RowHistory>(solver_, settings_.row_history_y,
+                                                       path("row_history.csv"));
     totals_start_ = solver_.conserved_totals();
     if (dem_) particles_start_ = dem_->statistics();
     setup_seconds_ = MPI_Wtime() - t0;
@@ -79,14 +85,16 @@ class Run::Impl {
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
         if (next_field_time < settings_.field_times.size())
           dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
-        if (settings_.t_impact > solver_.time()) dt = std::min(dt, settings_.t_impact - solver_.time());
+        if (settings_.t_impact > solver_.time())
+          dt = std::min(dt, settings_.t_impact - solver_.time());
         if (dem_) dt = advance_parcels(dt_cfl, dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;
         last_dt_ = dt;
         const double t1 = MPI_Wtime();
-        if (!impact_recorded_ && settings_.t_impact >= 0.0 && solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
+        if (!impact_recorded_ && settings_.t_impact >= 0.0 &&
+            solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
           inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
           if (dem_) exchange_at_impact_ = dem_->exchange_totals();
           impact_recorded_ = true;
@@ -157,7 +165,8 @@ class Run::Impl {
                     solver_.time(), dt_dem, dt_cfl);
       throw std::runtime_error(message);
     }
-    const int substeps = std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
+    const int substeps =
+        std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
     dem_->advance_parcels_and_deposit(substeps);
     return substeps * dt_dem;
   }
@@ -185,7 +194,8 @@ class Run::Impl {
     if (at_start) probes_->record(solver_);
     if (at_start && dem_) record_particles();
     if (at_start && row_history_) row_history_->record(solver_);
-    if (at_start || (settings_.field_interval == 0.0 && settings_.field_times.empty())) write_snapshot();
+    if (at_start || (settings_.field_interval == 0.0 && settings_.field_times.empty()))
+      write_snapshot();
     if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
     output_seconds_ += MPI_Wtime() - t0;
   }
@@ -206,7 +216,8 @@ class Run::Impl {
     if (dem_) particles_end = dem_->statistics();
     coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
     constexpr int kCount = coupling::ExchangeTotals::kCount;
-    static_assert(sizeof(coupling::ExchangeTotals) == kCount * sizeof(double), "reduced as doubles");
+    static_assert(sizeof(coupling::ExchangeTotals) == kCount * sizeof(double),
+                  "reduced as doubles");
     MPI_Allreduce(MPI_IN_PLACE, &exchange, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
     coupling::ExchangeTotals before_impact = exchange_at_impact_;
     MPI_Allreduce(MPI_IN_PLACE, &before_impact, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
@@ -263,15 +274,16 @@ class Run::Impl {
       summary.add("mass_in_left_boundary", mass_in);
       summary.add("kinetic_energy_flux_in_left_boundary", mass_in * half_speed2);
     }
-    const coupling::CouplingTimers coupling_timers = dem_ ? dem_->timers() : coupling::CouplingTimers{};
+    const coupling::CouplingTimers coupling_timers =
+        dem_ ? dem_->timers() : coupling::CouplingTimers{};
     if (dem_) {
       summary.add("dem_steps", dem_->dem_steps());
       summary.add("dem_time_step", dem_->dem_time_step());
       summary.add("parcels_start", particles_start_.parcels);
       summary.add("parcels", particles_end.parcels);
-      summary.add("parcel_steps_per_second",
-                  static_cast<double>(particles_end.parcels) * static_cast<double>(dem_->dem_steps()) /
-                      std::max(coupling_timers.dem, 1e-300));
+      summary.add("parcel_steps_per_second", static_cast<double>(particles_end.parcels) *
+                                                 static_cast<double>(dem_->dem_steps()) /
+                                                 std::max(coupling_timers.dem, 1e-300));
       summary.add("particle_momentum_x_start", particles_start_.momentum_x);
       summary.add("particle_momentum_x_end", particles_end.momentum_x);
       summary.add("particle_momentum_y_start", particles_start_.momentum_y);
@@ -291,22 +303,22 @@ class Run::Impl {
       summary.add("exchange_heat", exchange.heat);
       summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());
       if (impact_recorded_) {
-        summary.add("exchange_drag_work_after_impact", exchange.drag_work - before_impact.drag_work);
+        summary.add("exchange_drag_work_after_impact",
+                    exchange.drag_work - before_impact.drag_work);
         summary.add("exchange_pressure_gradient_work_after_impact",
                     exchange.pressure_gradient_work - before_impact.pressure_gradient_work);
         summary.add("exchange_heat_after_impact", exchange.heat - before_impact.heat);
       }
     }
-    summary.add("wall_seconds_by_phase",
-                {{"setup", setup_seconds_},
-                 {"gas", gas_seconds_},
-                 {"gas_primitives", timers.primitives},
-                 {"gas_halo_exchange", timers.halo},
-                 {"gas_fluxes", timers.fluxes},
-                 {"gas_update", timers.update},
-                 {"dem", coupling_timers.dem},
-                 {"coupling", coupling_timers.coupling},
-                 {"output", output_seconds_}});
+    summary.add("wall_seconds_by_phase", {{"setup", setup_seconds_},
+                                          {"gas", gas_seconds_},
+                                          {"gas_primitives", timers.primitives},
+                                          {"gas_halo_exchange", timers.halo},
+                                          {"gas_fluxes", timers.fluxes},
+                                          {"gas_update", timers.update},
+                                          {"dem", coupling_timers.dem},
+                                          {"coupling", coupling_timers.coupling},
+                                          {"output", output_seconds_}});
     summary.write(path("summary.json"));
   }
 
@@ -327,7 +339,8 @@ class Run::Impl {
          last_dt_ = 0.0;
 };
 
-Run::Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem, MPI_Comm comm)
+Run::Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
+         MPI_Comm comm)
     : impl_(std::make_unique<Impl>(gas_case, std::move(settings), dem, comm)) {}
 Run::~Run() = default;
 std::string Run::run() { return impl_->run(); }

@@ -15,7 +15,8 @@ namespace driver {
 
 class Run {
  public:
-  Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem, MPI_Comm comm);
+  Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
+      MPI_Comm comm);
   ~Run();
   Run(const Run&) = delete;
   Run& operator=(const Run&) = delete;

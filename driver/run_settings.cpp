@@ -4,11 +4,13 @@
 
 namespace driver {
 
-RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override, double t_impact) {
+RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
+                              double t_impact) {
   RunSettings settings;
   settings.t_impact = t_impact;
   auto require_impact = [&](const std::string& key) {
-    if (t_impact < 0.0) file.fail(key, "needs an initial shock with initial.impact_x (to define t_impact)");
+    if (t_impact < 0.0)
+      file.fail(key, "needs an initial shock with initial.impact_x (to define t_impact)");
   };
   if (file.has("time.t_end") == file.has("time.t_end_after_impact"))
     file.fail("time.t_end", "give exactly one of time.t_end and time.t_end_after_impact");
@@ -35,13 +37,15 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
 
   if (file.has("output.field_times_after_impact")) {
     require_impact("output.field_times_after_impact");
-    for (double t : file.get_double_array("output.field_times_after_impact")) settings.field_times.push_back(t_impact + t);
+    for (double t : file.get_double_array("output.field_times_after_impact"))
+      settings.field_times.push_back(t_impact + t);
     std::sort(settings.field_times.begin(), settings.field_times.end());
   }
   if (file.has("output.row_history_y")) {
     settings.row_history_y = file.get_double("output.row_history_y");
     settings.row_history_interval = file.get_double("output.row_history_interval", 0.0);
-    if (settings.row_history_interval < 0.0) file.fail("output.row_history_interval", "must be >= 0");
+    if (settings.row_history_interval < 0.0)
+      file.fail("output.row_history_interval", "must be >= 0");
   }
 
   for (const auto& name : file.table_keys("probes")) {

@@ -11,20 +11,21 @@ namespace driver {
 
 struct RunSettings {
   double t_end = 0.0;
-  long max_steps = 0;             // 0 = no limit
+  long max_steps = 0;  // 0 = no limit
   std::string output_dir;
-  double probe_interval = 0.0;    // simulated seconds between probe lines; 0 = every step
-  double field_interval = 0.0;    // simulated seconds between field snapshots; 0 = start and end
-  double progress_interval = 5.0; // wall seconds between progress lines
+  double probe_interval = 0.0;     // simulated seconds between probe lines; 0 = every step
+  double field_interval = 0.0;     // simulated seconds between field snapshots; 0 = start and end
+  double progress_interval = 5.0;  // wall seconds between progress lines
   std::vector<cfd::Probe> probes;
-  std::vector<double> field_times;  // extra snapshot times (absolute), sorted
-  double row_history_y = 0.0;       // pressure along the row of cells at this y ...
+  std::vector<double> field_times;     // extra snapshot times (absolute), sorted
+  double row_history_y = 0.0;          // pressure along the row of cells at this y ...
   double row_history_interval = -1.0;  // ... every this many seconds (< 0: off; 0: every step)
-  double t_impact = -1.0;           // from the case, < 0 if none
+  double t_impact = -1.0;              // from the case, < 0 if none
 };
 
 /// Reads [time], [output] and [probes]; `out_override` (from --out) wins over output.dir.
 /// t_impact (< 0 if none) gives meaning to the *_after_impact keys.
-RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override, double t_impact);
+RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
+                              double t_impact);
 
 }  // namespace driver

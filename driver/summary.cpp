@@ -31,12 +31,17 @@ std::string json_string(const std::string& value) {
 
 }  // namespace
 
-void JsonSummary::add(const std::string& key, double value) { entries_.emplace_back(key, json_number(value)); }
-void JsonSummary::add(const std::string& key, long value) { entries_.emplace_back(key, std::to_string(value)); }
+void JsonSummary::add(const std::string& key, double value) {
+  entries_.emplace_back(key, json_number(value));
+}
+void JsonSummary::add(const std::string& key, long value) {
+  entries_.emplace_back(key, std::to_string(value));
+}
 void JsonSummary::add(const std::string& key, const std::string& value) {
   entries_.emplace_back(key, json_string(value));
 }
-void JsonSummary::add(const std::string& key, const std::vector<std::pair<std::string, double>>& object) {
+void JsonSummary::add(const std::string& key,
+                      const std::vector<std::pair<std::string, double>>& object) {
   std::string text = "{";
   for (size_t k = 0; k < object.size(); ++k)
     text += (k ? ", " : "") + json_string(object[k].first) + ": " + json_number(object[k].second);

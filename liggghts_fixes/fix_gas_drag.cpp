@@ -86,7 +86,9 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 
 double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 
-void FixGasDrag::refresh_coefficient(int i, const GasAtPoint& gas) {
+// inline: called per parcel and refresh from the post_force loop, where the call itself cost
+// about a tenth of the refresh.
+inline void FixGasDrag::refresh_coefficient(int i, const GasAtPoint& gas) {
   models::DragInput in;
   in.rho_g = gas.rho;
   in.mu_g = gas.mu;

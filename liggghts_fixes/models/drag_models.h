@@ -4,6 +4,7 @@
 // a dimensionless multiplier of Stokes drag 3 pi mu d (u_g - u_p).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace cfddem::models {
@@ -39,8 +40,56 @@ struct LingCurves {
 };
 LingCurves ling_curves(double Re, double lnRe);
 // ... and their interpolation in M (for Re >= kReStokes): ling_drag_factor(Re, M) =
-// ling_blend(M, ln Re, ling_curves(Re, ln Re)).
-double ling_blend(double M, double lnRe, const LingCurves& curves);
+// ling_blend(M, ln Re, ling_curves(Re, ln Re)). Defined below, inline, because the drag fix
+// evaluates it per parcel on every refresh (with the tabulated curves): as an out-of-line call
+// it cost a quarter of the refresh.
+namespace detail {
+// Quadratic Lagrange interpolation in ln Re through the nodes C1, C2, C3 with values f1, f2, f3:
+// the blending weight ξ (subcritical side) or η (supersonic side) of Parmar et al.
+// The node denominators 1/∏(C_i - C_j) are compile-time constants: this runs per parcel and step.
+struct LagrangeNodes {
+  double C[3];
+  double inv_denominator[3];
+};
+
+constexpr LagrangeNodes make_nodes(double c1, double c2, double c3) {
+  return {{c1, c2, c3},
+          {1.0 / ((c1 - c2) * (c1 - c3)), 1.0 / ((c2 - c1) * (c2 - c3)),
+           1.0 / ((c3 - c1) * (c3 - c2))}};
+}
+
+inline constexpr LagrangeNodes kSubsonicNodes = make_nodes(6.48, 9.28, 12.21);    // 0.6 < M <= 1
+inline constexpr LagrangeNodes kSupersonicNodes = make_nodes(6.48, 8.93, 12.21);  // 1 < M < 1.75
+
+inline double lagrange_in_log_re(double lnRe, const LagrangeNodes& n, const double f[3]) {
+  const double d0 = lnRe - n.C[0], d1 = lnRe - n.C[1], d2 = lnRe - n.C[2];
+  return f[0] * d1 * d2 * n.inv_denominator[0] + f[1] * d0 * d2 * n.inv_denominator[1] +
+         f[2] * d0 * d1 * n.inv_denominator[2];
+}
+}  // namespace detail
+
+inline double ling_blend(double M, double lnRe, const LingCurves& c) {
+  M = std::max(M, 0.0);
+  if (M <= 0.6) return c.standard + (c.critical - c.standard) * (M / 0.6);
+  if (M <= 1.0) {
+    const double M2 = M * M, M3 = M2 * M;
+    const double f[3] = {-1.884 + 8.422 * M - 13.70 * M2 + 8.162 * M3,
+                         -2.228 + 10.35 * M - 16.96 * M2 + 9.840 * M3,
+                         4.362 - 16.91 * M + 19.84 * M2 - 6.296 * M3};
+    const double xi = detail::lagrange_in_log_re(lnRe, detail::kSubsonicNodes, f);
+    return c.critical + (c.mach1 - c.critical) * xi;
+  }
+  if (M < 1.75) {
+    const double M2 = M * M, M3 = M2 * M;
+    const double f[3] = {
+        -2.963 + 4.392 * M - 1.169 * M2 - 0.027 * M3 - 0.233 * std::exp((1.0 - M) / 0.011),
+        -6.617 + 12.11 * M - 6.501 * M2 + 1.182 * M3 - 0.174 * std::exp((1.0 - M) / 0.010),
+        -5.866 + 11.57 * M - 6.665 * M2 + 1.312 * M3 - 0.350 * std::exp((1.0 - M) / 0.012)};
+    const double eta = detail::lagrange_in_log_re(lnRe, detail::kSupersonicNodes, f);
+    return c.mach1 + (c.mach175 - c.mach1) * eta;
+  }
+  return c.mach175;
+}
 
 // Ψ(φ) = (1 + 2φ)/(1 - φ)^3 with φ = min(φ, φ_cap): volume-fraction correction of the Sangani et
 // al. (1991) form used in reproductions of the Ling curtain case (φ = particle volume fraction).

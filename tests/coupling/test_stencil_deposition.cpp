@@ -112,8 +112,8 @@ void check_deposition_conserves(coupling::Interpolation method, cfd::BoundaryTyp
   }
   deposits.fold(solver);
   double cell_totals[4] = {0, 0, 0, 0};
-  const std::vector<double>* fields[4] = {&deposits.particle_volume, &deposits.force_x, &deposits.force_y,
-                                          &deposits.power};
+  const std::vector<double>* fields[4] = {&deposits.particle_volume, &deposits.force_x,
+                                          &deposits.force_y, &deposits.power};
   for (int j = -cfd::kGhostLayers; j < solver.grid().ny + cfd::kGhostLayers; ++j)
     for (int i = -cfd::kGhostLayers; i < solver.slab().nx_local + cfd::kGhostLayers; ++i) {
       const bool owned = i >= 0 && i < solver.slab().nx_local && j >= 0 && j < solver.grid().ny;
