@@ -9,6 +9,7 @@
 namespace coupling {
 
 void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const {
+  const double t0 = MPI_Wtime();
   const cfd::Grid& grid = solver_.grid();
   std::visit(
       [&](const auto& gas) {
@@ -43,6 +44,7 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
         }
       },
       solver_.gas());
+  seconds_ += MPI_Wtime() - t0;
 }
 
 }  // namespace coupling

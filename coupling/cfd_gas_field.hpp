@@ -17,10 +17,13 @@ class CfdGasField : public cfddem::GasField {
   /// gas at the edge); a point beyond this rank's slab and halo is an error (std::runtime_error).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
   const StencilBuilder& stencils() const { return stencils_; }
+  /// Wall seconds spent in sample() (it runs inside LIGGGHTS' steps).
+  double seconds() const { return seconds_; }
 
  private:
   const cfd::GasSolver& solver_;
   StencilBuilder stencils_;
+  mutable double seconds_ = 0.0;
 };
 
 }  // namespace coupling

@@ -124,6 +124,11 @@ DemCoupling::~DemCoupling() {
 
 double DemCoupling::dem_time_step() const { return lmp_->update->dt; }
 
+CouplingTimers DemCoupling::timers() const {
+  const double sampling = field_->seconds();
+  return CouplingTimers{timers_.dem - sampling, timers_.coupling + sampling};
+}
+
 void DemCoupling::find_fixes() {
   LAMMPS_NS::Modify* modify = lmp_->modify;
   for (int k = 0; k < modify->nfix; ++k) {

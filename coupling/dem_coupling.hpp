@@ -68,6 +68,8 @@ struct ExchangeTotals {
   static constexpr int kCount = 7;  // reduced over MPI as this many doubles
 };
 
+/// dem: LIGGGHTS' steps without the gas sampling; coupling: sampling (interpolation to the
+/// parcels), deposition and alpha_g.
 struct CouplingTimers {
   double dem = 0.0, coupling = 0.0;
 };
@@ -92,7 +94,7 @@ class DemCoupling {
   long dem_steps() const { return dem_steps_; }
   /// Cells x coupled steps in which alpha_g was held at alpha_g_min.
   long alpha_g_clamped_cell_steps() const { return clamped_cell_steps_; }
-  const CouplingTimers& timers() const { return timers_; }
+  CouplingTimers timers() const;
   /// Parcel dumps through LIGGGHTS' own dump command.
   void write_dump_every(long dem_steps);
   /// All parcels as CSV on rank 0 (collective):

@@ -60,7 +60,8 @@ double drag_factor(DragLaw law, double Re, double M) {
 }
 
 DragResult drag_force(DragLaw law, const DragInput& in, double phi_cap) {
-  return drag_force_with(in, phi_cap, [law](double Re, double M) { return drag_factor(law, Re, M); });
+  return drag_force_with(in, phi_cap,
+                         [law](double Re, double M) { return drag_factor(law, Re, M); });
 }
 
 }  // namespace cfddem::models
