@@ -74,4 +74,15 @@ AirTransport air_transport(double T) {
 double air_viscosity(double T) { return air_transport(T).viscosity; }
 double air_thermal_conductivity(double T) { return air_transport(T).thermal_conductivity; }
 
+AirTransportTable::AirTransportTable() {
+  const auto entries = static_cast<size_t>(kSpan) + 1;
+  viscosity_.resize(entries);
+  conductivity_.resize(entries);
+  for (size_t k = 0; k < entries; ++k) {
+    const AirTransport value = air_transport(kMinimum + static_cast<double>(k));
+    viscosity_[k] = value.viscosity;
+    conductivity_[k] = value.thermal_conductivity;
+  }
+}
+
 }  // namespace cfd

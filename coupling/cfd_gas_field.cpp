@@ -36,7 +36,7 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
           g.alpha_g = stencil.value(solver_.alpha_g().data());
           // T from the interpolated rho and p keeps the gas equation of state exact at the parcel.
           g.T = g.p / (g.rho * gas.gas_constant());
-          const cfd::AirTransport transport = cfd::air_transport(g.T);
+          const cfd::AirTransport transport = transport_(g.T);
           g.mu = transport.viscosity;
           g.kappa = transport.thermal_conductivity;
           g.sound_speed = gas.sound_speed(g.T);

@@ -4,6 +4,7 @@
 // solver's gas model and the air transport properties.
 
 #include "cfd/gas_solver.hpp"
+#include "cfd/transport.hpp"
 #include "coupling/cell_stencil.hpp"
 #include "liggghts_fixes/gas_field.h"
 
@@ -23,6 +24,7 @@ class CfdGasField : public cfddem::GasField {
  private:
   const cfd::GasSolver& solver_;
   StencilBuilder stencils_;
+  cfd::AirTransportTable transport_;
   mutable double seconds_ = 0.0;
 };
 

@@ -104,3 +104,18 @@ TEST(Transport, ViscosityAgreesWithAirTables) {
 }
 
 }  // namespace
+
+TEST(AirTransportTable, MatchesTheFitsToTenPpm) {
+  const cfd::AirTransportTable table;
+  double worst = 0.0;
+  for (double T = 150.0; T < 6000.0; T += 0.37) {
+    const cfd::AirTransport exact = cfd::air_transport(T), tabulated = table(T);
+    worst = std::max({worst, std::abs(tabulated.viscosity / exact.viscosity - 1.0),
+                      std::abs(tabulated.thermal_conductivity / exact.thermal_conductivity - 1.0)});
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(worst, 0.0);  // it is a table, not the fits
+  // Outside the table it is the fits themselves.
+  EXPECT_EQ(table(100.0).viscosity, cfd::air_transport(100.0).viscosity);
+  EXPECT_EQ(table(7000.0).thermal_conductivity, cfd::air_transport(7000.0).thermal_conductivity);
+}
