@@ -110,7 +110,6 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   field_ = std::make_unique<CfdGasField>(solver_, settings_.interpolation);
   for (auto* fix : field_fixes_) fix->attach(field_.get());
   deposits_.resize(solver_.rho().size());
-  volume_deposits_.resize(solver_.rho().size());
   compute_alpha_g();
   record_initial_heights();
   if (settings_.dump_interval > 0.0)
@@ -232,8 +231,9 @@ void DemCoupling::check_decomposition() const {
 const std::vector<double>& DemCoupling::parcel_alpha_g() { return alpha_g_; }
 
 void DemCoupling::compute_alpha_g() {
+  // At the start: a deposit of the parcels' volume alone.
   const double t0 = MPI_Wtime();
-  volume_deposits_.clear();
+  deposits_.clear();
   const cfd::Grid& grid = solver_.grid();
   LAMMPS_NS::Atom* atom = lmp_->atom;
   CellStencil stencil;
@@ -241,24 +241,29 @@ void DemCoupling::compute_alpha_g() {
   if (settings_.two_way && settings_.alpha_g_feedback)
     for (int i = 0; i < atom->nlocal; ++i) {
       const double* x = atom->x[i];
-      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
-        continue;
+      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
       if (!field_->stencils().build(x[0], x[1], stencil)) {
         ++unreachable;
         continue;
       }
-      volume_deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0,
-                           0.0, 0.0);
+      deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
     }
   stop_if_unreachable(unreachable);
-  solver_.fold_ghost_deposits(volume_deposits_.particle_volume);
+  solver_.fold_ghost_deposits(deposits_.particle_volume);
+  alpha_g_from_parcel_volume();
+  timers_.coupling += MPI_Wtime() - t0;
+}
+
+void DemCoupling::alpha_g_from_parcel_volume() {
+  // alpha_g = 1 - sum(n_z V_p w) / V_cell (eq. 24), held at the close-packing floor.
+  const cfd::Grid& grid = solver_.grid();
   alpha_g_.assign(solver_.rho().size(), 1.0);
   const double cell_volume = grid.cell_volume();
   long clamped = 0;
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < solver_.slab().nx_local; ++i) {
       const int c = solver_.index(i, j);
-      const double alpha = 1.0 - volume_deposits_.particle_volume[c] / cell_volume;
+      const double alpha = 1.0 - deposits_.particle_volume[c] / cell_volume;
       if (alpha < settings_.alpha_g_min) ++clamped;
       alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
     }
@@ -266,11 +271,10 @@ void DemCoupling::compute_alpha_g() {
   if (clamped > 0 && clamped_cell_steps_ == 0 && solver_.rank() == 0)
     std::fprintf(stderr,
                  "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld "
-                 "cells, held "
-                 "at the limit (warned once; summary.json counts alpha_g_clamped_cell_steps)\n",
+                 "cells, held at the limit (warned once; summary.json counts "
+                 "alpha_g_clamped_cell_steps)\n",
                  solver_.time(), settings_.alpha_g_min, clamped);
   clamped_cell_steps_ += clamped;
-  timers_.coupling += MPI_Wtime() - t0;
 }
 
 void DemCoupling::start() {
@@ -331,7 +335,9 @@ void DemCoupling::deposit(double dt_cfd) {
       continue;
     }
     // The gas loses what the parcels gained.
-    deposits_.add(stencil, 0.0, -fx / steps, -fy / steps, -power / steps);
+    const double volume =
+        settings_.alpha_g_feedback ? field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]) : 0.0;
+    deposits_.add(stencil, volume, -fx / steps, -fy / steps, -power / steps);
   }
   stop_if_unreachable(unreachable);
   for (auto* fix : {drag_, pressure_gradient_, heat_})
@@ -345,25 +351,21 @@ void DemCoupling::deposit(double dt_cfd) {
   totals_.pressure_gradient_work += step_totals.pressure_gradient_work;
   if (settings_.two_way) {
     deposits_.fold(solver_);
+    alpha_g_from_parcel_volume();
     const double inv_volume = 1.0 / grid.cell_volume();
-    const std::vector<double> alpha_old = solver_.alpha_g();
+    const std::vector<double>& alpha_now = solver_.alpha_g();
     std::vector<double>& mx = solver_.momentum_source_x();
     std::vector<double>& my = solver_.momentum_source_y();
     std::vector<double>& energy = solver_.energy_source();
     std::vector<double>& alpha_rate = solver_.alpha_g_rate();
-    timers_.coupling += MPI_Wtime() - t0;
-    compute_alpha_g();
-    const double t1 = MPI_Wtime();
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < solver_.slab().nx_local; ++i) {
         const int c = solver_.index(i, j);
         mx[c] = deposits_.force_x[c] * inv_volume;
         my[c] = deposits_.force_y[c] * inv_volume;
         energy[c] = deposits_.power[c] * inv_volume;
-        alpha_rate[c] = (alpha_g_[c] - alpha_old[c]) / dt_cfd;
+        alpha_rate[c] = (alpha_g_[c] - alpha_now[c]) / dt_cfd;
       }
-    timers_.coupling += MPI_Wtime() - t1;
-    return;
   }
   timers_.coupling += MPI_Wtime() - t0;
 }

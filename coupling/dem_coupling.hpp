@@ -109,6 +109,7 @@ class DemCoupling {
   void check_decomposition() const;
   void deposit(double dt_cfd);
   void compute_alpha_g();
+  void alpha_g_from_parcel_volume();
   void record_initial_heights();
   /// Per-parcel columns of the snapshot and statistics (per real particle).
   struct ParcelRow {
@@ -123,7 +124,7 @@ class DemCoupling {
   std::unique_ptr<CfdGasField> field_;
   std::vector<cfddem::FixGasField*> field_fixes_;
   cfddem::FixGasExchange *drag_ = nullptr, *pressure_gradient_ = nullptr, *heat_ = nullptr;
-  CellDeposits deposits_, volume_deposits_;  // exchange sources; parcel volume for alpha_g
+  CellDeposits deposits_;  // parcel volume (for alpha_g) and exchange sources of one gas step
   std::vector<double> alpha_g_;
   ExchangeTotals totals_;
   CouplingTimers timers_;

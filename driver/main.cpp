@@ -5,12 +5,7 @@
 
 #include <mpi.h>
 
-#include <array>
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
