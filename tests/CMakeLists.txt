@@ -1,12 +1,16 @@
 include(GoogleTest)
 
+# main() of the C++ test executables: GoogleTest inside MPI.
+add_library(mpi_test_main STATIC support/mpi_test_main.cpp)
+target_link_libraries(mpi_test_main PUBLIC MPI::MPI_CXX GTest::gtest)
+
 # Every tests/cfd/test_*.cpp is one GoogleTest executable linked against the gas library.
 file(GLOB CFD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfd/test_*.cpp)
 foreach(src ${CFD_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE cfd GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE cfd mpi_test_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 

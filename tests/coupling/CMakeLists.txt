@@ -1,7 +1,7 @@
 # Coupling tests: stencil/deposition unit tests (1 and 2 ranks) and coupled cfddem runs checked
 # by check_coupled_runs.py.
 add_executable(test_stencil_deposition test_stencil_deposition.cpp)
-target_link_libraries(test_stencil_deposition PRIVATE coupling GTest::gtest)
+target_link_libraries(test_stencil_deposition PRIVATE coupling mpi_test_main)
 add_test(NAME coupling.stencil_deposition.1rank COMMAND test_stencil_deposition)
 add_test(NAME coupling.stencil_deposition.2ranks
          COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_stencil_deposition>)

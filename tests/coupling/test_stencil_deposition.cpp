@@ -141,14 +141,3 @@ TEST(ParcelDeposition, TriangleWeightsConserveTotalsPeriodic) {
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank != 0) ::testing::GTEST_FLAG(output) = "";
-  const int result = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return result;
-}
