@@ -3,7 +3,6 @@
 coupling. usage: check_coupled_runs.py BUILD_DIR CHECK   (CHECK: see CHECKS below)
 
 Every check prints what it measured and exits non-zero on failure."""
-import json
 import math
 import os
 import subprocess
@@ -12,6 +11,9 @@ import tempfile
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "support"))
+from cfddem_outputs import read_csv as csv, read_summary  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BOX = os.path.join(HERE, "cases", "box.toml")
@@ -31,16 +33,7 @@ def run(build, out, *settings, ranks=1, case=BOX, expect_exit=0):
     return result
 
 
-def summary(out):
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
-
-
-def csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(header)}
+summary = read_summary
 
 
 def check(condition, message):

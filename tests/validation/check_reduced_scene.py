@@ -3,7 +3,6 @@
 carrying the same particle volume, 2 ms after impact) and the physics it must show.
 
 usage: check_reduced_scene.py BUILD_DIR"""
-import json
 import math
 import os
 import subprocess
@@ -12,18 +11,14 @@ import tempfile
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "support"))
+from cfddem_outputs import read_csv as csv, read_summary  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CASE = os.path.join(ROOT, "cases", "shock_curtain", "shock_curtain.toml")
 PARCELS = 1000
 NZ = 1447.0 * 2950.5 / PARCELS   # the particle volume of the profile (docs/curtain_profiles.md)
 P_AMBIENT = 101325.0
-
-
-def csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(header)}
 
 
 def check(condition, message):
@@ -37,7 +32,6 @@ def arrival(t, p, threshold, after=-math.inf):
 
 
 def main(build):
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
     with tempfile.TemporaryDirectory() as out:
         data = os.path.join(out, "curtain.data")
         subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make_curtain.py"), "--parcels",
@@ -53,8 +47,7 @@ def main(build):
         result = subprocess.run(command, capture_output=True, text=True)
         if result.returncode != 0:
             sys.exit("FAIL: " + result.stdout + result.stderr)
-        with open(os.path.join(out, "summary.json")) as f:
-            s = json.load(f)
+        s = read_summary(out)
         probes = csv(os.path.join(out, "probes.csv"))
         particles = csv(os.path.join(out, "particles.csv"))
 
