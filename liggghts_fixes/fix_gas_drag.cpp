@@ -1,5 +1,6 @@
 #include "liggghts_fixes/fix_gas_drag.h"
 
+#include <cmath>
 #include <string>
 
 // clang-format off
@@ -68,17 +69,34 @@ void FixGasDrag::setup(int /*vflag*/) {
   reapply_or_evaluate_forces();
 }
 
-void FixGasDrag::evaluate_fresh_force(int i, const GasAtPoint& gas) {
-  refresh_coefficient(i, gas);
-  apply_force(i);
+// inline: GCC left it out of line (two callers), a call per parcel and step.
+inline void FixGasDrag::apply_force(int i, double F[3]) {
+  // F = K (u_g - u_p) with the parcel's current velocity: between refreshes only K and u_g are
+  // frozen, so the drag still follows the parcel's acceleration step by step.
+  double* c = current_row(i);
+  const double* vi = atom->v[i];
+  double* fi = atom->f[i];
+  for (int k = 0; k < 3; ++k) F[k] = c[kCoefficient] * (c[kUgx + k] - vi[k]);
+  for (int k = 0; k < 3; ++k) {
+    c[kFx + k] = F[k];
+    fi[k] += F[k];
+  }
+}
+
+void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
+  refresh_coefficients(index, n, gas);
+  double F[3];
+  for (int j = 0; j < n; ++j) apply_force(index[j], F);
 }
 
 void FixGasDrag::post_force(int /*vflag*/) {
   if (refresh_due()) last_refresh_step_ = update->ntimestep;
-  for_each_parcel([this](int i, const GasAtPoint& gas) { refresh_coefficient(i, gas); },
+  for_each_parcel([this](const int* index, int n,
+                         const GasAtPoint* gas) { refresh_coefficients(index, n, gas); },
                   [this](int i, double nz) {
-                    apply_force(i);
-                    accumulate_force(i, nz, current_row(i));
+                    double F[3];
+                    apply_force(i, F);
+                    accumulate_force(i, nz, F);
                   });
 }
 
@@ -86,40 +104,44 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 
 double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 
-// inline: called per parcel and refresh from the post_force loop, where the call itself cost
-// about a tenth of the refresh.
-inline void FixGasDrag::refresh_coefficient(int i, const GasAtPoint& gas) {
-  models::DragInput in;
-  in.rho_g = gas.rho;
-  in.mu_g = gas.mu;
-  in.sound_speed = gas.sound_speed;
-  in.alpha_g = gas.alpha_g;
-  in.diameter = 2.0 * atom->radius[i];
-  const double* vi = atom->v[i];
-  for (int k = 0; k < 3; ++k) in.u_rel[k] = gas.u[k] - vi[k];
+void FixGasDrag::refresh_coefficients(const int* index, int n, const GasAtPoint* gas) {
+  // Structure of arrays over the block: the gather and scatter loops move the data, the loops in
+  // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
+  // divisions four at a time); only the table look-up of Φ stays scalar.
+  double slip[3][kBlock], rho[kBlock], mu[kBlock], sound_speed[kBlock], alpha[kBlock],
+      diameter[kBlock];
+  double** v = atom->v;
+  const double* radius = atom->radius;
+  for (int j = 0; j < n; ++j) {
+    const int i = index[j];
+    const GasAtPoint& g = gas[i];
+    for (int k = 0; k < 3; ++k) slip[k][j] = g.u[k] - v[i][k];
+    rho[j] = g.rho;
+    mu[j] = g.mu;
+    sound_speed[j] = g.sound_speed;
+    alpha[j] = g.alpha_g;
+    diameter[j] = 2.0 * radius[i];
+  }
+  double Re[kBlock], M[kBlock], Phi[kBlock], K[kBlock];
+  for (int j = 0; j < n; ++j) {
+    const double speed =
+        std::sqrt(slip[0][j] * slip[0][j] + slip[1][j] * slip[1][j] + slip[2][j] * slip[2][j]);
+    Re[j] = models::reynolds_number(rho[j], speed, diameter[j], mu[j]);
+    M[j] = models::mach_number(speed, sound_speed[j]);
+  }
   // Φ from the table (tabulated_models.h): the exact Φ costs a log and up to eight exp.
-  const models::DragResult r = models::drag_force_with(
-      in, phi_cap_, [this](double Re, double M) { return (*phi_table_)(law_, Re, M); });
-
-  double* c = current_row(i);
-  c[kRe] = r.Re;
-  c[kMach] = r.M;
-  c[kCoefficient] = r.coefficient;
-  c[kUgx] = gas.u[0];
-  c[kUgy] = gas.u[1];
-  c[kUgz] = gas.u[2];
-  mark_evaluated(i);
-}
-
-void FixGasDrag::apply_force(int i) {
-  // F = K (u_g - u_p) with the parcel's current velocity: between refreshes only K and u_g are
-  // frozen, so the drag still follows the parcel's acceleration step by step.
-  double* c = current_row(i);
-  const double* vi = atom->v[i];
-  double* fi = atom->f[i];
-  for (int k = 0; k < 3; ++k) {
-    c[kFx + k] = c[kCoefficient] * (c[kUgx + k] - vi[k]);
-    fi[k] += c[kFx + k];
+  for (int j = 0; j < n; ++j) Phi[j] = (*phi_table_)(law_, Re[j], M[j]);
+  const double cap = phi_cap_;
+  for (int j = 0; j < n; ++j) {
+    const double Psi = cap < 0.0 ? 1.0 : models::volume_fraction_factor(1.0 - alpha[j], cap);
+    K[j] = models::stokes_coefficient(mu[j], diameter[j]) * Phi[j] * Psi;
+  }
+  for (int j = 0; j < n; ++j) {
+    double* c = current_row(index[j]);
+    c[kRe] = Re[j];
+    c[kMach] = M[j];
+    c[kCoefficient] = K[j];
+    for (int k = 0; k < 3; ++k) c[kUgx + k] = gas[index[j]].u[k];
   }
 }
 

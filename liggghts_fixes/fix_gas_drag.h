@@ -30,11 +30,12 @@ class FixGasDrag : public FixGasExchange {
   double reynolds(int i) const;
 
  private:
-  void evaluate_fresh_force(int i, const GasAtPoint& gas) override;
-  // Re-evaluates parcel i's K (and Re, M) from the gas and its current velocity; stores u_g.
-  void refresh_coefficient(int i, const GasAtPoint& gas);
-  // F = K (u_g - u_p) with the stored K, u_g: stores F and adds it to atom->f.
-  void apply_force(int i);
+  void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
+  // Re-evaluates the K (and Re, M) of parcels index[0..n), n <= kBlock, from the gas and their
+  // current velocities; stores u_g.
+  void refresh_coefficients(const int* index, int n, const GasAtPoint* gas);
+  // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.
+  void apply_force(int i, double F[3]);
 
   models::DragLaw law_ = models::DragLaw::ling;
   LAMMPS_NS::bigint last_refresh_step_ = -1;

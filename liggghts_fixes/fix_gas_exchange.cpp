@@ -1,5 +1,6 @@
 #include "liggghts_fixes/fix_gas_exchange.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -109,6 +110,15 @@ void FixGasExchange::mark_evaluated(int i) {
   }
 }
 
+int FixGasExchange::group_parcels(int first, int last, int* index) const {
+  const int* mask = atom->mask;
+  int n = 0;
+  for (int i = first; i < last; ++i) {
+    if (mask[i] & groupbit) index[n++] = i;
+  }
+  return n;
+}
+
 void FixGasExchange::reset_exchange() {
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int k = n_current_; k < n_columns_ - 1; ++k) peratom_[i][k] = 0.0;
@@ -151,14 +161,23 @@ void FixGasExchange::reapply_or_evaluate_forces() {
   const bool reuse = stored_values_are_current();
   const GasAtPoint* gas = nullptr;
   double** f = atom->f;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    if (reuse && evaluated(i)) {
-      for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
-    } else {
-      if (!gas) gas = field_->gas_at_local_parcels();
-      evaluate_fresh_force(i, gas[i]);
+  const int nlocal = atom->nlocal;
+  int parcels[kBlock], fresh[kBlock];
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int n = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
+    int n_fresh = 0;
+    for (int j = 0; j < n; ++j) {
+      const int i = parcels[j];
+      if (reuse && evaluated(i)) {
+        for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
+      } else {
+        fresh[n_fresh++] = i;
+      }
     }
+    if (n_fresh == 0) continue;
+    if (!gas) gas = field_->gas_at_local_parcels();
+    evaluate_fresh_forces(fresh, n_fresh, gas);
+    for (int j = 0; j < n_fresh; ++j) mark_evaluated(fresh[j]);
   }
 }
 

@@ -20,6 +20,7 @@
 #include "fix.h"
 // clang-format on
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -78,13 +79,21 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool refresh_due() const;
   int every() const { return every_; }
 
-  // One post_force pass over the group's local parcels: refresh(i, gas) where the gas must be
-  // read (refresh steps, parcels not evaluated yet), then step(i, n_z) for every parcel; then
-  // counts the step. A template so that the per-parcel lambdas inline into the loop.
-  template <class Refresh, class Step>
-  void for_each_parcel(Refresh&& refresh, Step&& step);
+  // Parcels per block of a post_force pass (see for_each_parcel): small enough that a block's
+  // per-atom data stays in L1 between the refresh and the step, large enough for the refresh's
+  // vectorised loops.
+  static constexpr int kBlock = 64;
+
+  // One post_force pass over the group's local parcels, block by block: refresh(index, n, gas)
+  // for the block's n parcels whose coefficients must be re-evaluated (all on refresh steps,
+  // otherwise those not evaluated yet), then step(i, n_z) for every parcel of the block; then
+  // counts the step. Refreshing a block at a time lets the refresh gather its inputs into short
+  // contiguous arrays and compute in loops the compiler vectorises. A template so that the
+  // lambdas inline into the loop.
+  template <class RefreshBlock, class Step>
+  void for_each_parcel(RefreshBlock&& refresh, Step&& step);
   // Exchange of a force F acting on parcel i this step: Σ n_z F and Σ n_z F·u_p.
-  void accumulate_force(int i, double nz, const double* F) {
+  void accumulate_force(int i, double nz, const double F[3]) {
     double* e = peratom_[i] + n_current_;
     const double* vi = atom->v[i];
     for (int k = 0; k < 3; ++k) e[k] += nz * F[k];
@@ -98,6 +107,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool evaluated(int i) const;
   // Marks row i as belonging to atom i; zeroes its exchange sums if it did not before.
   void mark_evaluated(int i);
+  // Parcels of the group among local atoms [first, last) into index[]; returns their number.
+  int group_parcels(int first, int last, int* index) const;
   // Call once at the end of each accumulating post_force.
   void count_step();
   // True if the stored current values belong to the present timestep (valid for re-use in
@@ -110,8 +121,9 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // value (first run, new parcels) get evaluate_fresh_force(), not accumulated: that first
   // half-kick is not part of any exchange.
   void reapply_or_evaluate_forces();
-  // Evaluate parcel i's force from the gas, store it in columns 0-2 and add it to atom->f.
-  virtual void evaluate_fresh_force(int /*i*/, const GasAtPoint& /*gas*/) {}
+  // Evaluate the force on parcels index[0..n) from the gas, store it in columns 0-2 and add it
+  // to atom->f (the rows are marked evaluated afterwards).
+  virtual void evaluate_fresh_forces(const int* /*index*/, int /*n*/, const GasAtPoint* /*gas*/) {}
 
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
@@ -133,21 +145,26 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   long long global_sums_count_ = -1;
 };
 
-template <class Refresh, class Step>
-void FixGasExchange::for_each_parcel(Refresh&& refresh, Step&& step) {
+template <class RefreshBlock, class Step>
+void FixGasExchange::for_each_parcel(RefreshBlock&& refresh, Step&& step) {
   const bool due = refresh_due();
   const GasAtPoint* gas = due ? field_->gas_at_local_parcels() : nullptr;
-  const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double* nz_atom = field_->nz_per_atom();
   const double nz_const = field_->nz_value();
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    if (due || !evaluated(i)) {
-      if (!gas) gas = field_->gas_at_local_parcels();
-      refresh(i, gas[i]);
+  int parcels[kBlock], stale[kBlock];
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int n = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
+    int n_stale = 0;
+    for (int j = 0; j < n; ++j) {
+      if (due || !evaluated(parcels[j])) stale[n_stale++] = parcels[j];
     }
-    step(i, nz_atom ? nz_atom[i] : nz_const);
+    if (n_stale > 0) {
+      if (!gas) gas = field_->gas_at_local_parcels();
+      refresh(stale, n_stale, gas);
+      for (int j = 0; j < n_stale; ++j) mark_evaluated(stale[j]);
+    }
+    for (int j = 0; j < n; ++j) step(parcels[j], nz_atom ? nz_atom[parcels[j]] : nz_const);
   }
   count_step();
 }

@@ -15,6 +15,7 @@
 #include "liggghts_fixes/fix_args.h"
 #include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/models/heat_models.h"
 #include "liggghts_fixes/models/tabulated_models.h"
 
@@ -95,22 +96,30 @@ void FixGasHeatGunn::post_force(int /*vflag*/) {
       re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
   for_each_parcel(
-      [&](int i, const GasAtPoint& g) {
-        double* c = current_row(i);
-        const double d = 2.0 * atom->radius[i];
-        double Re;
+      [&](const int* index, int n, const GasAtPoint* gas) {
+        double Re[kBlock];
         if (shared_re) {
-          Re = shared_re->reynolds(i);
+          for (int j = 0; j < n; ++j) Re[j] = shared_re->reynolds(index[j]);
         } else {
-          const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
-          Re = g.rho * std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]) * d /
-               g.mu;
+          for (int j = 0; j < n; ++j) {
+            const int i = index[j];
+            const GasAtPoint& g = gas[i];
+            const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
+            const double speed =
+                std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+            Re[j] = models::reynolds_number(g.rho, speed, 2.0 * atom->radius[i], g.mu);
+          }
         }
-        const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
-        c[kNu] = nusselt(g.alpha_g, Re, cbrt_Pr);  // Re^0.2, Re^0.7 tabulated
-        c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
-        c[kTg] = g.T;
-        mark_evaluated(i);
+        for (int j = 0; j < n; ++j) {
+          const int i = index[j];
+          const GasAtPoint& g = gas[i];
+          double* c = current_row(i);
+          const double d = 2.0 * atom->radius[i];
+          const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
+          c[kNu] = nusselt(g.alpha_g, Re[j], cbrt_Pr);   // Re^0.2, Re^0.7 tabulated
+          c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
+          c[kTg] = g.T;
+        }
       },
       [&](int i, double nz) {
         // Exact exponential step for h and T_g frozen over dt; the heat reported (and

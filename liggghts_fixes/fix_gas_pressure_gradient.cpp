@@ -30,26 +30,31 @@ void FixGasPressureGradient::setup(int /*vflag*/) {
 
 void FixGasPressureGradient::post_force(int /*vflag*/) {
   double** f = atom->f;
-  for_each_parcel([this](int i, const GasAtPoint& gas) { store_force(i, gas); },
-                  [&](int i, double nz) {
-                    const double* F = current_row(i);
-                    for (int k = 0; k < 3; ++k) f[i][k] += F[k];
-                    accumulate_force(i, nz, F);
-                  });
+  for_each_parcel(
+      [this](const int* index, int n, const GasAtPoint* gas) { store_forces(index, n, gas); },
+      [&](int i, double nz) {
+        const double* F = current_row(i);
+        for (int k = 0; k < 3; ++k) f[i][k] += F[k];
+        accumulate_force(i, nz, F);
+      });
 }
 
-void FixGasPressureGradient::evaluate_fresh_force(int i, const GasAtPoint& gas) {
-  store_force(i, gas);
-  for (int k = 0; k < 3; ++k) atom->f[i][k] += current_row(i)[k];
+void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
+  store_forces(index, n, gas);
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < 3; ++k) atom->f[index[j]][k] += current_row(index[j])[k];
+  }
 }
 
-void FixGasPressureGradient::store_force(int i, const GasAtPoint& gas) {
+void FixGasPressureGradient::store_forces(const int* index, int n, const GasAtPoint* gas) {
   constexpr double kPi = 3.14159265358979323846;
-  const double r = atom->radius[i];
-  const double volume = 4.0 / 3.0 * kPi * r * r * r;  // real sphere, also in a 2-D run
-  double* c = current_row(i);
-  for (int k = 0; k < 3; ++k) c[k] = -volume * gas.grad_p[k];
-  mark_evaluated(i);
+  for (int j = 0; j < n; ++j) {
+    const int i = index[j];
+    const double r = atom->radius[i];
+    const double volume = 4.0 / 3.0 * kPi * r * r * r;  // real sphere, also in a 2-D run
+    double* c = current_row(i);
+    for (int k = 0; k < 3; ++k) c[k] = -volume * gas[i].grad_p[k];
+  }
 }
 
 }  // namespace cfddem

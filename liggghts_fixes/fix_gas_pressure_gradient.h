@@ -19,9 +19,9 @@ class FixGasPressureGradient : public FixGasExchange {
 
  private:
   // F = -V_p ∇p: stores it and adds it to atom->f.
-  void evaluate_fresh_force(int i, const GasAtPoint& gas) override;
-  // F = -V_p ∇p: stores it only.
-  void store_force(int i, const GasAtPoint& gas);
+  void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
+  // F = -V_p ∇p for parcels index[0..n): stores it only.
+  void store_forces(const int* index, int n, const GasAtPoint* gas);
 };
 
 }  // namespace cfddem

@@ -1,6 +1,5 @@
 #include "liggghts_fixes/models/drag_models.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace cfddem::models {
@@ -37,12 +36,6 @@ double ling_drag_factor(double Re, double M) {
   if (Re < kReStokes) return 1.0;
   const double lnRe = std::log(Re);
   return ling_blend(M, lnRe, ling_curves(Re, lnRe));
-}
-
-double volume_fraction_factor(double phi, double phi_cap) {
-  const double p = std::clamp(phi, 0.0, std::max(phi_cap, 0.0));
-  const double q = 1.0 - p;
-  return (1.0 + 2.0 * p) / (q * q * q);
 }
 
 double drag_factor(DragLaw law, double Re, double M) {

@@ -93,7 +93,29 @@ inline double ling_blend(double M, double lnRe, const LingCurves& c) {
 
 // Ψ(φ) = (1 + 2φ)/(1 - φ)^3 with φ = min(φ, φ_cap): volume-fraction correction of the Sangani et
 // al. (1991) form used in reproductions of the Ling curtain case (φ = particle volume fraction).
-double volume_fraction_factor(double phi, double phi_cap);
+// This and the three below are inline and branch-free: the drag fix evaluates them for blocks of
+// parcels in loops the compiler vectorises.
+inline double volume_fraction_factor(double phi, double phi_cap) {
+  const double p = std::clamp(phi, 0.0, std::max(phi_cap, 0.0));
+  const double q = 1.0 - p;
+  return (1.0 + 2.0 * p) / (q * q * q);
+}
+
+// Re = rho_g |u_g - u_p| d / mu_g.
+inline double reynolds_number(double rho_g, double slip_speed, double diameter, double mu_g) {
+  return rho_g * slip_speed * diameter / mu_g;
+}
+
+// M = |u_g - u_p| / a_g; 0 without a speed of sound (incompressible gas).
+inline double mach_number(double slip_speed, double sound_speed) {
+  return sound_speed > 0.0 ? slip_speed / sound_speed : 0.0;
+}
+
+// 3 pi mu_g d: the Stokes drag coefficient, K = 3 pi mu_g d Φ Ψ.
+inline double stokes_coefficient(double mu_g, double diameter) {
+  constexpr double kPi = 3.14159265358979323846;
+  return 3.0 * kPi * mu_g * diameter;
+}
 
 // Φ of the chosen law at (Re, M).
 double drag_factor(DragLaw law, double Re, double M);
@@ -128,12 +150,11 @@ DragResult drag_force_with(const DragInput& in, double phi_cap, PhiOfReM&& phi) 
   DragResult out;
   const double slip =
       std::sqrt(in.u_rel[0] * in.u_rel[0] + in.u_rel[1] * in.u_rel[1] + in.u_rel[2] * in.u_rel[2]);
-  out.Re = in.rho_g * slip * in.diameter / in.mu_g;
-  out.M = in.sound_speed > 0.0 ? slip / in.sound_speed : 0.0;
+  out.Re = reynolds_number(in.rho_g, slip, in.diameter, in.mu_g);
+  out.M = mach_number(slip, in.sound_speed);
   out.Phi = phi(out.Re, out.M);
   out.Psi = phi_cap < 0.0 ? 1.0 : volume_fraction_factor(1.0 - in.alpha_g, phi_cap);
-  constexpr double kPi = 3.14159265358979323846;
-  out.coefficient = 3.0 * kPi * in.mu_g * in.diameter * out.Phi * out.Psi;
+  out.coefficient = stokes_coefficient(in.mu_g, in.diameter) * out.Phi * out.Psi;
   for (int k = 0; k < 3; ++k) out.force[k] = out.coefficient * in.u_rel[k];
   return out;
 }

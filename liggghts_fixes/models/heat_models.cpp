@@ -25,16 +25,4 @@ double convective_heat_rate(double Nu, double kappa_g, double diameter, double T
   return kPi * diameter * diameter * h * (T_g - T_p);
 }
 
-double relax_temperature(double T_p, double T_g, double conductance, double heat_capacity,
-                         double dt) {
-  // exp(-dt/τ) - 1, accurate when dt/τ is tiny (the usual DEM case, ~1e-5). Below 1e-3 the
-  // Taylor series to x^4 is exact to round-off (remainder x^5/120 < 1e-17) and much cheaper
-  // than expm1.
-  const double x = -dt * conductance / heat_capacity;
-  const double decay = std::fabs(x) < 1e-3
-                           ? x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0))))
-                           : std::expm1(x);
-  return T_p + (T_p - T_g) * decay;
-}
-
 }  // namespace cfddem::models

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "liggghts_fixes/models/heat_models.h"
-
 namespace cfddem::models {
 namespace {
 constexpr int kMinExponent = -10;  // 2^-10 ≈ 9.8e-4
@@ -26,12 +24,6 @@ TabulatedGunnNusselt::TabulatedGunnNusselt()
         out[0] = std::pow(Re, 0.2);
         out[1] = std::pow(Re, 0.7);
       }) {}
-
-double TabulatedGunnNusselt::operator()(double alpha_g, double Re, double cbrt_Pr) const {
-  double powers[2];
-  if (!table_.lookup(Re, powers)) return gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr);
-  return gunn_nusselt_from_powers(alpha_g, powers[0], powers[1], cbrt_Pr);
-}
 
 const TabulatedDragFactor& tabulated_drag_factor() {
   static const TabulatedDragFactor table;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "liggghts_fixes/models/drag_models.h"
+#include "liggghts_fixes/models/heat_models.h"
 
 namespace cfddem::models {
 
@@ -88,8 +89,12 @@ class TabulatedDragFactor {
 class TabulatedGunnNusselt {
  public:
   TabulatedGunnNusselt();
-  // ≈ gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr).
-  double operator()(double alpha_g, double Re, double cbrt_Pr) const;
+  // ≈ gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr). Inline: evaluated per parcel and refresh.
+  double operator()(double alpha_g, double Re, double cbrt_Pr) const {
+    double powers[2];
+    if (!table_.lookup(Re, powers)) return gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr);
+    return gunn_nusselt_from_powers(alpha_g, powers[0], powers[1], cbrt_Pr);
+  }
 
  private:
   OctaveGridTable<2> table_;
