@@ -3,6 +3,11 @@
 // gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
 // every step, and every 10 steps), for 3000 and 30000 parcels, in the same run. Built from
 // liggghts_fixes/CMakeLists.txt.
+//
+// The gas's pressure gradient holds the parcels against its drag (a fixed bed), so with the gas
+// the parcels keep the velocities they have without it: otherwise the gas accelerates them, the
+// neighbour lists are rebuilt more and more often as the benchmark runs, and that extra DEM work
+// (≈ 15 % of the DEM step) would be counted as the fixes' cost.
 //   build/bench_fixes [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
 #include <mpi.h>
@@ -18,11 +23,34 @@
 #include "lammps.h"
 // clang-format on
 
+#include "liggghts_fixes/fix_gas_field_prescribed.h"
+#include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/register_fixes.h"
 
 namespace {
 
 constexpr int kStepsPerIteration = 100;
+constexpr double kParcelDiameter = 0.0009;
+constexpr const char* kGas = "u 302.4 0 0 p 308900 T 419 alpha_g 0.8 nz 1447";
+
+// ∂p/∂x at which the pressure-gradient force -V_p ∇p cancels the drag on a parcel at rest in the
+// gas of field fix `id` (gas/drag's defaults: law ling, phi_cap 0.3).
+double holding_pressure_gradient(LAMMPS_NS::LAMMPS* lmp, const char* id) {
+  namespace models = cfddem::models;
+  const auto* field =
+      dynamic_cast<cfddem::FixGasFieldPrescribed*>(cfddem::FixGasField::find(lmp, id));
+  const cfddem::GasAtPoint& gas = field->prescribed().state_at_reference();
+  models::DragInput in;
+  in.rho_g = gas.rho;
+  in.mu_g = gas.mu;
+  in.sound_speed = gas.sound_speed;
+  in.alpha_g = gas.alpha_g;
+  in.diameter = kParcelDiameter;
+  for (int k = 0; k < 3; ++k) in.u_rel[k] = gas.u[k];
+  const double drag = models::drag_force(models::DragLaw::ling, in, 0.3).force[0];
+  const double volume = M_PI / 6.0 * kParcelDiameter * kParcelDiameter * kParcelDiameter;
+  return drag / volume;
+}
 
 // every = 0: no gas fix; otherwise the three fixes with `every` (coefficient refresh interval).
 std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
@@ -57,7 +85,7 @@ std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
       "timestep 1e-7",
       "lattice sq 0.001 origin 0.5 0.5 0",
       "create_atoms 1 box",
-      "set group all diameter 0.0009 density 2460",
+      "set group all diameter 0.0009 density 2460",  // kParcelDiameter
       "variable msphere equal 2460*4/3*PI*(0.00045)^3",
       "set group all mass ${msphere}",
       "variable vxj atom normal(0.0,0.5,48271)",
@@ -69,9 +97,13 @@ std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
   for (const auto& l : lines) lmp->input->one(l.c_str());
   if (every > 0) {
     const std::string e = " every " + std::to_string(every);
-    lmp->input->one(
-        "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e6 0 0 "
-        "alpha_g 0.8 nz 1447");
+    // The field is defined twice: the holding gradient follows from the first one's gas.
+    lmp->input->one((std::string("fix gas all gas/field/prescribed ") + kGas).c_str());
+    char grad_p[64];
+    std::snprintf(grad_p, sizeof grad_p, " grad_p %.17g 0 0",
+                  holding_pressure_gradient(lmp.get(), "gas"));
+    lmp->input->one("unfix gas");
+    lmp->input->one((std::string("fix gas all gas/field/prescribed ") + kGas + grad_p).c_str());
     lmp->input->one(("fix drag all gas/drag gas" + e).c_str());
     lmp->input->one(("fix pgrad all gas/pressure_gradient gas" + e).c_str());
     lmp->input->one(("fix heat all gas/heat/gunn gas cp 840 T0 293" + e).c_str());
