@@ -107,7 +107,7 @@ double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 void FixGasDrag::refresh_coefficients(const int* index, int n, const GasAtPoint* gas) {
   // Structure of arrays over the block: the gather and scatter loops move the data, the loops in
   // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
-  // divisions four at a time); only the table look-up of Φ stays scalar.
+  // divisions eight at a time with AVX-512); Φ's table look-ups stay scalar.
   double slip[3][kBlock], rho[kBlock], mu[kBlock], sound_speed[kBlock], alpha[kBlock],
       diameter[kBlock];
   double** v = atom->v;
@@ -130,7 +130,7 @@ void FixGasDrag::refresh_coefficients(const int* index, int n, const GasAtPoint*
     M[j] = models::mach_number(speed, sound_speed[j]);
   }
   // Φ from the table (tabulated_models.h): the exact Φ costs a log and up to eight exp.
-  for (int j = 0; j < n; ++j) Phi[j] = (*phi_table_)(law_, Re[j], M[j]);
+  phi_table_->evaluate(law_, n, Re, M, Phi);
   const double cap = phi_cap_;
   for (int j = 0; j < n; ++j) {
     const double Psi = cap < 0.0 ? 1.0 : models::volume_fraction_factor(1.0 - alpha[j], cap);

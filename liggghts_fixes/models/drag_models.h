@@ -68,26 +68,37 @@ inline double lagrange_in_log_re(double lnRe, const LagrangeNodes& n, const doub
 }
 }  // namespace detail
 
+// ling_blend by Mach range: below the critical M = 0.6 (linear in M), ...
+inline double ling_blend_subcritical(double M, const LingCurves& c) {
+  return c.standard + (c.critical - c.standard) * (M / 0.6);
+}
+
+// ... for 0.6 < M <= 1 (ξ) ...
+inline double ling_blend_subsonic(double M, double lnRe, const LingCurves& c) {
+  const double M2 = M * M, M3 = M2 * M;
+  const double f[3] = {-1.884 + 8.422 * M - 13.70 * M2 + 8.162 * M3,
+                       -2.228 + 10.35 * M - 16.96 * M2 + 9.840 * M3,
+                       4.362 - 16.91 * M + 19.84 * M2 - 6.296 * M3};
+  const double xi = detail::lagrange_in_log_re(lnRe, detail::kSubsonicNodes, f);
+  return c.critical + (c.mach1 - c.critical) * xi;
+}
+
+// ... and for 1 < M < 1.75 (η).
+inline double ling_blend_supersonic(double M, double lnRe, const LingCurves& c) {
+  const double M2 = M * M, M3 = M2 * M;
+  const double f[3] = {
+      -2.963 + 4.392 * M - 1.169 * M2 - 0.027 * M3 - 0.233 * std::exp((1.0 - M) / 0.011),
+      -6.617 + 12.11 * M - 6.501 * M2 + 1.182 * M3 - 0.174 * std::exp((1.0 - M) / 0.010),
+      -5.866 + 11.57 * M - 6.665 * M2 + 1.312 * M3 - 0.350 * std::exp((1.0 - M) / 0.012)};
+  const double eta = detail::lagrange_in_log_re(lnRe, detail::kSupersonicNodes, f);
+  return c.mach1 + (c.mach175 - c.mach1) * eta;
+}
+
 inline double ling_blend(double M, double lnRe, const LingCurves& c) {
   M = std::max(M, 0.0);
-  if (M <= 0.6) return c.standard + (c.critical - c.standard) * (M / 0.6);
-  if (M <= 1.0) {
-    const double M2 = M * M, M3 = M2 * M;
-    const double f[3] = {-1.884 + 8.422 * M - 13.70 * M2 + 8.162 * M3,
-                         -2.228 + 10.35 * M - 16.96 * M2 + 9.840 * M3,
-                         4.362 - 16.91 * M + 19.84 * M2 - 6.296 * M3};
-    const double xi = detail::lagrange_in_log_re(lnRe, detail::kSubsonicNodes, f);
-    return c.critical + (c.mach1 - c.critical) * xi;
-  }
-  if (M < 1.75) {
-    const double M2 = M * M, M3 = M2 * M;
-    const double f[3] = {
-        -2.963 + 4.392 * M - 1.169 * M2 - 0.027 * M3 - 0.233 * std::exp((1.0 - M) / 0.011),
-        -6.617 + 12.11 * M - 6.501 * M2 + 1.182 * M3 - 0.174 * std::exp((1.0 - M) / 0.010),
-        -5.866 + 11.57 * M - 6.665 * M2 + 1.312 * M3 - 0.350 * std::exp((1.0 - M) / 0.012)};
-    const double eta = detail::lagrange_in_log_re(lnRe, detail::kSupersonicNodes, f);
-    return c.mach1 + (c.mach175 - c.mach1) * eta;
-  }
+  if (M <= 0.6) return ling_blend_subcritical(M, c);
+  if (M <= 1.0) return ling_blend_subsonic(M, lnRe, c);
+  if (M < 1.75) return ling_blend_supersonic(M, lnRe, c);
   return c.mach175;
 }
 

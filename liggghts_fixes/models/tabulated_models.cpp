@@ -1,5 +1,6 @@
 #include "liggghts_fixes/models/tabulated_models.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cfddem::models {
@@ -18,6 +19,38 @@ TabulatedDragFactor::TabulatedDragFactor()
         out[3] = c.mach1;
         out[4] = c.mach175;
       }) {}
+
+void TabulatedDragFactor::evaluate(DragLaw law, int n, const double* Re, const double* M,
+                                   double* Phi) const {
+  if (law != DragLaw::ling) {
+    for (int j = 0; j < n; ++j) Phi[j] = (*this)(law, Re[j], M[j]);
+    return;
+  }
+  constexpr int kChunk = 64;
+  for (int first = 0; first < n; first += kChunk) {
+    const int m = std::min(kChunk, n - first);
+    const double* Re_chunk = Re + first;
+    const double* M_chunk = M + first;
+    double* Phi_chunk = Phi + first;
+    double v[5][kChunk];  // ln Re and the four curves, as laid out in the table
+    bool tabulated[kChunk];
+    for (int j = 0; j < m; ++j) {
+      double row[5] = {};
+      tabulated[j] = table_.lookup(Re_chunk[j], row);
+      for (int k = 0; k < 5; ++k) v[k][j] = row[k];
+    }
+    for (int j = 0; j < m; ++j) {
+      const double Mj = std::max(M_chunk[j], 0.0);
+      const LingCurves c{v[1][j], v[2][j], v[3][j], v[4][j]};
+      const double subcritical = ling_blend_subcritical(Mj, c);
+      const double subsonic = ling_blend_subsonic(Mj, v[0][j], c);
+      Phi_chunk[j] = Mj <= 0.6 ? subcritical : subsonic;
+    }
+    for (int j = 0; j < m; ++j) {
+      if (!tabulated[j] || M_chunk[j] > 1.0) Phi_chunk[j] = (*this)(law, Re_chunk[j], M_chunk[j]);
+    }
+  }
+}
 
 TabulatedGunnNusselt::TabulatedGunnNusselt()
     : table_(kMinExponent, kMaxExponent, [](double Re, double* out) {

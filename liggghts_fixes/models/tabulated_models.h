@@ -80,6 +80,10 @@ class TabulatedDragFactor {
     }
     return drag_factor(law, Re, M);
   }
+  // The same for n parcels, Phi[j] = (*this)(law, Re[j], M[j]). For ling at M <= 1 the table
+  // look-ups are followed by a branch-free blend over the block, which vectorises; parcels at
+  // M > 1 (the blend has exp) or outside the table are evaluated one by one.
+  void evaluate(DragLaw law, int n, const double* Re, const double* M, double* Phi) const;
 
  private:
   OctaveGridTable<5> table_;

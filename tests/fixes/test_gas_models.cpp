@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/models/heat_models.h"
@@ -157,6 +158,27 @@ TEST(TabulatedModels, DragFactorMatchesExactModels) {
   // Outside the table (and at the nodes' ends) the exact model is used.
   for (double Re : {0.0, 1e-13, 1e-4, 2e6, 1e8}) {
     EXPECT_EQ(table(DragLaw::ling, Re, 0.8), ling_drag_factor(Re, 0.8)) << Re;
+  }
+}
+
+TEST(TabulatedModels, BlockEvaluationMatchesOneByOne) {
+  // The drag fix evaluates Φ a block at a time (a vectorised blend for M <= 1): same values as
+  // one parcel at a time, across the Mach ranges, the range ends and outside the table.
+  const TabulatedDragFactor& table = tabulated_drag_factor();
+  std::vector<double> Re, M;
+  for (double r : {0.0, 1e-4, 0.37, 3.0, 42.0, 850.0, 2.2e4, 2e6}) {
+    for (double m : {0.0, 0.3, 0.6, 0.61, 0.8, 1.0, 1.01, 1.4, 1.75, 2.5}) {
+      Re.push_back(r);
+      M.push_back(m);
+    }
+  }
+  const int n = static_cast<int>(Re.size());  // more than one internal chunk
+  for (DragLaw law : {DragLaw::ling, DragLaw::clift_gauvin, DragLaw::schiller_naumann}) {
+    std::vector<double> Phi(Re.size());
+    table.evaluate(law, n, Re.data(), M.data(), Phi.data());
+    for (int j = 0; j < n; ++j) {
+      EXPECT_EQ(Phi[j], table(law, Re[j], M[j])) << "Re " << Re[j] << " M " << M[j];
+    }
   }
 }
 
