@@ -79,9 +79,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool refresh_due() const;
   int every() const { return every_; }
 
-  // Parcels per block of a post_force pass (see for_each_parcel): small enough that a block's
-  // per-atom data stays in L1 between the refresh and the step, large enough for the refresh's
-  // vectorised loops.
+  // Parcels per block of a post_force pass (see for_each_parcel): the refresh's scratch arrays
+  // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
   static constexpr int kBlock = 64;
 
   // One post_force pass over the group's local parcels, block by block: refresh(index, n, gas)
@@ -118,7 +117,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // re-applies the force of its last step instead of re-evaluating it at the half-kicked
   // velocity, so every evaluation acts for exactly one dt (half at the end of its step, half at
   // the start of the next), which is what the exchange sums record. Parcels without a stored
-  // value (first run, new parcels) get evaluate_fresh_force(), not accumulated: that first
+  // value (first run, new parcels) get evaluate_fresh_forces(), not accumulated: that first
   // half-kick is not part of any exchange.
   void reapply_or_evaluate_forces();
   // Evaluate the force on parcels index[0..n) from the gas, store it in columns 0-2 and add it

@@ -39,6 +39,7 @@ void TabulatedDragFactor::evaluate(DragLaw law, int n, const double* Re, const d
       tabulated[j] = table_.lookup(Re_chunk[j], row);
       for (int k = 0; k < 5; ++k) v[k][j] = row[k];
     }
+    // Both blends computed, one selected: no branch, so the loop vectorises.
     for (int j = 0; j < m; ++j) {
       const double Mj = std::max(M_chunk[j], 0.0);
       const LingCurves c{v[1][j], v[2][j], v[3][j], v[4][j]};
@@ -46,7 +47,7 @@ void TabulatedDragFactor::evaluate(DragLaw law, int n, const double* Re, const d
       const double subsonic = ling_blend_subsonic(Mj, v[0][j], c);
       Phi_chunk[j] = Mj <= 0.6 ? subcritical : subsonic;
     }
-    for (int j = 0; j < m; ++j) {
+    for (int j = 0; j < m; ++j) {  // M > 1 and outside the table: one parcel at a time
       if (!tabulated[j] || M_chunk[j] > 1.0) Phi_chunk[j] = (*this)(law, Re_chunk[j], M_chunk[j]);
     }
   }
