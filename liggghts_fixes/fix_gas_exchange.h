@@ -151,12 +151,15 @@ void FixGasExchange::for_each_parcel(RefreshBlock&& refresh, Step&& step) {
   const int nlocal = atom->nlocal;
   const double* nz_atom = field_->nz_per_atom();
   const double nz_const = field_->nz_value();
+  const int* mask = atom->mask;
   int parcels[kBlock], stale[kBlock];
   for (int first = 0; first < nlocal; first += kBlock) {
-    const int n = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
-    int n_stale = 0;
-    for (int j = 0; j < n; ++j) {
-      if (due || !evaluated(parcels[j])) stale[n_stale++] = parcels[j];
+    const int last = std::min(first + kBlock, nlocal);
+    int n = 0, n_stale = 0;
+    for (int i = first; i < last; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      parcels[n++] = i;
+      if (due || !evaluated(i)) stale[n_stale++] = i;
     }
     if (n_stale > 0) {
       if (!gas) gas = field_->gas_at_local_parcels();
