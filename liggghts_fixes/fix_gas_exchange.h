@@ -83,12 +83,12 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
   static constexpr int kBlock = 64;
 
-  // One post_force pass over the group's local parcels, block by block: refresh(index, n, gas)
-  // for the block's n parcels whose coefficients must be re-evaluated (all on refresh steps,
-  // otherwise those not evaluated yet), then step(i, n_z) for every parcel of the block; then
-  // counts the step. Refreshing a block at a time lets the refresh gather its inputs into short
-  // contiguous arrays and compute in loops the compiler vectorises. A template so that the
-  // lambdas inline into the loop.
+  // One post_force pass over the group's local parcels: on refresh steps block by block,
+  // refresh(index, n, gas) for the block's n parcels, then step(i, n_z) for each of them;
+  // between refreshes step(i, n_z) for every parcel, after refresh(&i, 1, gas) for a parcel not
+  // evaluated yet. Then counts the step. Refreshing a block at a time lets the refresh gather
+  // its inputs into short contiguous arrays and compute in loops the compiler vectorises. A
+  // template so that the lambdas inline into the loop.
   template <class RefreshBlock, class Step>
   void for_each_parcel(RefreshBlock&& refresh, Step&& step);
   // Exchange of a force F acting on parcel i this step: Σ n_z F and Σ n_z F·u_p.
