@@ -13,6 +13,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(CFDDEM_NATIVE)
   string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
 endif()
+# `omp simd` loops (no OpenMP run time) and a sqrt without errno side effects, so that the face
+# loops vectorise (docs/fluxes.md). The code never reads errno.
+add_compile_options(-fopenmp-simd -fno-math-errno)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # ---- dependencies: Debian packages only (scripts/setup installs them) -------------------------

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -22,6 +23,31 @@ constexpr double kGamma = 1.4;
 struct Face {
   cfd::FaceState left, right;
   double nx, ny;
+};
+
+// The faces as the solver's face-line kernel holds them: one contiguous array per quantity.
+struct FaceArrays {
+  std::array<std::vector<double>, 6> left, right;  // rho, u, v, p, c, H
+  std::vector<double> nx, ny;
+  std::array<std::vector<double>, 4> flux;
+
+  explicit FaceArrays(const std::vector<Face>& faces) {
+    const auto fields = [](const cfd::FaceState& s) {
+      return std::array<double, 6>{s.rho, s.u, s.v, s.p, s.c, s.H};
+    };
+    for (const Face& face : faces) {
+      const auto l = fields(face.left), r = fields(face.right);
+      for (int q = 0; q < 6; ++q) left[q].push_back(l[q]), right[q].push_back(r[q]);
+      nx.push_back(face.nx), ny.push_back(face.ny);
+    }
+    for (auto& f : flux) f.resize(faces.size());
+  }
+  cfd::FaceState left_state(int i) const {
+    return {left[0][i], left[1][i], left[2][i], left[3][i], left[4][i], left[5][i]};
+  }
+  cfd::FaceState right_state(int i) const {
+    return {right[0][i], right[1][i], right[2][i], right[3][i], right[4][i], right[5][i]};
+  }
 };
 
 cfd::FaceState perfect_gas_state(double rho, double u, double v, double p) {
@@ -63,17 +89,23 @@ std::vector<Face> make_faces(bool smooth) {
 
 template <cfd::Flux (*FluxFunction)(const cfd::FaceState&, const cfd::FaceState&, double, double)>
 void bench_flux(benchmark::State& state) {
-  const std::vector<Face> faces = make_faces(state.range(0) != 0);
+  FaceArrays faces(make_faces(state.range(0) != 0));
+  const int n = static_cast<int>(faces.nx.size());
   for (auto _ : state) {
-    for (const Face& face : faces) {
-      cfd::Flux f = FluxFunction(face.left, face.right, face.nx, face.ny);
-      benchmark::DoNotOptimize(f);
+    // One loop over many faces, vectorised as in the solver's face-line kernel.
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const cfd::Flux f =
+          FluxFunction(faces.left_state(i), faces.right_state(i), faces.nx[i], faces.ny[i]);
+      faces.flux[0][i] = f.mass, faces.flux[1][i] = f.mom_x;
+      faces.flux[2][i] = f.mom_y, faces.flux[3][i] = f.energy;
     }
+    benchmark::ClobberMemory();
   }
   // Seconds per flux (shown with an SI prefix, e.g. "7.1n" = 7.1 ns).
-  state.counters["ns_per_flux"] = benchmark::Counter(
-      static_cast<double>(faces.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_flux"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 
 void data_sets(benchmark::internal::Benchmark* b) {

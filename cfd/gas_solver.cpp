@@ -390,6 +390,8 @@ void GasSolver::residual_kernel() {
     for (int q = 0; q < 4; ++q)
       reconstruct_line(reconstructor, primitive[q] + first, stride, n, line.left[q].data(),
                        line.right[q].data());
+      // One vectorised loop per line (docs/fluxes.md): every per-face decision is a select.
+#pragma omp simd
     for (int f = 0; f < n; ++f) {
       const FaceState left =
           face_state(gas, line.left[0][f], line.left[1][f], line.left[2][f], line.left[3][f]);

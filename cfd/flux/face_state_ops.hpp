@@ -1,35 +1,18 @@
 #pragma once
-// Small helpers shared by the numerical fluxes: branch-free min/max, the conserved vector of a face
-// state and the exact (physical) Euler flux through a face. Header-only and inline: the flux
-// kernels are templated into the solver loops.
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+// Small helpers shared by the numerical fluxes: min/max as selects, the conserved vector of a
+// face state and the exact (physical) Euler flux through a face. Header-only and inline: the flux
+// kernels are templated into the solver's face loops, which the compiler vectorises.
 
 #include "cfd/flux/face_state.hpp"
 
 namespace cfd {
 
-/// min/max that compile to one minsd/maxsd. With std::min/std::max GCC threads jumps through the
-/// clamps of the flux formulas (the clamped value is a known constant on one path) and emits
-/// data-dependent branches; on random face data that made SLAU2 2.4x slower. The intrinsics are
-/// opaque to that transformation. Semantics as (a < b ? a : b) and (a > b ? a : b).
-inline double branchless_min(double a, double b) {
-#if defined(__SSE2__)
-  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(a), _mm_set_sd(b)));
-#else
-  return a < b ? a : b;
-#endif
-}
-
-inline double branchless_max(double a, double b) {
-#if defined(__SSE2__)
-  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(a), _mm_set_sd(b)));
-#else
-  return a > b ? a : b;
-#endif
-}
+/// min/max written as selects, (a < b ? a : b) and (a > b ? a : b), so that they vectorise to
+/// vminpd/vmaxpd in the solver's `omp simd` face loops. (SSE scalar intrinsics, used before, are
+/// opaque to the vectoriser; std::min/max returning references made GCC thread jumps through the
+/// clamps.) Out of a vectorised loop they may compile to branches.
+inline double select_min(double a, double b) { return a < b ? a : b; }
+inline double select_max(double a, double b) { return a > b ? a : b; }
 
 /// Conserved variables per unit volume of one face state: (rho, rho u, rho v, rho E).
 struct ConservedState {

@@ -15,8 +15,8 @@ namespace cfd {
 inline Flux hllc_flux(const FaceState& L, const FaceState& R, double nx, double ny) {
   const double vn_L = normal_velocity(L, nx, ny);
   const double vn_R = normal_velocity(R, nx, ny);
-  const double s_L = branchless_min(vn_L - L.c, vn_R - R.c);
-  const double s_R = branchless_max(vn_L + L.c, vn_R + R.c);
+  const double s_L = select_min(vn_L - L.c, vn_R - R.c);
+  const double s_R = select_max(vn_L + L.c, vn_R + R.c);
 
   // Contact speed. The denominator is strictly negative (s_L < vn_L, s_R > vn_R). With the Davis
   // speeds s_L < s_star < s_R holds strictly for any gas with rho c^2 > p (every ideal gas), so
@@ -27,18 +27,15 @@ inline Flux hllc_flux(const FaceState& L, const FaceState& R, double nx, double 
 
   // Only the side K of the contact the face lies on is needed. Clamping its wave speed to the
   // face (min(s_L,0) resp. max(s_R,0)) turns F*_K = F_K + s_K (U*_K - U_K) into plain F_K when
-  // that wave moves away from the face, so no further branch is needed. The side is picked by
-  // indexing rather than by ?: so that the compiler cannot turn it into a jump (unpredictable
-  // at shocks and on random data).
-  const int side = s_star >= 0.0 ? 0 : 1;  // 0: left of the contact, 1: right
-  const FaceState* const states[2] = {&L, &R};
-  const double vn[2] = {vn_L, vn_R};
-  const double s_wave[2] = {s_L, s_R};
-  const double s_wave_at_face[2] = {branchless_min(s_L, 0.0), branchless_max(s_R, 0.0)};
-  const FaceState& K = *states[side];
-  const double vn_K = vn[side];
-  const double s_K = s_wave[side];
-  const double s_K_at_face = s_wave_at_face[side];
+  // that wave moves away from the face, so no further branch is needed. K is picked value by
+  // value with selects, which the solver's vectorised face loop turns into blends.
+  const bool left_of_contact = s_star >= 0.0;
+  const auto pick = [left_of_contact](double l, double r) { return left_of_contact ? l : r; };
+  const FaceState K = {pick(L.rho, R.rho), pick(L.u, R.u), pick(L.v, R.v),
+                       pick(L.p, R.p),     pick(L.c, R.c), pick(L.H, R.H)};
+  const double vn_K = pick(vn_L, vn_R);
+  const double s_K = pick(s_L, s_R);
+  const double s_K_at_face = pick(select_min(s_L, 0.0), select_max(s_R, 0.0));
 
   const ConservedState U = conserved_state(K);
   const Flux F = physical_flux(K, vn_K, nx, ny);

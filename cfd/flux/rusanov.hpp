@@ -16,7 +16,7 @@ namespace cfd {
 inline Flux rusanov_flux(const FaceState& L, const FaceState& R, double nx, double ny) {
   const double vn_L = normal_velocity(L, nx, ny);
   const double vn_R = normal_velocity(R, nx, ny);
-  const double s_max = branchless_max(std::fabs(vn_L) + L.c, std::fabs(vn_R) + R.c);
+  const double s_max = select_max(std::fabs(vn_L) + L.c, std::fabs(vn_R) + R.c);
 
   const Flux F_L = physical_flux(L, vn_L, nx, ny);
   const Flux F_R = physical_flux(R, vn_R, nx, ny);

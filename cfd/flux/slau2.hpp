@@ -17,12 +17,12 @@ namespace slau2_detail {
 // [-1, 1] they give the supersonic limits (1 or 0) exactly for |m| >= 1, so one formula covers
 // both regimes without a branch.
 inline double beta_plus(double m) {
-  const double mc = branchless_min(branchless_max(m, -1.0), 1.0);
+  const double mc = select_min(select_max(m, -1.0), 1.0);
   return 0.25 * (2.0 - mc) * (mc + 1.0) * (mc + 1.0);
 }
 
 inline double beta_minus(double m) {
-  const double mc = branchless_min(branchless_max(m, -1.0), 1.0);
+  const double mc = select_min(select_max(m, -1.0), 1.0);
   return 0.25 * (2.0 + mc) * (mc - 1.0) * (mc - 1.0);
 }
 
@@ -41,13 +41,12 @@ inline Flux slau2_flux(const FaceState& L, const FaceState& R, double nx, double
   // Speed scale sqrt(|V|^2 averaged): sets the low-Mach pressure-diffusion switch chi and the
   // SLAU2 pressure dissipation.
   const double speed = std::sqrt(0.5 * (L.u * L.u + L.v * L.v + R.u * R.u + R.v * R.v));
-  const double mach_hat = branchless_min(1.0, speed * inv_c_bar);
+  const double mach_hat = select_min(1.0, speed * inv_c_bar);
   const double chi = (1.0 - mach_hat) * (1.0 - mach_hat);
 
   // g > 0 only in expansions (m_L < 0 < m_R); it shifts the mass-flux dissipation to each side's
   // own normal speed there.
-  const double g = -branchless_max(branchless_min(m_L, 0.0), -1.0) *
-                   branchless_min(branchless_max(m_R, 0.0), 1.0);
+  const double g = -select_max(select_min(m_L, 0.0), -1.0) * select_min(select_max(m_R, 0.0), 1.0);
   const double abs_vn_L = std::fabs(vn_L);
   const double abs_vn_R = std::fabs(vn_R);
   const double abs_vn_bar = (L.rho * abs_vn_L + R.rho * abs_vn_R) / (L.rho + R.rho);
