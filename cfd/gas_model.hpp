@@ -28,6 +28,12 @@ struct CaloricallyPerfectGas {
   double temperature_from_internal_energy(double e, double /*T_guess*/) const {
     return e * (gamma - 1.0) / R;
   }
+  /// The same for vectorised loops over cells (see ThermallyPerfectAir); always converged.
+  double temperature_from_internal_energy_fixed_steps(double e, double T_guess,
+                                                      bool& converged) const {
+    converged = true;
+    return temperature_from_internal_energy(e, T_guess);
+  }
 };
 
 namespace detail {
@@ -140,6 +146,39 @@ class ThermallyPerfectAir {
       T -= dT;
       if (std::abs(dT) < kRelativeTolerance * T) break;
     }
+    return T;
+  }
+
+  /// Branch-free variant for vectorised loops over cells: exactly three Newton steps from T_guess.
+  /// From the cell's previous temperature (moved by < 1e-3 per stage except at shocks) that is
+  /// round-off, by quadratic convergence; the few cells right at a strong shock iterate on.
+  /// `converged` is false when the last step still moved T by more than the tolerance, or the
+  /// guess or e is out of the trusted range; the caller then uses
+  /// temperature_from_internal_energy (which starts over from the returned T if it is valid).
+  double temperature_from_internal_energy_fixed_steps(double e, double T_guess,
+                                                      bool& converged) const {
+    // `&`, not `&&`: no short-circuit jumps in a vectorised loop.
+    const bool trusted =
+        (T_guess > 0.0) & (T_guess <= kMaxTrustedGuess) & (e >= detail::kAirLow.e0);
+    double T = trusted ? T_guess : 300.0;
+    // Written out three times (not a loop): an inner loop would keep the cell loop scalar.
+    const auto newton_step = [e](double T_in) {
+      const bool low = T_in < detail::kRangeSwitchTemperature;
+      const auto coefficient = [low](double a, double b) { return low ? a : b; };
+      const detail::MixturePolynomial &lo = detail::kAirLow, &hi = detail::kAirHigh;
+      double e_T = coefficient(lo.e[4], hi.e[4]), cv_T = coefficient(lo.cv[4], hi.cv[4]);
+      for (int k = 3; k >= 0; --k) {
+        e_T = coefficient(lo.e[k], hi.e[k]) + T_in * e_T;
+        cv_T = coefficient(lo.cv[k], hi.cv[k]) + T_in * cv_T;
+      }
+      e_T = coefficient(lo.e0, hi.e0) + T_in * e_T;
+      return (e_T - e) / cv_T;
+    };
+    T -= newton_step(T);
+    T -= newton_step(T);
+    const double dT = newton_step(T);
+    T -= dT;
+    converged = trusted & (std::abs(dT) < kRelativeTolerance * T);
     return T;
   }
 

@@ -86,6 +86,7 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm)
   }
   halo_send_.resize(5 * G * (grid.ny + 2 * G));
   face_line_.resize(slab_.nx_local + 1);
+  newton_pending_.resize(slab_.nx_local);
   halo_recv_.resize(halo_send_.size());
   kernel_ = select_kernel();
 }
@@ -211,38 +212,73 @@ void GasSolver::update_primitives(double stage_time) {
   std::visit(
       [&](const auto& gas) {
         const double R = gas.gas_constant();
-        for (int j = 0; j < grid.ny; ++j)
-          for (int i = 0; i < nxl; ++i) {
-            const int c = index(i, j);
+        // Raw pointers: stores through a std::vector member would make GCC reload its data
+        // pointer every iteration and keep the loop scalar.
+        const double *q0 = conserved_[0].data(), *q1 = conserved_[1].data(),
+                     *q2 = conserved_[2].data(), *q3 = conserved_[3].data();
+        const double *alpha_start = alpha_g_start_.data(), *alpha_rate = alpha_g_rate_.data();
+        double *alpha_g = alpha_g_.data(), *rho = rho_.data(), *u = u_.data(), *v = v_.data(),
+               *p = p_.data(), *T = T_.data();
+        unsigned char* pending = newton_pending_.data();
+        const auto internal_energy = [=](int c) {
+          return q3[c] / q0[c] - 0.5 * (u[c] * u[c] + v[c] * v[c]);
+        };
+        for (int j = 0; j < grid.ny; ++j) {
+          const int row = index(0, j);
+          // Vectorised pass: T by a fixed number of Newton steps from the cell's previous T.
+          int unconverged = 0;
+#pragma omp simd reduction(+ : unconverged)
+          for (int c = row; c < row + nxl; ++c) {
             // alpha_g moves linearly over the step at its prescribed rate.
-            const double alpha = alpha_g_start_[c] + since_start * alpha_g_rate_[c];
-            alpha_g_[c] = alpha;
-            const double rho = conserved_[0][c] / alpha;
-            const double u = conserved_[1][c] / conserved_[0][c];
-            const double v = conserved_[2][c] / conserved_[0][c];
-            const double e = conserved_[3][c] / conserved_[0][c] - 0.5 * (u * u + v * v);
-            const double T = gas.temperature_from_internal_energy(e, T_[c]);
-            const double p = rho * R * T;
-            if (!(rho > 0.0 && p > 0.0 && std::isfinite(p) && std::isfinite(u) &&
-                  std::isfinite(v)) &&
-                failure.empty()) {
-              std::ostringstream message;
-              message << "unphysical gas state at t = " << stage_time
-                      << " s in cell (i = " << slab_.i_begin + i << ", j = " << j
-                      << ") at x = " << grid.x_centre(slab_.i_begin + i)
-                      << " m, y = " << grid.y_centre(j) << " m: rho = " << rho
-                      << " kg/m^3, u = " << u << " m/s, v = " << v << " m/s, p = " << p
-                      << " Pa, T = " << T << " K, alpha_g = " << alpha;
-              failure = message.str();
-            }
-            rho_[c] = rho, u_[c] = u, v_[c] = v, p_[c] = p, T_[c] = T;
+            alpha_g[c] = alpha_start[c] + since_start * alpha_rate[c];
+            rho[c] = q0[c] / alpha_g[c];
+            u[c] = q1[c] / q0[c];
+            v[c] = q2[c] / q0[c];
+            bool converged = true;
+            T[c] = gas.temperature_from_internal_energy_fixed_steps(internal_energy(c), T[c],
+                                                                    converged);
+            p[c] = rho[c] * R * T[c];
+            pending[c - row] = !converged;
+            unconverged += !converged;
           }
+          // Cells right at a strong shock (or with bad states) iterate to convergence.
+          if (unconverged > 0)
+            for (int c = row; c < row + nxl; ++c) {
+              if (!pending[c - row]) continue;
+              T[c] = gas.temperature_from_internal_energy(internal_energy(c), T[c]);
+              p[c] = rho[c] * R * T[c];
+            }
+          int unphysical = 0;
+#pragma omp simd reduction(+ : unphysical)
+          for (int c = row; c < row + nxl; ++c)
+            unphysical += !(rho[c] > 0.0 && p[c] > 0.0 && std::isfinite(p[c]) &&
+                            std::isfinite(u[c]) && std::isfinite(v[c]));
+          if (unphysical > 0 && failure.empty()) failure = describe_unphysical_row(j, stage_time);
+        }
       },
       config_.gas);
-  throw_if_any_rank_failed(failure);
   timers_.primitives += wall_seconds() - t0;
+  throw_if_any_rank_failed(failure);
   exchange_halos();
   fill_physical_boundaries();
+}
+
+std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {
+  const Grid& grid = config_.grid;
+  for (int i = 0; i < slab_.nx_local; ++i) {
+    const int c = index(i, j);
+    if (rho_[c] > 0.0 && p_[c] > 0.0 && std::isfinite(p_[c]) && std::isfinite(u_[c]) &&
+        std::isfinite(v_[c]))
+      continue;
+    std::ostringstream message;
+    message << "unphysical gas state at t = " << stage_time
+            << " s in cell (i = " << slab_.i_begin + i << ", j = " << j
+            << ") at x = " << grid.x_centre(slab_.i_begin + i) << " m, y = " << grid.y_centre(j)
+            << " m: rho = " << rho_[c] << " kg/m^3, u = " << u_[c] << " m/s, v = " << v_[c]
+            << " m/s, p = " << p_[c] << " Pa, T = " << T_[c] << " K, alpha_g = " << alpha_g_[c];
+    return message.str();
+  }
+  return "unphysical gas state in row " + std::to_string(j);
 }
 
 void GasSolver::throw_if_any_rank_failed(const std::string& failure) const {

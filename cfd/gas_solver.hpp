@@ -158,6 +158,8 @@ class GasSolver {
 
   void update_primitives(double stage_time);
   void throw_if_any_rank_failed(const std::string& failure) const;
+  // The message naming the first unphysical cell of local row j.
+  std::string describe_unphysical_row(int j, double stage_time) const;
   void exchange_halos();
   void fill_physical_boundaries();
   void residual();
@@ -177,6 +179,7 @@ class GasSolver {
   std::vector<double> source_mx_, source_my_, source_e_;
   std::vector<double> halo_send_, halo_recv_;
   FaceLine face_line_;
+  std::vector<unsigned char> newton_pending_;  // per cell of a row: T(e) still to iterate
   std::array<std::array<double, 4>, 4> boundary_rate_{},
       boundary_inflow_{};  // [side][mass..energy]
   std::array<double, 4> source_rate_{}, source_integral_{};
