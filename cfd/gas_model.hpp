@@ -113,6 +113,24 @@ constexpr MixturePolynomial make_continuous_high_range() {
 
 inline constexpr MixturePolynomial kAirHigh = make_continuous_high_range();
 
+/// cv(T) and e(T) of air from the range containing T, each coefficient picked by a select rather
+/// than the polynomial by reference: loops over cells, faces or parcels then vectorise. Same
+/// Horner order as MixturePolynomial, so the values are the same to the bit.
+inline double air_cv(double T) {
+  const bool low = T < kRangeSwitchTemperature;
+  const auto coefficient = [low](double a, double b) { return low ? a : b; };
+  double cv = coefficient(kAirLow.cv[4], kAirHigh.cv[4]);
+  for (int k = 3; k >= 0; --k) cv = coefficient(kAirLow.cv[k], kAirHigh.cv[k]) + T * cv;
+  return cv;
+}
+inline double air_internal_energy(double T) {
+  const bool low = T < kRangeSwitchTemperature;
+  const auto coefficient = [low](double a, double b) { return low ? a : b; };
+  double e = coefficient(kAirLow.e[4], kAirHigh.e[4]);
+  for (int k = 3; k >= 0; --k) e = coefficient(kAirLow.e[k], kAirHigh.e[k]) + T * e;
+  return coefficient(kAirLow.e0, kAirHigh.e0) + T * e;
+}
+
 }  // namespace detail
 
 /// Thermally perfect air: O2:N2 = 1:3.76 molar, frozen composition, cp(T) from NASA-7
@@ -123,10 +141,10 @@ inline constexpr MixturePolynomial kAirHigh = make_continuous_high_range();
 class ThermallyPerfectAir {
  public:
   double gas_constant() const { return detail::kGasConstantAir; }
-  double cv(double T) const { return polynomial_for(T).cv_at(T); }
+  double cv(double T) const { return detail::air_cv(T); }
   double cp(double T) const { return cv(T) + detail::kGasConstantAir; }
   double gamma_at(double T) const { return cp(T) / cv(T); }
-  double internal_energy(double T) const { return polynomial_for(T).e_at(T); }
+  double internal_energy(double T) const { return detail::air_internal_energy(T); }
   double enthalpy(double T) const { return internal_energy(T) + detail::kGasConstantAir * T; }
   /// Frozen sound speed (composition fixed, so frozen = equilibrium).
   double sound_speed(double T) const {
@@ -141,8 +159,7 @@ class ThermallyPerfectAir {
     if (!(e >= detail::kAirLow.e0)) return std::numeric_limits<double>::quiet_NaN();
     double T = (T_guess > 0.0 && T_guess <= kMaxTrustedGuess) ? T_guess : constant_cv_estimate(e);
     for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-      const detail::MixturePolynomial& poly = polynomial_for(T);
-      const double dT = (poly.e_at(T) - e) / poly.cv_at(T);
+      const double dT = newton_step(e, T);
       T -= dT;
       if (std::abs(dT) < kRelativeTolerance * T) break;
     }
@@ -162,21 +179,9 @@ class ThermallyPerfectAir {
         (T_guess > 0.0) & (T_guess <= kMaxTrustedGuess) & (e >= detail::kAirLow.e0);
     double T = trusted ? T_guess : 300.0;
     // Written out three times (not a loop): an inner loop would keep the cell loop scalar.
-    const auto newton_step = [e](double T_in) {
-      const bool low = T_in < detail::kRangeSwitchTemperature;
-      const auto coefficient = [low](double a, double b) { return low ? a : b; };
-      const detail::MixturePolynomial &lo = detail::kAirLow, &hi = detail::kAirHigh;
-      double e_T = coefficient(lo.e[4], hi.e[4]), cv_T = coefficient(lo.cv[4], hi.cv[4]);
-      for (int k = 3; k >= 0; --k) {
-        e_T = coefficient(lo.e[k], hi.e[k]) + T_in * e_T;
-        cv_T = coefficient(lo.cv[k], hi.cv[k]) + T_in * cv_T;
-      }
-      e_T = coefficient(lo.e0, hi.e0) + T_in * e_T;
-      return (e_T - e) / cv_T;
-    };
-    T -= newton_step(T);
-    T -= newton_step(T);
-    const double dT = newton_step(T);
+    T -= newton_step(e, T);
+    T -= newton_step(e, T);
+    const double dT = newton_step(e, T);
     T -= dT;
     converged = trusted & (std::abs(dT) < kRelativeTolerance * T);
     return T;
@@ -190,8 +195,9 @@ class ThermallyPerfectAir {
   // Far above 6000 K the extrapolated cv falls (negative near 9950 K): never start there.
   static constexpr double kMaxTrustedGuess = 8000.0;
 
-  static const detail::MixturePolynomial& polynomial_for(double T) {
-    return T < detail::kRangeSwitchTemperature ? detail::kAirLow : detail::kAirHigh;
+  /// Newton correction for e(T) = e: (e(T) - e) / cv(T).
+  static double newton_step(double e, double T) {
+    return (detail::air_internal_energy(T) - e) / detail::air_cv(T);
   }
 
   /// Constant-cv (calorically perfect) estimate about 300 K, clamped to the fitted range so a
