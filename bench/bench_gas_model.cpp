@@ -60,6 +60,29 @@ void BM_TemperatureFromEnergy_ThermallyPerfect_ColdStart(benchmark::State& state
   temperature_from_energy(state, cfd::ThermallyPerfectAir{}, false);
 }
 
+/// The solver's vectorised variant: three fixed Newton steps per cell in an `omp simd` loop
+/// (warm start, so every cell converges and no cell needs the iterating fall-back).
+void BM_TemperatureFromEnergy_ThermallyPerfect_FixedStepsVectorised(benchmark::State& state) {
+  const cfd::ThermallyPerfectAir air;
+  const Cells<cfd::ThermallyPerfectAir> cells(air);
+  std::vector<double> T_out(kCells);
+  const int n = static_cast<int>(kCells);
+  int unconverged = 0;
+  for (auto _ : state) {
+#pragma omp simd reduction(+ : unconverged)
+    for (int i = 0; i < n; ++i) {
+      bool converged = true;
+      T_out[i] = air.temperature_from_internal_energy_fixed_steps(cells.e[i], cells.guess[i],
+                                                                  converged);
+      unconverged += !converged;
+    }
+    benchmark::DoNotOptimize(T_out.data());
+    benchmark::ClobberMemory();
+  }
+  if (unconverged > 0) state.SkipWithError("a warm-started cell did not converge in three steps");
+  set_time_per_call(state);
+}
+
 /// The forward direction, for scale: one polynomial evaluation.
 void BM_InternalEnergy_ThermallyPerfect(benchmark::State& state) {
   const cfd::ThermallyPerfectAir air;
@@ -93,6 +116,7 @@ void BM_AirTransport(benchmark::State& state) {
 BENCHMARK(BM_TemperatureFromEnergy_CaloricallyPerfect);
 BENCHMARK(BM_TemperatureFromEnergy_ThermallyPerfect_WarmStart);
 BENCHMARK(BM_TemperatureFromEnergy_ThermallyPerfect_ColdStart);
+BENCHMARK(BM_TemperatureFromEnergy_ThermallyPerfect_FixedStepsVectorised);
 BENCHMARK(BM_InternalEnergy_ThermallyPerfect);
 BENCHMARK(BM_AirTransport);
 
