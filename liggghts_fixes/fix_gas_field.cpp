@@ -19,13 +19,26 @@ FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
   // The prescribed subclass parses its own keywords and calls parse_nz_keyword for nz.
   if (std::strcmp(style, "gas/field/external") != 0) return;
   for (int iarg = 3; iarg < narg;) {
-    const int used = parse_nz_keyword(narg, arg, iarg);
+    int used = parse_nz_keyword(narg, arg, iarg);
+    if (used == 0) used = parse_sample_keyword(narg, arg, iarg);
     if (used == 0) {
       const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";
       error->fix_error(FLERR, this, msg.c_str());
     }
     iarg += used;
   }
+}
+
+int FixGasField::parse_sample_keyword(int narg, char** arg, int iarg) {
+  if (std::strcmp(arg[iarg], "sample") != 0) return 0;
+  require_values(error, this, narg, arg, iarg, 1);
+  const std::string value = arg[iarg + 1];
+  if (value != "every_step" && value != "on_update") {
+    const std::string msg = "keyword 'sample' expects every_step or on_update, got '" + value + "'";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
+  sample_every_step_ = value == "every_step";
+  return 2;
 }
 
 int FixGasField::parse_nz_keyword(int narg, char** arg, int iarg) {
@@ -63,12 +76,24 @@ void FixGasField::refresh_nz() {
   nz_per_atom_ = nz_fix_ ? nz_fix_->vector_atom : nullptr;
 }
 
+bool FixGasField::cache_holds_local_parcels() const {
+  const int nlocal = atom->nlocal;
+  if (cache_tags_.size() != static_cast<std::size_t>(nlocal)) return false;
+  const LAMMPS_NS::tagint* tag = atom->tag;
+  bool same = true;
+  for (int i = 0; i < nlocal; ++i) same &= tag[i] == cache_tags_[i];
+  return same;
+}
+
 const GasAtPoint* FixGasField::gas_at_local_parcels() {
   const int nlocal = atom->nlocal;
   refresh_nz();
-  if (cache_valid_ && cache_step_ == update->ntimestep &&
-      cache_.size() == static_cast<std::size_t>(nlocal)) {
-    return cache_.data();
+  if (cache_valid_ && cache_.size() == static_cast<std::size_t>(nlocal)) {
+    if (cache_step_ == update->ntimestep) return cache_.data();
+    if (!sample_every_step_ && cache_holds_local_parcels()) {
+      cache_step_ = update->ntimestep;
+      return cache_.data();
+    }
   }
   if (!field_) {
     error->fix_error(FLERR, this,
@@ -77,6 +102,7 @@ const GasAtPoint* FixGasField::gas_at_local_parcels() {
   }
   cache_.resize(static_cast<std::size_t>(nlocal));
   if (nlocal > 0) field_->sample(nlocal, atom->x[0], cache_.data());
+  if (!sample_every_step_) cache_tags_.assign(atom->tag, atom->tag + nlocal);
   cache_step_ = update->ntimestep;
   cache_valid_ = true;
   return cache_.data();

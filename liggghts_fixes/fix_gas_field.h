@@ -1,11 +1,14 @@
 // Fix style gas/field/external: the point where a gas field meets the LIGGGHTS parcels.
 //
-//   fix ID group gas/field/external [nz value | nz property NAME]
+//   fix ID group gas/field/external [nz value | nz property NAME] [sample every_step | on_update]
 //
 // It holds a (non-owning) GasField pointer that C++ code attaches after the script has created
-// the fix, samples it once per DEM step at the local parcels into a per-atom cache that every
-// force/heat fix naming this ID reads, and carries the coarse-graining multiplicity n_z (real
-// particles per parcel) that those fixes apply to the exchange they accumulate.
+// the fix, samples it at the local parcels into a per-atom cache that every force/heat fix
+// naming this ID reads, and carries the coarse-graining multiplicity n_z (real particles per
+// parcel) that those fixes apply to the exchange they accumulate. `sample every_step` (default)
+// re-samples at each DEM step; `sample on_update` only when the field has changed
+// (invalidate_cache(), which the coupling calls after each gas step) or the rank's parcels have
+// changed (created, lost, migrated or re-sorted).
 // gas/field/prescribed (fix_gas_field_prescribed.h) is the same fix with a built-in field.
 #pragma once
 
@@ -55,10 +58,16 @@ class FixGasField : public LAMMPS_NS::Fix {
 
  private:
   void refresh_nz();
+  // `sample every_step | on_update` (gas/field/external only); returns the arguments consumed.
+  int parse_sample_keyword(int narg, char** arg, int iarg);
+  // True if the local parcels are the ones (same IDs, same order) the cache was sampled for.
+  bool cache_holds_local_parcels() const;
 
   const GasField* field_ = nullptr;
   std::vector<GasAtPoint> cache_;
+  std::vector<LAMMPS_NS::tagint> cache_tags_;  // atom IDs of the cached rows (sample on_update)
   bool cache_valid_ = false;
+  bool sample_every_step_ = true;
   LAMMPS_NS::bigint cache_step_ = -1;
 
   double nz_value_ = 1.0;

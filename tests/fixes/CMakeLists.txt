@@ -64,5 +64,7 @@ bad_argument_test(field_missing "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5
                   "Fix gas/field/prescribed \\(id gas2\\): keywords 'u', 'p' and 'T' are required")
 bad_argument_test(field_nz "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz 0"
                   "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' expects a positive")
+bad_argument_test(external_sample "fix ext2 all gas/field/external sample sometimes"
+                  "Fix gas/field/external \\(id ext2\\): keyword 'sample' expects every_step or on_update")
 bad_argument_test(external_unattached "fix d2 all gas/drag ext"
                   "no gas field attached")

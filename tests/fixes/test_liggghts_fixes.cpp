@@ -513,6 +513,47 @@ TEST(ExternalField, CouplingAttachesItsOwnField) {
   EXPECT_EQ(field.calls, 2 * 11);
 }
 
+// `sample on_update`: the field is sampled again only when the coupling says it changed or the
+// rank's parcels changed; in between the parcels see the gas of the last sample.
+TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
+  struct CountingField final : cfddem::GasField {
+    void sample(int n, const double* /*x*/, cfddem::GasAtPoint* out) const override {
+      last_n = n;
+      for (int i = 0; i < n; ++i) {
+        out[i] = cfddem::GasAtPoint{};
+        out[i].rho = 1.2, out[i].u[0] = speed, out[i].p = 1e5, out[i].T = 300.0;
+        out[i].mu = 1.8e-5, out[i].kappa = 0.026, out[i].sound_speed = 347.0;
+      }
+      ++batches;
+    }
+    double speed = 10.0;
+    mutable long batches = 0;
+    mutable int last_n = 0;
+  } field;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.0, -0.02, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({"fix gas all gas/field/external nz 10 sample on_update",
+            "fix drag all gas/drag gas law stokes", "fix integr all nve/sphere"});
+  cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
+  gas->attach(&field);
+  dem.cmd("run 10");
+  EXPECT_EQ(field.batches, 1);  // setup; the 10 steps reuse it
+  field.speed = -10.0;          // a new gas state the fix does not know of yet
+  dem.cmd("run 5 pre no post no");
+  EXPECT_EQ(field.batches, 1);
+  EXPECT_GT(dem.velocities()[0], 0.0);  // still accelerated by the old +10 m/s
+  gas->invalidate_cache();              // what the coupling does after each gas step
+  dem.cmd("run 5 pre no post no");
+  EXPECT_EQ(field.batches, 2);
+  // A new parcel (the run's set-up re-samples too): the sample covers all three.
+  for (const auto& l : parcel(3, 0.03, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmd("run 4");
+  EXPECT_EQ(field.batches, 3);
+  EXPECT_EQ(field.last_n, 3);
+}
+
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
 
 namespace {
