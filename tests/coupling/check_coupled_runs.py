@@ -20,9 +20,13 @@ BOX = os.path.join(HERE, "cases", "box.toml")
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"]
 
 
+# Settings every run of the current check adds (sample_on_update sets it).
+COMMON_SETTINGS = []
+
+
 def run(build, out, *settings, ranks=1, case=BOX, expect_exit=0):
     command = [os.path.join(build, "cfddem"), case, "--out", out]
-    for setting in settings:
+    for setting in COMMON_SETTINGS + list(settings):
         command += ["--set", setting]
     if ranks == 2:
         command = MPIRUN + command
@@ -222,9 +226,18 @@ def bad_inputs(build, out):
     check("fewer than 2 columns" in result.stderr, "bad parallel.x_cuts refused: " + result.stderr.strip()[:120])
 
 
+def sample_on_update(build, out):
+    """`sample on_update` (the gas sampled once per gas step): the exchange is still exactly what
+    the gas loses, total energy closes to the same bound, and 1 vs 2 ranks agree."""
+    COMMON_SETTINGS.append("dem.variables.sample=on_update")
+    drag_momentum_exact(build, os.path.join(out, "momentum"))
+    energy_total(build, os.path.join(out, "energy"))
+    ranks_dilute(build, os.path.join(out, "ranks"))
+
+
 CHECKS = {f.__name__: f for f in (drag_momentum_exact, drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
-                                  bad_inputs)}
+                                  bad_inputs, sample_on_update)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
