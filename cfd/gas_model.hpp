@@ -28,6 +28,12 @@ struct CaloricallyPerfectGas {
   double temperature_from_internal_energy(double e, double /*T_guess*/) const {
     return e * (gamma - 1.0) / R;
   }
+  /// The same for vectorised loops over cells (see ThermallyPerfectAir); always converged.
+  double temperature_from_internal_energy_fixed_steps(double e, double T_guess,
+                                                      bool& converged) const {
+    converged = true;
+    return temperature_from_internal_energy(e, T_guess);
+  }
 };
 
 namespace detail {
@@ -107,6 +113,24 @@ constexpr MixturePolynomial make_continuous_high_range() {
 
 inline constexpr MixturePolynomial kAirHigh = make_continuous_high_range();
 
+/// cv(T) and e(T) of air from the range containing T, each coefficient picked by a select rather
+/// than the polynomial by reference: loops over cells, faces or parcels then vectorise. Same
+/// Horner order as MixturePolynomial, so the values are the same to the bit.
+inline double air_cv(double T) {
+  const bool low = T < kRangeSwitchTemperature;
+  const auto coefficient = [low](double a, double b) { return low ? a : b; };
+  double cv = coefficient(kAirLow.cv[4], kAirHigh.cv[4]);
+  for (int k = 3; k >= 0; --k) cv = coefficient(kAirLow.cv[k], kAirHigh.cv[k]) + T * cv;
+  return cv;
+}
+inline double air_internal_energy(double T) {
+  const bool low = T < kRangeSwitchTemperature;
+  const auto coefficient = [low](double a, double b) { return low ? a : b; };
+  double e = coefficient(kAirLow.e[4], kAirHigh.e[4]);
+  for (int k = 3; k >= 0; --k) e = coefficient(kAirLow.e[k], kAirHigh.e[k]) + T * e;
+  return coefficient(kAirLow.e0, kAirHigh.e0) + T * e;
+}
+
 }  // namespace detail
 
 /// Thermally perfect air: O2:N2 = 1:3.76 molar, frozen composition, cp(T) from NASA-7
@@ -117,10 +141,10 @@ inline constexpr MixturePolynomial kAirHigh = make_continuous_high_range();
 class ThermallyPerfectAir {
  public:
   double gas_constant() const { return detail::kGasConstantAir; }
-  double cv(double T) const { return polynomial_for(T).cv_at(T); }
+  double cv(double T) const { return detail::air_cv(T); }
   double cp(double T) const { return cv(T) + detail::kGasConstantAir; }
   double gamma_at(double T) const { return cp(T) / cv(T); }
-  double internal_energy(double T) const { return polynomial_for(T).e_at(T); }
+  double internal_energy(double T) const { return detail::air_internal_energy(T); }
   double enthalpy(double T) const { return internal_energy(T) + detail::kGasConstantAir * T; }
   /// Frozen sound speed (composition fixed, so frozen = equilibrium).
   double sound_speed(double T) const {
@@ -135,11 +159,31 @@ class ThermallyPerfectAir {
     if (!(e >= detail::kAirLow.e0)) return std::numeric_limits<double>::quiet_NaN();
     double T = (T_guess > 0.0 && T_guess <= kMaxTrustedGuess) ? T_guess : constant_cv_estimate(e);
     for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-      const detail::MixturePolynomial& poly = polynomial_for(T);
-      const double dT = (poly.e_at(T) - e) / poly.cv_at(T);
+      const double dT = newton_step(e, T);
       T -= dT;
       if (std::abs(dT) < kRelativeTolerance * T) break;
     }
+    return T;
+  }
+
+  /// Branch-free variant for vectorised loops over cells: exactly three Newton steps from T_guess.
+  /// From the cell's previous temperature (moved by < 1e-3 per stage except at shocks) that is
+  /// round-off, by quadratic convergence; the few cells right at a strong shock iterate on.
+  /// `converged` is false when the last step still moved T by more than the tolerance, or the
+  /// guess or e is out of the trusted range; the caller then uses
+  /// temperature_from_internal_energy (which starts over from the returned T if it is valid).
+  double temperature_from_internal_energy_fixed_steps(double e, double T_guess,
+                                                      bool& converged) const {
+    // `&`, not `&&`: no short-circuit jumps in a vectorised loop.
+    const bool trusted =
+        (T_guess > 0.0) & (T_guess <= kMaxTrustedGuess) & (e >= detail::kAirLow.e0);
+    double T = trusted ? T_guess : 300.0;
+    // Written out three times (not a loop): an inner loop would keep the cell loop scalar.
+    T -= newton_step(e, T);
+    T -= newton_step(e, T);
+    const double dT = newton_step(e, T);
+    T -= dT;
+    converged = trusted & (std::abs(dT) < kRelativeTolerance * T);
     return T;
   }
 
@@ -151,8 +195,9 @@ class ThermallyPerfectAir {
   // Far above 6000 K the extrapolated cv falls (negative near 9950 K): never start there.
   static constexpr double kMaxTrustedGuess = 8000.0;
 
-  static const detail::MixturePolynomial& polynomial_for(double T) {
-    return T < detail::kRangeSwitchTemperature ? detail::kAirLow : detail::kAirHigh;
+  /// Newton correction for e(T) = e: (e(T) - e) / cv(T).
+  static double newton_step(double e, double T) {
+    return (detail::air_internal_energy(T) - e) / detail::air_cv(T);
   }
 
   /// Constant-cv (calorically perfect) estimate about 300 K, clamped to the fitted range so a
