@@ -72,8 +72,8 @@ void BM_TemperatureFromEnergy_ThermallyPerfect_FixedStepsVectorised(benchmark::S
 #pragma omp simd reduction(+ : unconverged)
     for (int i = 0; i < n; ++i) {
       bool converged = true;
-      T_out[i] = air.temperature_from_internal_energy_fixed_steps(cells.e[i], cells.guess[i],
-                                                                  converged);
+      T_out[i] =
+          air.temperature_from_internal_energy_fixed_steps(cells.e[i], cells.guess[i], converged);
       unconverged += !converged;
     }
     benchmark::DoNotOptimize(T_out.data());

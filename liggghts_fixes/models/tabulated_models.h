@@ -24,7 +24,7 @@ namespace cfddem::models {
 template <int Columns>
 class OctaveGridTable {
  public:
-  static constexpr int kMantissaBits = 7;          // 128 cells per octave
+  static constexpr int kMantissaBits = 7;            // 128 cells per octave
   static constexpr int kShift = 52 - kMantissaBits;  // fraction bits within a cell
 
   // Nodes over [2^min_exponent, 2^max_exponent]; f(Re, out) writes the Columns values at Re.
