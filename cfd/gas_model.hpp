@@ -113,22 +113,22 @@ constexpr MixturePolynomial make_continuous_high_range() {
 
 inline constexpr MixturePolynomial kAirHigh = make_continuous_high_range();
 
-/// cv(T) and e(T) of air from the range containing T, each coefficient picked by a select rather
-/// than the polynomial by reference: loops over cells, faces or parcels then vectorise. Same
-/// Horner order as MixturePolynomial, so the values are the same to the bit.
+/// c[0] + T (c[1] + T (c[2] + T (c[3] + T c[4]))) with every coefficient picked from the low or
+/// the high range by a select rather than the polynomial by reference: loops over cells, faces or
+/// parcels then vectorise. Same Horner order as MixturePolynomial, so the same values to the bit.
+inline double horner_in_range(bool low, const double (&low_c)[5], const double (&high_c)[5],
+                              double T) {
+  double sum = low ? low_c[4] : high_c[4];
+  for (int k = 3; k >= 0; --k) sum = (low ? low_c[k] : high_c[k]) + T * sum;
+  return sum;
+}
+/// cv(T) and e(T) of air from the range containing T.
 inline double air_cv(double T) {
-  const bool low = T < kRangeSwitchTemperature;
-  const auto coefficient = [low](double a, double b) { return low ? a : b; };
-  double cv = coefficient(kAirLow.cv[4], kAirHigh.cv[4]);
-  for (int k = 3; k >= 0; --k) cv = coefficient(kAirLow.cv[k], kAirHigh.cv[k]) + T * cv;
-  return cv;
+  return horner_in_range(T < kRangeSwitchTemperature, kAirLow.cv, kAirHigh.cv, T);
 }
 inline double air_internal_energy(double T) {
   const bool low = T < kRangeSwitchTemperature;
-  const auto coefficient = [low](double a, double b) { return low ? a : b; };
-  double e = coefficient(kAirLow.e[4], kAirHigh.e[4]);
-  for (int k = 3; k >= 0; --k) e = coefficient(kAirLow.e[k], kAirHigh.e[k]) + T * e;
-  return coefficient(kAirLow.e0, kAirHigh.e0) + T * e;
+  return (low ? kAirLow.e0 : kAirHigh.e0) + T * horner_in_range(low, kAirLow.e, kAirHigh.e, T);
 }
 
 }  // namespace detail
