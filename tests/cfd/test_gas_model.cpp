@@ -161,6 +161,35 @@ TEST(ThermallyPerfectAir, TemperatureFromEnergiesWithinAMillijouleOfTheRangeSwit
   }
 }
 
+// The solver's vectorised variant: three Newton steps and a flag. Warm starts (the previous
+// stage's T, here within 1 %) must converge to the iterating version's T; a cold start or a
+// shock-sized jump must say it has not, and bad guesses or energies must never claim it has.
+TEST(ThermallyPerfectAir, FixedStepTemperatureConvergesFromWarmStartsAndFlagsTheRest) {
+  const ThermallyPerfectAir air;
+  for (double T = 200.0; T <= 5000.0; T += 13.7) {
+    const double e = air.internal_energy(T);
+    for (double warm : {0.99 * T, 0.999 * T, T, 1.001 * T, 1.01 * T}) {
+      bool converged = false;
+      const double T_fixed = air.temperature_from_internal_energy_fixed_steps(e, warm, converged);
+      EXPECT_TRUE(converged) << "T = " << T << ", guess = " << warm;
+      EXPECT_NEAR(T_fixed, air.temperature_from_internal_energy(e, warm), 1e-12 * T);
+    }
+  }
+  const double e_hot = air.internal_energy(2500.0);
+  bool converged = true;
+  air.temperature_from_internal_energy_fixed_steps(e_hot, 300.0, converged);  // a strong shock
+  EXPECT_FALSE(converged);
+  for (double bad_guess : {0.0, -5.0, 1e7, std::numeric_limits<double>::quiet_NaN()}) {
+    converged = true;
+    air.temperature_from_internal_energy_fixed_steps(e_hot, bad_guess, converged);
+    EXPECT_FALSE(converged) << "guess = " << bad_guess;
+  }
+  converged = true;
+  air.temperature_from_internal_energy_fixed_steps(air.internal_energy(0.0) - 1.0, 300.0,
+                                                   converged);
+  EXPECT_FALSE(converged);
+}
+
 TEST(ThermallyPerfectAir, NoTemperatureBelowZeroKelvinEnergy) {
   const ThermallyPerfectAir air;
   const double e_at_0K = air.internal_energy(0.0);
