@@ -554,6 +554,38 @@ TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
   EXPECT_EQ(field.last_n, 3);
 }
 
+// `sample on_update` also re-samples, without being told, when LIGGGHTS re-orders the parcels
+// (here its spatial sort, every step: parcel 1 moves past parcel 2 into a lower bin along x, in
+// the same y and z bin row, 0.95 mm apart in y so that they do not touch).
+TEST(ExternalField, SampleOnUpdateResamplesWhenTheParcelsAreReordered) {
+  struct CountingField final : cfddem::GasField {
+    void sample(int n, const double* /*x*/, cfddem::GasAtPoint* out) const override {
+      for (int i = 0; i < n; ++i) {
+        out[i] = cfddem::GasAtPoint{};
+        out[i].rho = 1.2, out[i].p = 1e5, out[i].T = 300.0;
+        out[i].mu = 1.8e-5, out[i].kappa = 0.026, out[i].sound_speed = 347.0;
+      }
+      ++batches;
+    }
+    mutable long batches = 0;
+  } field;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-5));
+  for (const auto& l : parcel(1, 0.0025, 0.00003, 0.0, -20.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.0012, 0.00098, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({"atom_modify sort 1 0.001", "neigh_modify every 1 delay 0 check no",
+            "fix gas all gas/field/external nz 10 sample on_update",
+            "fix drag all gas/drag gas law stokes", "fix integr all nve/sphere"});
+  cfddem::FixGasField::find(dem.lmp(), "gas")->attach(&field);
+  dem.cmd("run 1");
+  const long after_setup = field.batches;
+  const std::vector<double> before = dem.positions();
+  dem.cmd("run 10 pre no post no");
+  ASSERT_LT(dem.positions()[0], before[3] - 5e-4) << "parcel 1 did not pass parcel 2";
+  EXPECT_GT(field.batches, after_setup);      // the re-sort changed the order at least once
+  EXPECT_LE(field.batches, after_setup + 2);  // but not every step
+}
+
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
 
 namespace {
