@@ -42,6 +42,11 @@ CFD_INLINE FaceState face_state(const Gas& gas, double rho, double u, double v, 
 
 double wall_seconds() { return MPI_Wtime(); }
 
+/// The state the solver accepts: positive density and pressure, finite pressure and velocity.
+CFD_INLINE bool physical_state(double rho, double u, double v, double p) {
+  return rho > 0.0 && p > 0.0 && std::isfinite(p) && std::isfinite(u) && std::isfinite(v);
+}
+
 template <class Reconstructor>
 Reconstructor make_reconstructor(const Numerics& numerics) {
   if constexpr (std::is_same_v<Reconstructor, MusclMinmod>)
@@ -251,8 +256,7 @@ void GasSolver::update_primitives(double stage_time) {
           int unphysical = 0;
 #pragma omp simd reduction(+ : unphysical)
           for (int c = row; c < row + nxl; ++c)
-            unphysical += !(rho[c] > 0.0 && p[c] > 0.0 && std::isfinite(p[c]) &&
-                            std::isfinite(u[c]) && std::isfinite(v[c]));
+            unphysical += !physical_state(rho[c], u[c], v[c], p[c]);
           if (unphysical > 0 && failure.empty()) failure = describe_unphysical_row(j, stage_time);
         }
       },
@@ -267,9 +271,7 @@ std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {
   const Grid& grid = config_.grid;
   for (int i = 0; i < slab_.nx_local; ++i) {
     const int c = index(i, j);
-    if (rho_[c] > 0.0 && p_[c] > 0.0 && std::isfinite(p_[c]) && std::isfinite(u_[c]) &&
-        std::isfinite(v_[c]))
-      continue;
+    if (physical_state(rho_[c], u_[c], v_[c], p_[c])) continue;
     std::ostringstream message;
     message << "unphysical gas state at t = " << stage_time
             << " s in cell (i = " << slab_.i_begin + i << ", j = " << j
