@@ -70,33 +70,39 @@ void FixGasDrag::setup(int /*vflag*/) {
 }
 
 // inline: GCC left it out of line (two callers), a call per parcel and step.
-inline void FixGasDrag::apply_force(int i, double F[3]) {
+inline void FixGasDrag::apply_force(const StepArrays& a, int i, double F[3]) {
   // F = K (u_g - u_p) with the parcel's current velocity: between refreshes only K and u_g are
   // frozen, so the drag still follows the parcel's acceleration step by step.
-  double* c = current_row(i);
-  const double* vi = atom->v[i];
-  double* fi = atom->f[i];
-  for (int k = 0; k < 3; ++k) F[k] = c[kCoefficient] * (c[kUgx + k] - vi[k]);
+  double* c = a.row(i);
+  const double* u_p = a.v + 3 * i;
+  double* f = a.f + 3 * i;
+  const double K = c[kCoefficient];
+  for (int k = 0; k < 3; ++k) F[k] = K * (c[kUgx + k] - u_p[k]);
   for (int k = 0; k < 3; ++k) {
     c[kFx + k] = F[k];
-    fi[k] += F[k];
+    f[k] += F[k];
   }
 }
 
 void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
   refresh_coefficients(index, n, gas);
+  const StepArrays a = step_arrays();
   double F[3];
-  for (int j = 0; j < n; ++j) apply_force(index[j], F);
+  for (int j = 0; j < n; ++j) apply_force(a, index[j], F);
 }
 
 void FixGasDrag::post_force(int /*vflag*/) {
   if (refresh_due()) last_refresh_step_ = update->ntimestep;
+  const StepArrays a = step_arrays();
   for_each_parcel([this](const int* index, int n,
                          const GasAtPoint* gas) { refresh_coefficients(index, n, gas); },
-                  [this](int i, double nz) {
-                    double F[3];
-                    apply_force(i, F);
-                    accumulate_force(i, nz, F);
+                  [this, &a](int first, int last) {
+                    for (int i = first; i < last; ++i) {
+                      if (!a.in_group(i)) continue;
+                      double F[3];
+                      apply_force(a, i, F);
+                      accumulate_force(a.exchange(i), a.nz(i), F, a.v + 3 * i);
+                    }
                   });
 }
 

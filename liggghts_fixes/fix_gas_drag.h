@@ -35,7 +35,7 @@ class FixGasDrag : public FixGasExchange {
   // current velocities; stores u_g.
   void refresh_coefficients(const int* index, int n, const GasAtPoint* gas);
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.
-  void apply_force(int i, double F[3]);
+  void apply_force(const StepArrays& a, int i, double F[3]);
 
   models::DragLaw law_ = models::DragLaw::ling;
   LAMMPS_NS::bigint last_refresh_step_ = -1;

@@ -11,6 +11,7 @@
 #include "lammps.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 // clang-format on
 
@@ -127,9 +128,22 @@ void FixGasExchange::reset_exchange() {
   global_sums_count_ = -1;
 }
 
+FixGasExchange::StepArrays FixGasExchange::step_arrays() const {
+  if (atom->nlocal == 0) return {};  // the arrays may not be allocated yet
+  return {atom->mask,      groupbit,     atom->v[0],           atom->f[0],
+          peratom_[0],     n_columns_,   n_current_,           field_->nz_per_atom(),
+          field_->nz_value()};
+}
+
+bool FixGasExchange::parcels_may_have_changed() const {
+  return neighbor->ago == 0 || last_step_ <= update->firststep ||
+         update->ntimestep != last_step_ + 1 || atom->nlocal != nlocal_at_last_step_;
+}
+
 void FixGasExchange::count_step() {
   ++steps_accumulated_;
   last_step_ = update->ntimestep;
+  nlocal_at_last_step_ = atom->nlocal;
   global_sums_count_ = -1;
 }
 

@@ -21,6 +21,7 @@
 // clang-format on
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -83,20 +84,40 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
   static constexpr int kBlock = 64;
 
-  // One post_force pass over the group's local parcels: on refresh steps block by block,
-  // refresh(index, n, gas) for the block's n parcels, then step(i, n_z) for each of them;
-  // between refreshes step(i, n_z) for every parcel, after refresh(&i, 1, gas) for a parcel not
-  // evaluated yet. Then counts the step. Refreshing a block at a time lets the refresh gather
-  // its inputs into short contiguous arrays and compute in loops the compiler vectorises. A
-  // template so that the lambdas inline into the loop.
-  template <class RefreshBlock, class Step>
-  void for_each_parcel(RefreshBlock&& refresh, Step&& step);
-  // Exchange of a force F acting on parcel i this step: Σ n_z F and Σ n_z F·u_p.
-  void accumulate_force(int i, double nz, const double F[3]) {
-    double* e = peratom_[i] + n_current_;
-    const double* vi = atom->v[i];
+  // What a per-step pass reads and writes, hoisted out of its loop. LIGGGHTS' per-atom vectors
+  // and the fix's rows are contiguous (v[i][k] = v[0][3 i + k]), so the pass indexes flat arrays
+  // and the compiler need not reload a row pointer per parcel.
+  struct StepArrays {
+    const int* mask = nullptr;
+    int groupbit = 0;
+    const double* v = nullptr;  // 3 per atom
+    double* f = nullptr;        // 3 per atom
+    double* rows = nullptr;     // row_stride per atom: current columns, then exchange columns
+    int row_stride = 0, exchange_offset = 0;
+    const double* nz_atom = nullptr;  // nullptr: n_z is nz_const for every parcel
+    double nz_const = 1.0;
+
+    bool in_group(int i) const { return (mask[i] & groupbit) != 0; }
+    double* row(int i) const { return rows + static_cast<std::ptrdiff_t>(i) * row_stride; }
+    double* exchange(int i) const { return row(i) + exchange_offset; }
+    double nz(int i) const { return nz_atom ? nz_atom[i] : nz_const; }
+  };
+  // Valid until the atom arrays next change (all null while there are no local atoms).
+  StepArrays step_arrays() const;
+
+  // One post_force pass over the local parcels, block by block of kBlock consecutive atoms: on
+  // refresh steps refresh(index, n, gas) for the block's n group members, then step(first, last)
+  // over the block's atoms [first, last) (step skips atoms outside the group); between
+  // refreshes step() only, after refresh() for parcels not evaluated yet. Refreshing a block at
+  // a time lets the refresh gather its inputs into short contiguous arrays and compute in loops
+  // the compiler vectorises. A template so that the lambdas inline into the loop.
+  template <class RefreshBlock, class StepRange>
+  void for_each_parcel(RefreshBlock&& refresh, StepRange&& step);
+  // Exchange of a force F acting this step on a parcel with velocity u_p, into its exchange
+  // columns e: Σ n_z F and Σ n_z F·u_p.
+  static void accumulate_force(double* e, double nz, const double F[3], const double u_p[3]) {
     for (int k = 0; k < 3; ++k) e[k] += nz * F[k];
-    e[3] += nz * (F[0] * vi[0] + F[1] * vi[1] + F[2] * vi[2]);
+    e[3] += nz * (F[0] * u_p[0] + F[1] * u_p[1] + F[2] * u_p[2]);
   }
 
   // Helpers for the subclasses.
@@ -106,6 +127,13 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool evaluated(int i) const;
   // Marks row i as belonging to atom i; zeroes its exchange sums if it did not before.
   void mark_evaluated(int i);
+  // False only if this step certainly holds the same local parcels in the same slots as the
+  // previous post_force of this fix: LIGGGHTS creates, deletes, migrates and sorts atoms only on
+  // re-neighbouring steps (or between runs), so between those the owner checks can be skipped.
+  bool parcels_may_have_changed() const;
+  // refresh() for the group's parcels that are not evaluated, block by block; marks them.
+  template <class RefreshBlock>
+  void refresh_unevaluated(RefreshBlock&& refresh);
   // Parcels of the group among local atoms [first, last) into index[]; returns their number.
   int group_parcels(int first, int last, int* index) const;
   // Call once at the end of each accumulating post_force.
@@ -139,39 +167,48 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   double** peratom_ = nullptr;
   long long steps_accumulated_ = 0;
   LAMMPS_NS::bigint last_step_ = -1;
+  int nlocal_at_last_step_ = -1;
   std::vector<double> global_sums_;
   LAMMPS_NS::bigint global_sums_step_ = -1;
   long long global_sums_count_ = -1;
 };
 
-template <class RefreshBlock, class Step>
-void FixGasExchange::for_each_parcel(RefreshBlock&& refresh, Step&& step) {
-  const bool due = refresh_due();
-  const GasAtPoint* gas = due ? field_->gas_at_local_parcels() : nullptr;
+template <class RefreshBlock>
+void FixGasExchange::refresh_unevaluated(RefreshBlock&& refresh) {
+  const GasAtPoint* gas = nullptr;
   const int nlocal = atom->nlocal;
-  const double* nz_atom = field_->nz_per_atom();
-  const double nz_const = field_->nz_value();
-  const int* mask = atom->mask;
-  if (due) {
-    int parcels[kBlock];
-    for (int first = 0; first < nlocal; first += kBlock) {
-      const int n = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
+  int parcels[kBlock];
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int n_group = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
+    int n = 0;
+    for (int j = 0; j < n_group; ++j) {
+      if (!evaluated(parcels[j])) parcels[n++] = parcels[j];
+    }
+    if (n == 0) continue;
+    if (!gas) gas = field_->gas_at_local_parcels();
+    refresh(parcels, n, gas);
+    for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
+  }
+}
+
+template <class RefreshBlock, class StepRange>
+void FixGasExchange::for_each_parcel(RefreshBlock&& refresh, StepRange&& step) {
+  const bool due = refresh_due();
+  const bool check = parcels_may_have_changed();
+  const int nlocal = atom->nlocal;
+  if (check && !due) refresh_unevaluated(refresh);
+  const GasAtPoint* gas = due && nlocal > 0 ? field_->gas_at_local_parcels() : nullptr;
+  int parcels[kBlock];
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int last = std::min(first + kBlock, nlocal);
+    if (due) {
+      const int n = group_parcels(first, last, parcels);
       refresh(parcels, n, gas);
-      for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
-      for (int j = 0; j < n; ++j) step(parcels[j], nz_atom ? nz_atom[parcels[j]] : nz_const);
-    }
-  } else {
-    // Between refreshes only parcels new since the last one need the gas: one at a time, in the
-    // same pass as the step (two passes per block were slower here, at 30 276 parcels).
-    for (int i = 0; i < nlocal; ++i) {
-      if (!(mask[i] & groupbit)) continue;
-      if (!evaluated(i)) {
-        if (!gas) gas = field_->gas_at_local_parcels();
-        refresh(&i, 1, gas);
-        mark_evaluated(i);
+      if (check) {
+        for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
       }
-      step(i, nz_atom ? nz_atom[i] : nz_const);
     }
+    step(first, last);
   }
   count_step();
 }

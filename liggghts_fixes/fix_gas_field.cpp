@@ -71,11 +71,6 @@ void FixGasField::attach(const GasField* field) {
   cache_valid_ = false;
 }
 
-void FixGasField::refresh_nz() {
-  // property/atom reallocates on growth, so take the pointer afresh every step.
-  nz_per_atom_ = nz_fix_ ? nz_fix_->vector_atom : nullptr;
-}
-
 bool FixGasField::cache_holds_local_parcels() const {
   const int nlocal = atom->nlocal;
   if (cache_tags_.size() != static_cast<std::size_t>(nlocal)) return false;
@@ -87,7 +82,6 @@ bool FixGasField::cache_holds_local_parcels() const {
 
 const GasAtPoint* FixGasField::gas_at_local_parcels() {
   const int nlocal = atom->nlocal;
-  refresh_nz();
   if (cache_valid_ && cache_.size() == static_cast<std::size_t>(nlocal)) {
     if (cache_step_ == update->ntimestep) return cache_.data();
     if (!sample_every_step_ && cache_holds_local_parcels()) {

@@ -42,9 +42,10 @@ class FixGasField : public LAMMPS_NS::Fix {
   const GasAtPoint* gas_at_local_parcels();
 
   // Real particles represented by local parcel i (per unit depth in a 2-D run).
-  double nz(int i) const { return nz_per_atom_ ? nz_per_atom_[i] : nz_value_; }
-  // Per-atom n_z array of this step, or nullptr when n_z is the constant nz_value().
-  const double* nz_per_atom() const { return nz_per_atom_; }
+  double nz(int i) const { return nz_fix_ ? nz_fix_->vector_atom[i] : nz_value_; }
+  // Per-atom n_z array of this step (property/atom reallocates as atoms arrive, so ask again
+  // after re-neighbouring), or nullptr when n_z is the constant nz_value().
+  const double* nz_per_atom() const { return nz_fix_ ? nz_fix_->vector_atom : nullptr; }
   double nz_value() const { return nz_value_; }
 
   // The gas/field/* fix with this ID, or nullptr if there is none (or it is another style).
@@ -57,7 +58,6 @@ class FixGasField : public LAMMPS_NS::Fix {
   void attach_owned(const GasField* field) { field_ = field; }
 
  private:
-  void refresh_nz();
   // `sample every_step | on_update` (gas/field/external only); returns the arguments consumed.
   int parse_sample_keyword(int narg, char** arg, int iarg);
   // True if the local parcels are the ones (same IDs, same order) the cache was sampled for.
@@ -73,7 +73,6 @@ class FixGasField : public LAMMPS_NS::Fix {
   double nz_value_ = 1.0;
   std::string nz_property_;  // name of a `fix property/atom NAME scalar ...`, if used
   LAMMPS_NS::Fix* nz_fix_ = nullptr;
-  const double* nz_per_atom_ = nullptr;
 };
 
 }  // namespace cfddem

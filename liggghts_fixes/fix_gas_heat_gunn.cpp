@@ -95,6 +95,7 @@ void FixGasHeatGunn::post_force(int /*vflag*/) {
   const FixGasDrag* shared_re =
       re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
+  const StepArrays a = step_arrays();
   for_each_parcel(
       [&](const int* index, int n, const GasAtPoint* gas) {
         double Re[kBlock];
@@ -121,17 +122,22 @@ void FixGasHeatGunn::post_force(int /*vflag*/) {
           c[kTg] = g.T;
         }
       },
-      [&](int i, double nz) {
+      [&](int first, int last) {
         // Exact exponential step for h and T_g frozen over dt; the heat reported (and
         // deposited) is the energy the parcel actually gained divided by dt, so gas and parcel
         // balance exactly.
-        double* c = current_row(i);
-        const double heat_capacity = rmass[i] * cp_particle_;
-        const double T_new =
-            models::relax_temperature(T_p[i], c[kTg], c[kConductance], heat_capacity, dt);
-        c[kQ] = heat_capacity * (T_new - T_p[i]) * inv_dt;
-        T_p[i] = T_new;
-        c[n_current()] += nz * c[kQ];
+        for (int i = first; i < last; ++i) {
+          if (!a.in_group(i)) continue;
+          double* c = a.row(i);
+          const double heat_capacity = rmass[i] * cp_particle_;
+          const double T_old = T_p[i];
+          const double T_new =
+              models::relax_temperature(T_old, c[kTg], c[kConductance], heat_capacity, dt);
+          const double Q = heat_capacity * (T_new - T_old) * inv_dt;
+          c[kQ] = Q;
+          T_p[i] = T_new;
+          *a.exchange(i) += a.nz(i) * Q;
+        }
       });
 }
 

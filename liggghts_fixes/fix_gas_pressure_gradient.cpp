@@ -29,20 +29,26 @@ void FixGasPressureGradient::setup(int /*vflag*/) {
 }
 
 void FixGasPressureGradient::post_force(int /*vflag*/) {
-  double** f = atom->f;
+  const StepArrays a = step_arrays();
   for_each_parcel(
       [this](const int* index, int n, const GasAtPoint* gas) { store_forces(index, n, gas); },
-      [&](int i, double nz) {
-        const double* F = current_row(i);
-        for (int k = 0; k < 3; ++k) f[i][k] += F[k];
-        accumulate_force(i, nz, F);
+      [&a](int first, int last) {
+        for (int i = first; i < last; ++i) {
+          if (!a.in_group(i)) continue;
+          const double* c = a.row(i);
+          const double F[3] = {c[0], c[1], c[2]};
+          double* f = a.f + 3 * i;
+          for (int k = 0; k < 3; ++k) f[k] += F[k];
+          accumulate_force(a.exchange(i), a.nz(i), F, a.v + 3 * i);
+        }
       });
 }
 
 void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
   store_forces(index, n, gas);
+  const StepArrays a = step_arrays();
   for (int j = 0; j < n; ++j) {
-    for (int k = 0; k < 3; ++k) atom->f[index[j]][k] += current_row(index[j])[k];
+    for (int k = 0; k < 3; ++k) a.f[3 * index[j] + k] += a.row(index[j])[k];
   }
 }
 
