@@ -85,32 +85,31 @@ inline void FixGasDrag::apply_force(const StepArrays& a, int i, double F[3]) {
 }
 
 void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
-  refresh_coefficients(index, n, gas);
+  refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   double F[3];
   for (int j = 0; j < n; ++j) apply_force(a, index[j], F);
 }
 
-void FixGasDrag::post_force(int /*vflag*/) {
+void FixGasDrag::begin_step() {
   if (refresh_due()) last_refresh_step_ = update->ntimestep;
-  const StepArrays a = step_arrays();
-  for_each_parcel([this](const int* index, int n,
-                         const GasAtPoint* gas) { refresh_coefficients(index, n, gas); },
-                  [this, &a](int first, int last) {
-                    for (int i = first; i < last; ++i) {
-                      if (!a.in_group(i)) continue;
-                      double F[3];
-                      apply_force(a, i, F);
-                      accumulate_force(a.exchange(i), a.nz(i), F, a.v + 3 * i);
-                    }
-                  });
+}
+
+void FixGasDrag::step_block(int first, int last) {
+  const StepArrays a = arrays();  // local: no reloads of its pointers after each store
+  for (int i = first; i < last; ++i) {
+    if (!a.in_group(i)) continue;
+    double F[3];
+    apply_force(a, i, F);
+    accumulate_force(a.exchange(i), a.nz(i), F[0], F[1], F[2], a.v + 3 * i);
+  }
 }
 
 bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == update->ntimestep; }
 
 double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 
-void FixGasDrag::refresh_coefficients(const int* index, int n, const GasAtPoint* gas) {
+void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   // Structure of arrays over the block: the gather and scatter loops move the data, the loops in
   // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
   // divisions eight at a time with AVX-512); Φ's table look-ups stay scalar.

@@ -19,7 +19,6 @@ class FixGasDrag : public FixGasExchange {
   FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
 
   void setup(int vflag) override;
-  void post_force(int vflag) override;
 
   models::DragLaw law() const { return law_; }
   double phi_cap() const { return phi_cap_; }  // < 0: Ψ switched off
@@ -31,11 +30,13 @@ class FixGasDrag : public FixGasExchange {
 
  private:
   void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
-  // Re-evaluates the K (and Re, M) of parcels index[0..n), n <= kBlock, from the gas and their
-  // current velocities; stores u_g.
-  void refresh_coefficients(const int* index, int n, const GasAtPoint* gas);
+  void begin_step() override;
+  // Re-evaluates the K (and Re, M) of the parcels from the gas and their current velocities;
+  // stores u_g.
+  void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
+  void step_block(int first, int last) override;
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.
-  void apply_force(const StepArrays& a, int i, double F[3]);
+  static void apply_force(const StepArrays& a, int i, double F[3]);
 
   models::DragLaw law_ = models::DragLaw::ling;
   LAMMPS_NS::bigint last_refresh_step_ = -1;

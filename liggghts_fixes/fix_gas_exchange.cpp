@@ -75,6 +75,42 @@ void FixGasExchange::init() {
   }
 }
 
+void FixGasExchange::post_force(int /*vflag*/) {
+  due_ = refresh_due();
+  check_ = parcels_may_have_changed();
+  arrays_ = step_arrays();
+  begin_step();
+  const GasAtPoint* gas = nullptr;  // sampled when first needed
+  const int nlocal = atom->nlocal;
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int last = std::min(first + kBlock, nlocal);
+    process_block(first, last, gas);
+  }
+  count_step();
+}
+
+void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) {
+  if (due_ || check_) {
+    int parcels[kBlock];
+    int n = group_parcels(first, last, parcels);
+    if (!due_) {  // between refreshes only parcels new since the last one need the gas
+      int n_new = 0;
+      for (int j = 0; j < n; ++j) {
+        if (!evaluated(parcels[j])) parcels[n_new++] = parcels[j];
+      }
+      n = n_new;
+    }
+    if (n > 0) {
+      if (!gas) gas = field_->gas_at_local_parcels();
+      refresh_block(parcels, n, gas);
+      if (check_) {
+        for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
+      }
+    }
+  }
+  step_block(first, last);
+}
+
 void FixGasExchange::grow_arrays(int nmax) {
   memory->grow(peratom_, nmax, n_columns_, "gas_exchange:peratom");
   array_atom = peratom_;

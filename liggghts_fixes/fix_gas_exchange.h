@@ -58,6 +58,10 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // ---- LIGGGHTS hooks ----------------------------------------------------------------------
   int setmask() override;
   void init() override;
+  // One pass over the local parcels, block by block of kBlock consecutive atoms: on refresh
+  // steps refresh_block() for the block's group members, otherwise for those not evaluated yet;
+  // then step_block() over the block.
+  void post_force(int vflag) final;
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
   void set_arrays(int i) override;
@@ -105,19 +109,28 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // Valid until the atom arrays next change (all null while there are no local atoms).
   StepArrays step_arrays() const;
 
-  // One post_force pass over the local parcels, block by block of kBlock consecutive atoms: on
-  // refresh steps refresh(index, n, gas) for the block's n group members, then step(first, last)
-  // over the block's atoms [first, last) (step skips atoms outside the group); between
-  // refreshes step() only, after refresh() for parcels not evaluated yet. Refreshing a block at
-  // a time lets the refresh gather its inputs into short contiguous arrays and compute in loops
-  // the compiler vectorises. A template so that the lambdas inline into the loop.
-  template <class RefreshBlock, class StepRange>
-  void for_each_parcel(RefreshBlock&& refresh, StepRange&& step);
-  // Exchange of a force F acting this step on a parcel with velocity u_p, into its exchange
-  // columns e: Σ n_z F and Σ n_z F·u_p.
-  static void accumulate_force(double* e, double nz, const double F[3], const double u_p[3]) {
-    for (int k = 0; k < 3; ++k) e[k] += nz * F[k];
-    e[3] += nz * (F[0] * u_p[0] + F[1] * u_p[1] + F[2] * u_p[2]);
+  // ---- The fix's work in a post_force pass, block by block of kBlock consecutive atoms ----
+  // Called once per step before the blocks (e.g. to read the step's dt).
+  virtual void begin_step() {}
+  // Re-evaluate the coefficients of parcels index[0..n) (group members, n <= kBlock) from the
+  // gas: on refresh steps for every group member, otherwise for parcels not evaluated yet.
+  // Refreshing a block at a time lets it gather its inputs into short contiguous arrays and
+  // compute in loops the compiler vectorises.
+  virtual void refresh_block(const int* index, int n, const GasAtPoint* gas) = 0;
+  // This step's force or heat for the group's parcels among atoms [first, last), with the
+  // stored coefficients, and its exchange.
+  virtual void step_block(int first, int last) = 0;
+  // This step's arrays for step_block (set before the blocks).
+  const StepArrays& arrays() const { return arrays_; }
+
+  // Exchange of a force (Fx, Fy, Fz) acting this step on a parcel with velocity u_p, into its
+  // exchange columns e: Σ n_z F and Σ n_z F·u_p (F as scalars: they stay in registers).
+  static void accumulate_force(double* e, double nz, double Fx, double Fy, double Fz,
+                               const double* u_p) {
+    e[0] += nz * Fx;
+    e[1] += nz * Fy;
+    e[2] += nz * Fz;
+    e[3] += nz * (Fx * u_p[0] + Fy * u_p[1] + Fz * u_p[2]);
   }
 
   // Helpers for the subclasses.
@@ -131,9 +144,6 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // previous post_force of this fix: LIGGGHTS creates, deletes, migrates and sorts atoms only on
   // re-neighbouring steps (or between runs), so between those the owner checks can be skipped.
   bool parcels_may_have_changed() const;
-  // refresh() for the group's parcels that are not evaluated, block by block; marks them.
-  template <class RefreshBlock>
-  void refresh_unevaluated(RefreshBlock&& refresh);
   // Parcels of the group among local atoms [first, last) into index[]; returns their number.
   int group_parcels(int first, int last, int* index) const;
   // Call once at the end of each accumulating post_force.
@@ -161,7 +171,13 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   int every_ = 1;
 
  private:
+  // Refreshes (if due) or completes (new parcels) the block [first, last), then steps it.
+  void process_block(int first, int last, const GasAtPoint*& gas);
+
   std::string field_id_;
+  // This step's state, set before the blocks.
+  bool due_ = false, check_ = false;
+  StepArrays arrays_;
   std::vector<std::string> current_names_, exchange_names_;
   int n_current_ = 0, n_columns_ = 0;
   double** peratom_ = nullptr;
@@ -172,45 +188,5 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   LAMMPS_NS::bigint global_sums_step_ = -1;
   long long global_sums_count_ = -1;
 };
-
-template <class RefreshBlock>
-void FixGasExchange::refresh_unevaluated(RefreshBlock&& refresh) {
-  const GasAtPoint* gas = nullptr;
-  const int nlocal = atom->nlocal;
-  int parcels[kBlock];
-  for (int first = 0; first < nlocal; first += kBlock) {
-    const int n_group = group_parcels(first, std::min(first + kBlock, nlocal), parcels);
-    int n = 0;
-    for (int j = 0; j < n_group; ++j) {
-      if (!evaluated(parcels[j])) parcels[n++] = parcels[j];
-    }
-    if (n == 0) continue;
-    if (!gas) gas = field_->gas_at_local_parcels();
-    refresh(parcels, n, gas);
-    for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
-  }
-}
-
-template <class RefreshBlock, class StepRange>
-void FixGasExchange::for_each_parcel(RefreshBlock&& refresh, StepRange&& step) {
-  const bool due = refresh_due();
-  const bool check = parcels_may_have_changed();
-  const int nlocal = atom->nlocal;
-  if (check && !due) refresh_unevaluated(refresh);
-  const GasAtPoint* gas = due && nlocal > 0 ? field_->gas_at_local_parcels() : nullptr;
-  int parcels[kBlock];
-  for (int first = 0; first < nlocal; first += kBlock) {
-    const int last = std::min(first + kBlock, nlocal);
-    if (due) {
-      const int n = group_parcels(first, last, parcels);
-      refresh(parcels, n, gas);
-      if (check) {
-        for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
-      }
-    }
-    step(first, last);
-  }
-  count_step();
-}
 
 }  // namespace cfddem

@@ -84,61 +84,64 @@ double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vect
 
 void FixGasHeatGunn::setup(int /*vflag*/) { check_sphere_masses(); }
 
-void FixGasHeatGunn::post_force(int /*vflag*/) {
+namespace {
+enum Column { kQ, kNu, kConductance, kTg };
+}  // namespace
+
+void FixGasHeatGunn::begin_step() {
+  dt_ = update->dt;
+  shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
+}
+
+void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   constexpr double kPi = 3.14159265358979323846;
-  enum { kQ, kNu, kConductance, kTg };
-  double* T_p = temp_fix_->vector_atom;
-  const double dt = update->dt, inv_dt = 1.0 / dt;
-  double** v = atom->v;
-  const double* rmass = atom->rmass;
+  const double* radius = atom->radius;
+  double Re[kBlock];
+  if (shared_re_) {
+    for (int j = 0; j < n; ++j) Re[j] = shared_re_->reynolds(index[j]);
+  } else {
+    double** v = atom->v;
+    for (int j = 0; j < n; ++j) {
+      const int i = index[j];
+      const GasAtPoint& g = gas[i];
+      const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
+      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+      Re[j] = models::reynolds_number(g.rho, speed, 2.0 * radius[i], g.mu);
+    }
+  }
   const models::TabulatedGunnNusselt& nusselt = models::tabulated_gunn_nusselt();
-  const FixGasDrag* shared_re =
-      re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
-  const StepArrays a = step_arrays();
-  for_each_parcel(
-      [&](const int* index, int n, const GasAtPoint* gas) {
-        double Re[kBlock];
-        if (shared_re) {
-          for (int j = 0; j < n; ++j) Re[j] = shared_re->reynolds(index[j]);
-        } else {
-          for (int j = 0; j < n; ++j) {
-            const int i = index[j];
-            const GasAtPoint& g = gas[i];
-            const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
-            const double speed =
-                std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-            Re[j] = models::reynolds_number(g.rho, speed, 2.0 * atom->radius[i], g.mu);
-          }
-        }
-        for (int j = 0; j < n; ++j) {
-          const int i = index[j];
-          const GasAtPoint& g = gas[i];
-          double* c = current_row(i);
-          const double d = 2.0 * atom->radius[i];
-          const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
-          c[kNu] = nusselt(g.alpha_g, Re[j], cbrt_Pr);   // Re^0.2, Re^0.7 tabulated
-          c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
-          c[kTg] = g.T;
-        }
-      },
-      [&](int first, int last) {
-        // Exact exponential step for h and T_g frozen over dt; the heat reported (and
-        // deposited) is the energy the parcel actually gained divided by dt, so gas and parcel
-        // balance exactly.
-        for (int i = first; i < last; ++i) {
-          if (!a.in_group(i)) continue;
-          double* c = a.row(i);
-          const double heat_capacity = rmass[i] * cp_particle_;
-          const double T_old = T_p[i];
-          const double T_new =
-              models::relax_temperature(T_old, c[kTg], c[kConductance], heat_capacity, dt);
-          const double Q = heat_capacity * (T_new - T_old) * inv_dt;
-          c[kQ] = Q;
-          T_p[i] = T_new;
-          *a.exchange(i) += a.nz(i) * Q;
-        }
-      });
+  for (int j = 0; j < n; ++j) {
+    const int i = index[j];
+    const GasAtPoint& g = gas[i];
+    double* c = current_row(i);
+    const double d = 2.0 * radius[i];
+    const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
+    c[kNu] = nusselt(g.alpha_g, Re[j], cbrt_Pr);   // Re^0.2, Re^0.7 tabulated
+    c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
+    c[kTg] = g.T;
+  }
+}
+
+void FixGasHeatGunn::step_block(int first, int last) {
+  // Exact exponential step for h and T_g frozen over dt; the heat reported (and deposited) is
+  // the energy the parcel actually gained divided by dt, so gas and parcel balance exactly.
+  const StepArrays a = arrays();  // locals: no reloads after each store
+  double* T_p = temp_fix_->vector_atom;
+  const double* rmass = atom->rmass;
+  const double dt = dt_, inv_dt = 1.0 / dt_, cp = cp_particle_;
+  for (int i = first; i < last; ++i) {
+    if (!a.in_group(i)) continue;
+    double* c = a.row(i);
+    const double heat_capacity = rmass[i] * cp;
+    const double T_old = T_p[i];
+    const double T_new =
+        models::relax_temperature(T_old, c[kTg], c[kConductance], heat_capacity, dt);
+    const double Q = heat_capacity * (T_new - T_old) * inv_dt;
+    c[kQ] = Q;
+    T_p[i] = T_new;
+    *a.exchange(i) += a.nz(i) * Q;
+  }
 }
 
 }  // namespace cfddem

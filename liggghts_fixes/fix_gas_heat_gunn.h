@@ -22,13 +22,16 @@ class FixGasHeatGunn : public FixGasExchange {
   void post_create() override;
   void init() override;
   void setup(int vflag) override;
-  void post_force(int vflag) override;
 
   double heat_capacity_per_mass() const { return cp_particle_; }
   // Per-atom temperature of this step (property/atom Temp).
   double* temperature() const;
 
  private:
+  void begin_step() override;
+  void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
+  void step_block(int first, int last) override;
+
   double cp_particle_ = -1.0;  // c_pp [J/kg/K]
   double T0_ = -1.0;           // initial temperature if Temp does not exist yet (< 0: unset)
   double prandtl_ = 0.7;       // < 0: Pr = mu cp / kappa from the gas
@@ -36,6 +39,9 @@ class FixGasHeatGunn : public FixGasExchange {
   // A gas/drag fix before this one on the same field and group: its Re of this step is ours
   // (same gas, same parcel velocity), which saves a square root and a division per parcel.
   const FixGasDrag* re_source_ = nullptr;
+  // This step's: dt, and re_source_ if it has refreshed its Re (else nullptr).
+  double dt_ = 0.0;
+  const FixGasDrag* shared_re_ = nullptr;
 };
 
 }  // namespace cfddem

@@ -28,31 +28,29 @@ void FixGasPressureGradient::setup(int /*vflag*/) {
   reapply_or_evaluate_forces();  // as gas/drag; here it only matters after the field changed
 }
 
-void FixGasPressureGradient::post_force(int /*vflag*/) {
-  const StepArrays a = step_arrays();
-  for_each_parcel(
-      [this](const int* index, int n, const GasAtPoint* gas) { store_forces(index, n, gas); },
-      [&a](int first, int last) {
-        for (int i = first; i < last; ++i) {
-          if (!a.in_group(i)) continue;
-          const double* c = a.row(i);
-          const double F[3] = {c[0], c[1], c[2]};
-          double* f = a.f + 3 * i;
-          for (int k = 0; k < 3; ++k) f[k] += F[k];
-          accumulate_force(a.exchange(i), a.nz(i), F, a.v + 3 * i);
-        }
-      });
+void FixGasPressureGradient::step_block(int first, int last) {
+  const StepArrays a = arrays();  // local: no reloads of its pointers after each store
+  for (int i = first; i < last; ++i) {
+    if (!a.in_group(i)) continue;
+    const double* c = a.row(i);
+    const double Fx = c[0], Fy = c[1], Fz = c[2];
+    double* f = a.f + 3 * i;
+    f[0] += Fx;
+    f[1] += Fy;
+    f[2] += Fz;
+    accumulate_force(a.exchange(i), a.nz(i), Fx, Fy, Fz, a.v + 3 * i);
+  }
 }
 
 void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
-  store_forces(index, n, gas);
+  refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   for (int j = 0; j < n; ++j) {
     for (int k = 0; k < 3; ++k) a.f[3 * index[j] + k] += a.row(index[j])[k];
   }
 }
 
-void FixGasPressureGradient::store_forces(const int* index, int n, const GasAtPoint* gas) {
+void FixGasPressureGradient::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   constexpr double kPi = 3.14159265358979323846;
   for (int j = 0; j < n; ++j) {
     const int i = index[j];

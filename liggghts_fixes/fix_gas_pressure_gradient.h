@@ -15,13 +15,13 @@ class FixGasPressureGradient : public FixGasExchange {
   FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
 
   void setup(int vflag) override;
-  void post_force(int vflag) override;
 
  private:
   // F = -V_p ∇p: stores it and adds it to atom->f.
   void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
   // F = -V_p ∇p for parcels index[0..n): stores it only.
-  void store_forces(const int* index, int n, const GasAtPoint* gas);
+  void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
+  void step_block(int first, int last) override;
 };
 
 }  // namespace cfddem
