@@ -128,7 +128,7 @@ void BM_DemStep(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_DemStep)
-    ->ArgsProduct({{300, 3000, 30000}, {0, 1, 10}})
+    ->ArgsProduct({{3000, 30000}, {0, 1, 10}})
     ->ArgNames({"parcels", "every"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

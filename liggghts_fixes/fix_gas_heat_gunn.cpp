@@ -135,8 +135,8 @@ void FixGasHeatGunn::step_block(int first, int last) {
     double* c = a.row(i);
     const double heat_capacity = rmass[i] * cp;
     const double T_old = T_p[i];
-    const double T_new =
-        models::relax_temperature(T_old, c[kTg], c[kConductance], heat_capacity, dt);
+    const double T_new = models::relax_temperature(
+        T_old, c[kTg], models::relaxation_decay(c[kConductance], heat_capacity, dt));
     const double Q = heat_capacity * (T_new - T_old) * inv_dt;
     c[kQ] = Q;
     T_p[i] = T_new;

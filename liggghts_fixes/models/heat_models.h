@@ -23,17 +23,19 @@ inline double gunn_nusselt_from_powers(double alpha_g, double re02, double re07,
 double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p);
 
 // Exact solution over dt of m c dT/dt = π d² h (T_g - T) for h and T_g held constant:
-// T(dt) = T_g + (T - T_g) exp(-dt/τ), τ = m c / (π d² h). Stable for any dt/τ. Inline: the heat
-// fix calls it per parcel and DEM step.
-inline double relax_temperature(double T_p, double T_g, double conductance /* π d² h [W/K] */,
-                                double heat_capacity /* m c [J/K] */, double dt) {
-  // exp(-dt/τ) - 1, accurate when dt/τ is tiny (the usual DEM case, ~1e-5). Below 1e-3 the
-  // Taylor series to x^4 is exact to round-off (remainder x^5/120 < 1e-17) and much cheaper
-  // than expm1.
+// T(dt) = T_g + (T - T_g) exp(-dt/τ) = T + (T - T_g) decay, τ = m c / (π d² h), with
+// decay = exp(-dt/τ) - 1. Stable for any dt/τ. Inline: the heat fix evaluates them per parcel.
+inline double relaxation_decay(double conductance /* π d² h [W/K] */,
+                               double heat_capacity /* m c [J/K] */, double dt) {
+  // dt/τ is tiny in DEM (~1e-5): below 1e-3 the Taylor series to x^5 is exact to round-off
+  // (relative remainder x^5/720 < 2e-18) and much cheaper than expm1.
   const double x = -dt * conductance / heat_capacity;
-  const double decay = std::fabs(x) < 1e-3
-                           ? x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0))))
-                           : std::expm1(x);
+  return std::fabs(x) < 1e-3
+             ? x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0)))))
+             : std::expm1(x);
+}
+
+inline double relax_temperature(double T_p, double T_g, double decay) {
   return T_p + (T_p - T_g) * decay;
 }
 

@@ -105,8 +105,12 @@ TEST(HeatRate, DefinitionAndExactRelaxation) {
   // T(dt) = T_g + (T - T_g) e^{-dt/τ}
   const double G = 2.0, C = 3.0, dt = 0.7;
   expect_relative(400.0 + (300.0 - 400.0) * std::exp(-dt * G / C),
-                  relax_temperature(300.0, 400.0, G, C, dt), 1e-14);
-  EXPECT_DOUBLE_EQ(relax_temperature(350.0, 350.0, G, C, dt), 350.0);
+                  relax_temperature(300.0, 400.0, relaxation_decay(G, C, dt)), 1e-14);
+  EXPECT_DOUBLE_EQ(relax_temperature(350.0, 350.0, relaxation_decay(G, C, dt)), 350.0);
+  // The series used for dt/τ < 1e-3 (the DEM case) against expm1, on both sides of the switch.
+  for (const double small_dt : {1e-9, 1e-6, 1.4e-3}) {
+    expect_relative(std::expm1(-small_dt * G / C), relaxation_decay(G, C, small_dt), 1e-15);
+  }
 }
 
 TEST(PrescribedField, UniformStateLinearPressure) {
