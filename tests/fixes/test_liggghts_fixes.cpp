@@ -46,9 +46,11 @@ class Dem {
  public:
   explicit Dem(MPI_Comm comm) {
     // CFDDEM_TEST_VERBOSE=1 keeps LIGGGHTS' screen output (and its error messages) visible.
+    // Silent is /dev/null, not `none`: LIGGGHTS' insertion regions write to the screen without
+    // checking for it (Region::reset_random).
     const bool verbose = std::getenv("CFDDEM_TEST_VERBOSE") != nullptr;
     const char* args[] = {"liggghts", "-log", "none", "-echo", verbose ? "screen" : "none",
-                          "-screen",  "none"};
+                          "-screen",  "/dev/null"};
     lmp_ = std::make_unique<LAMMPS_NS::LAMMPS>(verbose ? 5 : 7, const_cast<char**>(args), comm);
     register_cfddem_fix_styles(lmp_.get());
   }
@@ -271,7 +273,7 @@ TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
   EXPECT_GT(s.T, 296.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel, ::testing::Values(1, 10));
+INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel, ::testing::Values(1, 10, 100));
 
 // Consecutive `run` commands re-apply the last step's force in setup, so splitting a run changes
 // nothing, bit for bit (this is what keeps sub-cycled coupling exchange exact).
@@ -462,6 +464,45 @@ TEST(Exchange, NewParcelStartsFromZero) {
   EXPECT_GT(F, 0.0);
   EXPECT_NEAR(drag->exchange(fresh, 0), 3 * 1447 * F, 1e-3 * 3 * 1447 * F);
   EXPECT_GT(drag->array_atom[fresh][3], 1e4);  // Re of a parcel at rest in the post-shock gas
+}
+
+// Parcels LIGGGHTS inserts during a run, on a step between refreshes (here step 17, refresh
+// every 5), are evaluated on arrival: the owner checks, skipped on most steps, run whenever the
+// local parcels may have changed (re-neighbouring, a new number of them, a new run). Insertions
+// at steps 1, 9 and 17, four parcels each, at rest. (Fails if the checks run only per run.)
+TEST(Exchange, ParcelsInsertedDuringARunAreEvaluatedOnArrival) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.01, 1e-7));
+  dem.cmds({"fix pts all particletemplate/sphere 15485863 atom_type 1 density constant " +
+                g17(kRhoP) + " radius constant " + g17(kRadius),
+            "fix pdd all particledistribution/discrete 32452843 1 pts 1.0",
+            "region ins block -0.008 0.008 -0.008 0.008 -0.008 0.008 units box",
+            std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas every 5",
+            "fix integr all nve/sphere",
+            "fix ins all insert/rate/region seed 49979687 distributiontemplate pdd nparticles 30 "
+            "particlerate 5e6 insert_every 8 overlapcheck yes vel constant 0 0 0 region ins",
+            "run 17"});
+  LAMMPS_NS::Atom* atom = dem.lmp()->atom;
+  ASSERT_EQ(atom->natoms, 12);
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
+                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
+                                   ->state_at_reference();
+  const double Re_at_rest = g.rho * g.u[0] * 2.0 * kRadius / g.mu;
+  for (int tag = 1; tag <= 12; ++tag) {
+    const int i = atom->map(tag);
+    ASSERT_GE(i, 0);
+    const double F = drag->array_atom[i][0];
+    EXPECT_GT(F, 0.0) << "parcel " << tag;
+    if (tag > 8) {  // arrived at step 17: refreshed at rest, one step accumulated
+      EXPECT_NEAR(drag->array_atom[i][3], Re_at_rest, 1e-12 * Re_at_rest) << "parcel " << tag;
+      EXPECT_EQ(drag->exchange(i, 0), 1447 * F) << "parcel " << tag;
+    } else {  // 17 or 9 steps accumulated of a slowly accelerating parcel
+      const double steps = tag <= 4 ? 17 : 9;
+      EXPECT_NEAR(drag->exchange(i, 0), steps * 1447 * F, 1e-3 * steps * 1447 * F)
+          << "parcel " << tag;
+    }
+  }
 }
 
 // The parcel moves like one real particle whatever n_z is.
