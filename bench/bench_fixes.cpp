@@ -1,7 +1,8 @@
 // Cost of the gas–parcel fixes inside LIGGGHTS: parcel-steps per second of a 2-D granular
 // system (Table 1 linear spring–dashpot, gravity, nve/sphere) without gas fixes and with
 // gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
-// every step, and every 10 steps), for 3000 and 30000 parcels, in the same run. Built from
+// every step, every 10 and every 100 steps), for 3000 and 30000 parcels, the two systems run
+// alternately in the same process (cost_percent = median extra time per step). Built from
 // liggghts_fixes/CMakeLists.txt.
 //
 // The gas's pressure gradient holds the parcels against its drag (a fixed bed), so with the gas
@@ -12,10 +13,13 @@
 #include <benchmark/benchmark.h>
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 // clang-format off
 #include "atom.h"
@@ -112,26 +116,49 @@ std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
   return lmp;
 }
 
-void BM_DemStep(benchmark::State& state) {
+double seconds_for(LAMMPS_NS::LAMMPS* lmp, const std::string& command) {
+  const auto start = std::chrono::steady_clock::now();
+  lmp->input->one(command.c_str());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The same lattice without and with the gas fixes, run alternately, 100 steps each per
+// iteration: a slow spell of this shared machine hits both alike, so the median of the
+// iterations' time ratios is a steadier measure of the fixes' cost than two separate benchmarks.
+void BM_FixCost(benchmark::State& state) {
   const int requested = static_cast<int>(state.range(0));
   const int every = static_cast<int>(state.range(1));
-  auto lmp = make_system(requested, every);
-  const auto parcels = static_cast<double>(lmp->atom->natoms);
+  auto bare = make_system(requested, 0);
+  auto with_fixes = make_system(requested, every);
+  const auto parcels = static_cast<double>(bare->atom->natoms);
   const std::string run = "run " + std::to_string(kStepsPerIteration) + " pre no post no";
-  for (auto _ : state) lmp->input->one(run.c_str());
+  std::vector<double> ratios;
+  double t_bare = 0.0, t_with = 0.0;
+  for (auto _ : state) {
+    const double a = seconds_for(bare.get(), run);
+    const double b = seconds_for(with_fixes.get(), run);
+    t_bare += a;
+    t_with += b;
+    ratios.push_back(b / a);
+    state.SetIterationTime(a + b);
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  const double steps = parcels * kStepsPerIteration * static_cast<double>(state.iterations());
   state.counters["parcels"] = parcels;
-  state.counters["parcel_steps_per_s"] = benchmark::Counter(
-      parcels * kStepsPerIteration, benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(every == 0 ? "no gas fix" : "drag+pgrad+heat, every " + std::to_string(every));
+  state.counters["bare_parcel_steps_per_s"] = steps / t_bare;
+  state.counters["fixes_parcel_steps_per_s"] = steps / t_with;
+  state.counters["cost_percent"] = 100.0 * (ratios[ratios.size() / 2] - 1.0);
+  state.SetLabel("drag+pgrad+heat, every " + std::to_string(every));
 }
 
 }  // namespace
 
-BENCHMARK(BM_DemStep)
-    ->ArgsProduct({{3000, 30000}, {0, 1, 10}})
+BENCHMARK(BM_FixCost)
+    ->ArgsProduct({{3000, 30000}, {1, 10, 100}})
     ->ArgNames({"parcels", "every"})
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->UseManualTime()
+    ->MinTime(4.0);
 
 // LIGGGHTS needs MPI, hence our own main instead of benchmark_main.
 int main(int argc, char** argv) {

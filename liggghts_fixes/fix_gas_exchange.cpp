@@ -166,8 +166,8 @@ void FixGasExchange::reset_exchange() {
 
 FixGasExchange::StepArrays FixGasExchange::step_arrays() const {
   if (atom->nlocal == 0) return {};  // the arrays may not be allocated yet
-  return {atom->mask,      groupbit,     atom->v[0],           atom->f[0],
-          peratom_[0],     n_columns_,   n_current_,           field_->nz_per_atom(),
+  return {atom->mask,        groupbit,   atom->v[0], atom->f[0],
+          peratom_[0],       n_columns_, n_current_, field_->nz_per_atom(),
           field_->nz_value()};
 }
 

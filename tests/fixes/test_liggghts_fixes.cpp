@@ -49,7 +49,7 @@ class Dem {
     // Silent is /dev/null, not `none`: LIGGGHTS' insertion regions write to the screen without
     // checking for it (Region::reset_random).
     const bool verbose = std::getenv("CFDDEM_TEST_VERBOSE") != nullptr;
-    const char* args[] = {"liggghts", "-log", "none", "-echo", verbose ? "screen" : "none",
+    const char* args[] = {"liggghts", "-log",     "none", "-echo", verbose ? "screen" : "none",
                           "-screen",  "/dev/null"};
     lmp_ = std::make_unique<LAMMPS_NS::LAMMPS>(verbose ? 5 : 7, const_cast<char**>(args), comm);
     register_cfddem_fix_styles(lmp_.get());
