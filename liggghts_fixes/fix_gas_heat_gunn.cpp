@@ -22,7 +22,7 @@
 namespace cfddem {
 
 FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
-    : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg"}, {"Q"}) {
+    : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg", "decay"}, {"Q"}) {
   // Every keyword here takes one value, hence the fixed stride.
   for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
     if (parse_every_keyword(narg, arg, iarg)) continue;
@@ -82,14 +82,27 @@ void FixGasHeatGunn::init() {
 
 double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
 
-void FixGasHeatGunn::setup(int /*vflag*/) { check_sphere_masses(); }
-
 namespace {
-enum Column { kQ, kNu, kConductance, kTg };
+enum Column { kQ, kNu, kConductance, kTg, kDecay };
 }  // namespace
 
-void FixGasHeatGunn::begin_step() {
+void FixGasHeatGunn::setup(int /*vflag*/) {
+  check_sphere_masses();
+  update_decay();  // masses or dt may have been set between runs
+}
+
+void FixGasHeatGunn::update_decay() {
   dt_ = update->dt;
+  const double* rmass = atom->rmass;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit) || !evaluated(i)) continue;
+    double* c = current_row(i);
+    c[kDecay] = models::relaxation_decay(c[kConductance], rmass[i] * cp_particle_, dt_);
+  }
+}
+
+void FixGasHeatGunn::begin_step() {
+  if (update->dt != dt_) update_decay();
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }
 
@@ -120,24 +133,24 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* ga
     c[kNu] = nusselt(g.alpha_g, Re[j], cbrt_Pr);   // Re^0.2, Re^0.7 tabulated
     c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
     c[kTg] = g.T;
+    c[kDecay] = models::relaxation_decay(c[kConductance], atom->rmass[i] * cp_particle_, dt_);
   }
 }
 
 void FixGasHeatGunn::step_block(int first, int last) {
-  // Exact exponential step for h and T_g frozen over dt; the heat reported (and deposited) is
-  // the energy the parcel actually gained divided by dt, so gas and parcel balance exactly.
+  // Exact exponential step for h and T_g frozen over dt (with the refresh's decay factor); the
+  // heat reported (and deposited) is the energy the parcel actually gained divided by dt, so gas
+  // and parcel balance exactly.
   const StepArrays a = arrays();  // locals: no reloads after each store
   double* T_p = temp_fix_->vector_atom;
   const double* rmass = atom->rmass;
-  const double dt = dt_, inv_dt = 1.0 / dt_, cp = cp_particle_;
+  const double inv_dt = 1.0 / dt_, cp = cp_particle_;
   for (int i = first; i < last; ++i) {
     if (!a.in_group(i)) continue;
     double* c = a.row(i);
-    const double heat_capacity = rmass[i] * cp;
     const double T_old = T_p[i];
-    const double T_new = models::relax_temperature(
-        T_old, c[kTg], models::relaxation_decay(c[kConductance], heat_capacity, dt));
-    const double Q = heat_capacity * (T_new - T_old) * inv_dt;
+    const double T_new = models::relax_temperature(T_old, c[kTg], c[kDecay]);
+    const double Q = rmass[i] * cp * (T_new - T_old) * inv_dt;
     c[kQ] = Q;
     T_p[i] = T_new;
     *a.exchange(i) += a.nz(i) * Q;

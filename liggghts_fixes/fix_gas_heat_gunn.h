@@ -5,8 +5,9 @@
 // Q = π d² h (T_g - T_p), h = Nu κ_g / d, Nu of Gunn (1978), for one real particle; the parcel
 // temperature obeys m_p c_pp dT_p/dt = Q and is stored in the per-atom property Temp (the one
 // LIGGGHTS' own heat fixes use; dump it as f_Temp[0]). Per-atom output:
-//   Q Nu G Tg | n_z·Q | owner ID   (Q = heat rate actually delivered over the last DEM step,
-//   G = π d² h [W/K]; G and T_g are re-evaluated every N DEM steps, default 1).
+//   Q Nu G Tg decay | n_z·Q | owner ID   (Q = heat rate actually delivered over the last DEM
+//   step, G = π d² h [W/K], decay = exp(-dt/τ) - 1 of one step; G, T_g and decay are
+//   re-evaluated every N DEM steps, default 1).
 #pragma once
 
 #include "liggghts_fixes/fix_gas_exchange.h"
@@ -29,6 +30,8 @@ class FixGasHeatGunn : public FixGasExchange {
 
  private:
   void begin_step() override;
+  // The decay factor exp(-dt/τ) - 1 of every evaluated parcel, for the present dt and masses.
+  void update_decay();
   void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
   void step_block(int first, int last) override;
 
@@ -39,7 +42,7 @@ class FixGasHeatGunn : public FixGasExchange {
   // A gas/drag fix before this one on the same field and group: its Re of this step is ours
   // (same gas, same parcel velocity), which saves a square root and a division per parcel.
   const FixGasDrag* re_source_ = nullptr;
-  // This step's: dt, and re_source_ if it has refreshed its Re (else nullptr).
+  // The dt of the stored decay factors; this step's re_source_ if it has refreshed (else null).
   double dt_ = 0.0;
   const FixGasDrag* shared_re_ = nullptr;
 };

@@ -505,6 +505,25 @@ TEST(Exchange, ParcelsInsertedDuringARunAreEvaluatedOnArrival) {
   }
 }
 
+// gas/heat/gunn keeps each parcel's step factor exp(-dt/τ) - 1 from its refresh; a new timestep
+// between runs must renew it, refresh due or not (every 10, the second run starts mid-interval).
+TEST(HeatGunn, StepFactorFollowsATimestepChange) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293 every 10",
+            "fix integr all nve/sphere", "run 5", "timestep 3e-7", "run 2"});
+  auto* heat = cfddem::FixGasExchange::find(dem.lmp(), "heat");
+  const double* c = heat->array_atom[0];  // Q Nu G Tg decay
+  const double heat_capacity = kSphereMass * kCpP;
+  EXPECT_EQ(c[4], cfddem::models::relaxation_decay(c[2], heat_capacity, 3e-7));
+  // And the last step used it: Q = m c ΔT/dt with ΔT = (T_p - T_g) decay of the step before.
+  const double T = dem.temperatures("heat")[0];
+  const double T_before = (T - c[3] * (-c[4])) / (1.0 + c[4]);  // invert T = T0 + (T0 - Tg) decay
+  EXPECT_GT(c[0], 0.0);
+  EXPECT_NEAR(heat_capacity * (T - T_before) / 3e-7, c[0], 1e-8 * c[0]);
+}
+
 // The parcel moves like one real particle whatever n_z is.
 TEST(CoarseGraining, MotionIndependentOfNz) {
   auto run = [](const char* nz) {
