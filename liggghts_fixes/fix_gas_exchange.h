@@ -84,7 +84,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool refresh_due() const;
   int every() const { return every_; }
 
-  // Parcels per block of a post_force pass (see for_each_parcel): the refresh's scratch arrays
+  // Parcels per block of the post_force pass (see post_force): the refresh's scratch arrays
   // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
   static constexpr int kBlock = 64;
 
