@@ -2,8 +2,8 @@
 // system (Table 1 linear spring–dashpot, gravity, nve/sphere) without gas fixes and with
 // gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
 // every step, every 10 and every 100 steps), for 3000 and 30000 parcels, the two systems run
-// alternately in the same process (cost_percent = median extra time per step). Built from
-// liggghts_fixes/CMakeLists.txt.
+// alternately in the same process (cost_percent = median extra time per step); and each fix on
+// its own, every step (BM_EachFixCost). Built from liggghts_fixes/CMakeLists.txt.
 //
 // The gas's pressure gradient holds the parcels against its drag (a fixed bed), so with the gas
 // the parcels keep the velocities they have without it: otherwise the gas accelerates them, the
@@ -36,6 +36,7 @@ namespace {
 constexpr int kStepsPerIteration = 100;
 constexpr double kParcelDiameter = 0.0009;
 constexpr const char* kGas = "u 302.4 0 0 p 308900 T 419 alpha_g 0.8 nz 1447";
+constexpr const char* kGasAtRest = "u 0 0 0 p 308900 T 419 alpha_g 0.8 nz 1447";
 
 // ∂p/∂x at which the pressure-gradient force -V_p ∇p cancels the drag on a parcel at rest in the
 // gas of field fix `id` (gas/drag's defaults: law ling, phi_cap 0.3).
@@ -56,8 +57,28 @@ double holding_pressure_gradient(LAMMPS_NS::LAMMPS* lmp, const char* id) {
   return drag / volume;
 }
 
-// every = 0: no gas fix; otherwise the three fixes with `every` (coefficient refresh interval).
-std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
+// Which gas fixes a system has.
+enum class Fixes { none, all_three, drag, pressure_gradient, heat };
+const char* label(Fixes f) {
+  switch (f) {
+    case Fixes::none:
+      return "no gas fix";
+    case Fixes::all_three:
+      return "drag+pgrad+heat";
+    case Fixes::drag:
+      return "drag";
+    case Fixes::pressure_gradient:
+      return "pgrad";
+    case Fixes::heat:
+      return "heat";
+  }
+  return "";
+}
+
+// The lattice with the given gas fixes, coefficients refreshed every `every` steps. All three on
+// the fixed bed; one alone in gas at rest (drag then only damps the jitter, by < 0.1 % over a
+// benchmark, and the pressure gradient is zero), so that the parcels move as without gas.
+std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, Fixes fixes, int every) {
   const char* args[] = {"liggghts", "-log", "none", "-screen", "none", "-echo", "none"};
   auto lmp = std::make_unique<LAMMPS_NS::LAMMPS>(7, const_cast<char**>(args), MPI_COMM_WORLD);
   register_cfddem_fix_styles(lmp.get());
@@ -99,8 +120,8 @@ std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
       "fix integr all nve/sphere",
       "fix e2d all enforce2d"};
   for (const auto& l : lines) lmp->input->one(l.c_str());
-  if (every > 0) {
-    const std::string e = " every " + std::to_string(every);
+  const std::string e = " every " + std::to_string(every);
+  if (fixes == Fixes::all_three) {
     // The field is defined twice: the holding gradient follows from the first one's gas.
     lmp->input->one((std::string("fix gas all gas/field/prescribed ") + kGas).c_str());
     char grad_p[64];
@@ -108,8 +129,16 @@ std::unique_ptr<LAMMPS_NS::LAMMPS> make_system(int parcels, int every) {
                   holding_pressure_gradient(lmp.get(), "gas"));
     lmp->input->one("unfix gas");
     lmp->input->one((std::string("fix gas all gas/field/prescribed ") + kGas + grad_p).c_str());
+  } else if (fixes != Fixes::none) {
+    lmp->input->one((std::string("fix gas all gas/field/prescribed ") + kGasAtRest).c_str());
+  }
+  if (fixes == Fixes::all_three || fixes == Fixes::drag) {
     lmp->input->one(("fix drag all gas/drag gas" + e).c_str());
+  }
+  if (fixes == Fixes::all_three || fixes == Fixes::pressure_gradient) {
     lmp->input->one(("fix pgrad all gas/pressure_gradient gas" + e).c_str());
+  }
+  if (fixes == Fixes::all_three || fixes == Fixes::heat) {
     lmp->input->one(("fix heat all gas/heat/gunn gas cp 840 T0 293" + e).c_str());
   }
   lmp->input->one("run 10");  // neighbour lists, first contacts
@@ -125,11 +154,10 @@ double seconds_for(LAMMPS_NS::LAMMPS* lmp, const std::string& command) {
 // The same lattice without and with the gas fixes, run alternately, 100 steps each per
 // iteration: a slow spell of this shared machine hits both alike, so the median of the
 // iterations' time ratios is a steadier measure of the fixes' cost than two separate benchmarks.
-void BM_FixCost(benchmark::State& state) {
+void fix_cost(benchmark::State& state, Fixes fixes, int every) {
   const int requested = static_cast<int>(state.range(0));
-  const int every = static_cast<int>(state.range(1));
-  auto bare = make_system(requested, 0);
-  auto with_fixes = make_system(requested, every);
+  auto bare = make_system(requested, Fixes::none, every);
+  auto with_fixes = make_system(requested, fixes, every);
   const auto parcels = static_cast<double>(bare->atom->natoms);
   const std::string run = "run " + std::to_string(kStepsPerIteration) + " pre no post no";
   std::vector<double> ratios;
@@ -148,7 +176,16 @@ void BM_FixCost(benchmark::State& state) {
   state.counters["bare_parcel_steps_per_s"] = steps / t_bare;
   state.counters["fixes_parcel_steps_per_s"] = steps / t_with;
   state.counters["cost_percent"] = 100.0 * (ratios[ratios.size() / 2] - 1.0);
-  state.SetLabel("drag+pgrad+heat, every " + std::to_string(every));
+  state.SetLabel(std::string(label(fixes)) + ", every " + std::to_string(every));
+}
+
+void BM_FixCost(benchmark::State& state) {
+  fix_cost(state, Fixes::all_three, static_cast<int>(state.range(1)));
+}
+
+// What each fix costs on its own (every step): for scenes that need only some of the physics.
+void BM_EachFixCost(benchmark::State& state) {
+  fix_cost(state, static_cast<Fixes>(state.range(1)), 1);
 }
 
 }  // namespace
@@ -156,6 +193,14 @@ void BM_FixCost(benchmark::State& state) {
 BENCHMARK(BM_FixCost)
     ->ArgsProduct({{3000, 30000}, {1, 10, 100}})
     ->ArgNames({"parcels", "every"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->MinTime(4.0);
+BENCHMARK(BM_EachFixCost)
+    ->ArgsProduct({{3000, 30000},
+                   {static_cast<int>(Fixes::drag), static_cast<int>(Fixes::pressure_gradient),
+                    static_cast<int>(Fixes::heat)}})
+    ->ArgNames({"parcels", "fix"})
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()
     ->MinTime(4.0);
