@@ -8,7 +8,7 @@
 // The gas's pressure gradient holds the parcels against its drag (a fixed bed), so with the gas
 // the parcels keep the velocities they have without it: otherwise the gas accelerates them, the
 // neighbour lists are rebuilt more and more often as the benchmark runs, and that extra DEM work
-// (≈ 15 % of the DEM step) would be counted as the fixes' cost.
+// (≈ 13 % of the DEM step) would be counted as the fixes' cost.
 //   build/bench_fixes [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
 #include <mpi.h>

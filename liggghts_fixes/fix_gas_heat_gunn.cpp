@@ -102,7 +102,7 @@ void FixGasHeatGunn::update_decay() {
 }
 
 void FixGasHeatGunn::begin_step() {
-  if (update->dt != dt_) update_decay();
+  if (update->dt != dt_) update_decay();  // setup() covers runs; fix dt/reset changes dt mid-run
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }
 

@@ -142,6 +142,13 @@ std::vector<std::string> parcel(int tag, double x, double y, double z, double vx
           "set atom " + t + " vx " + g17(vx) + " vy " + g17(vy)};
 }
 
+// The 3-D box of preamble() with parcels 1 and 2 at rest at y = 0.01 and y = -0.02.
+void add_two_parcels_at_rest(Dem& dem) {
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.0, -0.02, 0.0, 0.0, 0.0)) dem.cmd(l);
+}
+
 // Post-shock state of a Mach 1.66 shock into 101325 Pa / 293 K air (DESIGN.md §4).
 const char* kPostShock = "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419";
 
@@ -558,9 +565,7 @@ TEST(ExternalField, CouplingAttachesItsOwnField) {
     mutable long calls = 0;
   } field;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
-  for (const auto& l : parcel(2, 0.0, -0.02, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_two_parcels_at_rest(dem);
   dem.cmds({"fix gas all gas/field/external nz 10", "fix drag all gas/drag gas law stokes",
             "fix heat all gas/heat/gunn gas cp 840 T0 300", "fix integr all nve/sphere"});
   cfddem::FixGasField::find(dem.lmp(), "gas")->attach(&field);
@@ -591,9 +596,7 @@ TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
     mutable int last_n = 0;
   } field;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
-  for (const auto& l : parcel(2, 0.0, -0.02, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_two_parcels_at_rest(dem);
   dem.cmds({"fix gas all gas/field/external nz 10 sample on_update",
             "fix drag all gas/drag gas law stokes", "fix integr all nve/sphere"});
   cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
