@@ -17,11 +17,13 @@ namespace cfddem {
 namespace {
 // Current (per-real-particle) columns of the per-atom array.
 enum Column { kFx, kFy, kFz, kRe, kMach, kCoefficient, kUgx, kUgy, kUgz };
+// Refresh state (not output): the parcel velocity at the last refresh and that step.
+enum RefreshState { kUpx, kUpy, kUpz, kRefreshedAt, kRefreshStateColumns };
 }  // namespace
 
 FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz", "Re", "M", "K", "ugx", "ugy", "ugz"},
-                     {"Fx", "Fy", "Fz", "W"}) {
+                     {"Fx", "Fy", "Fz", "W"}, kRefreshStateColumns) {
   for (int iarg = first_keyword_; iarg < narg;) {
     if (const int used = parse_every_keyword(narg, arg, iarg)) {
       iarg += used;
@@ -110,6 +112,13 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
 
 void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
+  // With `every N` the coefficient acts for the next N steps, so it is evaluated at the parcel
+  // velocity predicted for the middle of them, u_p + (N-1)/(2N) × (u_p - u_p at the last
+  // refresh): freezing K then costs an error of second order in N dt, not first. Only for
+  // parcels refreshed exactly N steps before; at N = 1 there is nothing to predict.
+  const bool predicting = every() > 1;
+  const double lead = (every() - 1) / (2.0 * every());
+  const double previous_refresh = static_cast<double>(update->ntimestep - every());
   // Structure of arrays over the block: the gather and scatter loops move the data, the loops in
   // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
   // divisions eight at a time with AVX-512); Φ's table look-ups stay scalar.
@@ -120,7 +129,16 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
     const GasAtPoint& g = gas[i];
-    for (int k = 0; k < 3; ++k) slip[k][j] = g.u[k] - v[i][k];
+    double u_p[3] = {v[i][0], v[i][1], v[i][2]};
+    if (predicting) {
+      double* state = refresh_state(i);
+      if (state[kRefreshedAt] == previous_refresh && evaluated(i)) {
+        for (int k = 0; k < 3; ++k) u_p[k] += lead * (v[i][k] - state[kUpx + k]);
+      }
+      for (int k = 0; k < 3; ++k) state[kUpx + k] = v[i][k];
+      state[kRefreshedAt] = static_cast<double>(update->ntimestep);
+    }
+    for (int k = 0; k < 3; ++k) slip[k][j] = g.u[k] - u_p[k];
     rho[j] = g.rho;
     mu[j] = g.mu;
     sound_speed[j] = g.sound_speed;

@@ -4,7 +4,8 @@
 //                                  [phi_cap VALUE | volume_fraction off] [every N]
 //
 // F = K (u_g - u_p), K = 3 pi mu d Φ(Re, M) Ψ(φ), for one real particle, added to the parcel.
-// K and u_g are re-evaluated every N DEM steps (default 1); F uses the current u_p every step.
+// K and u_g are re-evaluated every N DEM steps (default 1), K at the velocity predicted for the
+// middle of the N steps it acts for; F uses the current u_p every step.
 // Per-atom output: Fx Fy Fz Re M K ugx ugy ugz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
 #pragma once
 
@@ -31,8 +32,8 @@ class FixGasDrag : public FixGasExchange {
  private:
   void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
   void begin_step() override;
-  // Re-evaluates the K (and Re, M) of the parcels from the gas and their current velocities;
-  // stores u_g.
+  // Re-evaluates the K (and Re, M) of the parcels from the gas and their velocities (predicted
+  // for the middle of the next N steps); stores u_g, and u_p and the step as refresh state.
   void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
   void step_block(int first, int last) override;
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.

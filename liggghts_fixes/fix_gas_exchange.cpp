@@ -24,10 +24,11 @@ using namespace LAMMPS_NS::FixConst;
 
 FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg,
                                std::vector<std::string> current_names,
-                               std::vector<std::string> exchange_names)
+                               std::vector<std::string> exchange_names, int refresh_state_columns)
     : Fix(instance, narg, arg),
       current_names_(std::move(current_names)),
-      exchange_names_(std::move(exchange_names)) {
+      exchange_names_(std::move(exchange_names)),
+      n_state_(refresh_state_columns) {
   if (narg < 4)
     error->fix_error(FLERR, this, "expects the ID of a gas/field/* fix as first argument");
   field_id_ = arg[3];
@@ -57,6 +58,7 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
 FixGasExchange::~FixGasExchange() {
   atom->delete_callback(id, 0);
   memory->destroy(peratom_);
+  memory->destroy(refresh_state_);
 }
 
 int FixGasExchange::setmask() { return POST_FORCE; }
@@ -114,24 +116,34 @@ void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) 
 void FixGasExchange::grow_arrays(int nmax) {
   memory->grow(peratom_, nmax, n_columns_, "gas_exchange:peratom");
   array_atom = peratom_;
+  if (n_state_ > 0) memory->grow(refresh_state_, nmax, n_state_, "gas_exchange:refresh_state");
 }
 
 void FixGasExchange::copy_arrays(int i, int j, int /*delflag*/) {
   std::memcpy(peratom_[j], peratom_[i], sizeof(double) * static_cast<std::size_t>(n_columns_));
+  if (n_state_ > 0) {
+    std::memcpy(refresh_state_[j], refresh_state_[i],
+                sizeof(double) * static_cast<std::size_t>(n_state_));
+  }
 }
 
 void FixGasExchange::set_arrays(int i) {
   std::memset(peratom_[i], 0, sizeof(double) * static_cast<std::size_t>(n_columns_));
+  if (n_state_ > 0) {
+    std::memset(refresh_state_[i], 0, sizeof(double) * static_cast<std::size_t>(n_state_));
+  }
 }
 
 int FixGasExchange::pack_exchange(int i, double* buf) {
   for (int k = 0; k < n_columns_; ++k) buf[k] = peratom_[i][k];
-  return n_columns_;
+  for (int k = 0; k < n_state_; ++k) buf[n_columns_ + k] = refresh_state_[i][k];
+  return n_columns_ + n_state_;
 }
 
 int FixGasExchange::unpack_exchange(int nlocal, double* buf) {
   for (int k = 0; k < n_columns_; ++k) peratom_[nlocal][k] = buf[k];
-  return n_columns_;
+  for (int k = 0; k < n_state_; ++k) refresh_state_[nlocal][k] = buf[n_columns_ + k];
+  return n_columns_ + n_state_;
 }
 
 bool FixGasExchange::evaluated(int i) const {
@@ -287,7 +299,7 @@ int FixGasExchange::modify_param(int /*narg*/, char** arg) {
 }
 
 double FixGasExchange::memory_usage() {
-  return static_cast<double>(atom->nmax) * n_columns_ * sizeof(double);
+  return static_cast<double>(atom->nmax) * (n_columns_ + n_state_) * sizeof(double);
 }
 
 FixGasExchange* FixGasExchange::find(LAMMPS_NS::LAMMPS* instance, const char* id) {

@@ -13,6 +13,9 @@
 //            (a parcel created since, whatever stale data LIGGGHTS left in its slot) counts as
 //            not evaluated, and its exchange sums start from zero.
 // Global vector output (f_ID[k] in thermo) = exchange columns summed over all parcels.
+// A fix may also keep per-parcel state that only its refresh reads (refresh_state(i)): a separate
+// array, not output, migrating with the parcel, so that the rows the per-step passes stream
+// through stay short.
 #pragma once
 
 // clang-format off
@@ -75,7 +78,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
  protected:
   // arg[3] must be the ID of a gas/field/* fix; `first_keyword` is set to 4.
   FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg,
-                 std::vector<std::string> current_names, std::vector<std::string> exchange_names);
+                 std::vector<std::string> current_names, std::vector<std::string> exchange_names,
+                 int refresh_state_columns = 0);
 
   // Parses `every N` at arg[iarg]; returns the arguments consumed (0: not that keyword).
   int parse_every_keyword(int narg, char** arg, int iarg);
@@ -137,6 +141,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   double* current_row(int i) { return peratom_[i]; }
   int n_current() const { return n_current_; }
   double* exchange_row_mutable(int i) { return peratom_[i] + n_current_; }
+  // The refresh_state_columns values of parcel i (zero for a new parcel's slot).
+  double* refresh_state(int i) { return refresh_state_[i]; }
   bool evaluated(int i) const;
   // Marks row i as belonging to atom i; zeroes its exchange sums if it did not before.
   void mark_evaluated(int i);
@@ -181,6 +187,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   std::vector<std::string> current_names_, exchange_names_;
   int n_current_ = 0, n_columns_ = 0;
   double** peratom_ = nullptr;
+  int n_state_ = 0;
+  double** refresh_state_ = nullptr;
   long long steps_accumulated_ = 0;
   LAMMPS_NS::bigint last_step_ = -1;
   int nlocal_at_last_step_ = -1;

@@ -191,22 +191,35 @@ struct OdeState {
   double T;
 };
 
-// The same laws as the fixes: Ling drag with Ψ, -V∇p, Gunn heat with Pr = 0.7.
-OdeState ode_rhs(const OdeState& s, const cfddem::GasAtPoint& g) {
-  const double d = 2.0 * kRadius, V = 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius;
+// Ling drag with Ψ (cap 0.3), as the fixes use it, on a test parcel with velocity v_p in gas g.
+cfddem::models::DragResult ling_drag(const cfddem::GasAtPoint& g, const double v_p[3]) {
   cfddem::models::DragInput in;
   in.rho_g = g.rho;
   in.mu_g = g.mu;
   in.sound_speed = g.sound_speed;
   in.alpha_g = g.alpha_g;
-  in.diameter = d;
-  for (int k = 0; k < 3; ++k) in.u_rel[k] = g.u[k] - s.v[k];
-  const auto drag = cfddem::models::drag_force(cfddem::models::DragLaw::ling, in, 0.3);
+  in.diameter = 2.0 * kRadius;
+  for (int k = 0; k < 3; ++k) in.u_rel[k] = g.u[k] - v_p[k];
+  return cfddem::models::drag_force(cfddem::models::DragLaw::ling, in, 0.3);
+}
+
+// The same laws as the fixes: Ling drag with Ψ, -V∇p, Gunn heat with Pr = 0.7.
+OdeState ode_rhs(const OdeState& s, const cfddem::GasAtPoint& g) {
+  const double d = 2.0 * kRadius, V = 4.0 / 3.0 * kPi * kRadius * kRadius * kRadius;
+  const auto drag = ling_drag(g, s.v);
   OdeState r{};
   for (int k = 0; k < 3; ++k) r.v[k] = (drag.force[k] - V * g.grad_p[k]) / kSphereMass;
   const double Nu = cfddem::models::gunn_nusselt(g.alpha_g, drag.Re, 0.7);
   r.T = cfddem::models::convective_heat_rate(Nu, g.kappa, d, g.T, s.T) / (kSphereMass * kCpP);
   return r;
+}
+
+// K = |F|/|u_g - u_p| of a parcel at rest in the gas g.
+double drag_coefficient_at_rest(const cfddem::GasAtPoint& g) {
+  const double at_rest[3] = {0.0, 0.0, 0.0};
+  const auto drag = ling_drag(g, at_rest);
+  return std::hypot(drag.force[0], drag.force[1], drag.force[2]) /
+         std::hypot(g.u[0], g.u[1], g.u[2]);
 }
 
 OdeState rk4_step(const OdeState& s, const cfddem::GasAtPoint& g, double h) {
@@ -230,10 +243,12 @@ OdeState rk4_step(const OdeState& s, const cfddem::GasAtPoint& g, double h) {
 // Tolerance: nve/sphere is velocity Verlet, but a velocity-dependent force is evaluated at the
 // half-step velocity, so the half-step velocities follow forward Euler and the scheme is first
 // order: the error in v stays below (dt/2)·|a_0|·max(t/τ e^(-t/τ)) <= (dt/2)|a_0|/e (τ = drag
-// relaxation time), about 1e-3 m/s here. We allow dt·|a_0| (≈ 4e-3 m/s of ~70 m/s), and the
-// same for T with |dT/dt|_0. RK4 at h = 1e-6 s (h/τ ≈ 3e-4) is exact to ~1e-13 by comparison.
-// With `every N` the coefficients K and G are frozen for N steps, a first-order error of the same
-// kind with step N·dt, so the tolerance scales with N.
+// relaxation time m_p/K_0), about 8e-4 m/s here; we allow dt·|a_0|/2 (≈ 2e-3 m/s of ~70 m/s),
+// and the same for T with |dT/dt|_0. RK4 at h = 1e-6 s (h/τ ≈ 1e-4) is exact to ~1e-13 by
+// comparison. With `every N` the coefficients K and G are frozen for N steps at the velocity
+// predicted for the middle of them, a second-order error: we allow dt·|a_0|·N² dt/τ on top.
+// Frozen at the refresh's velocity instead (first order), the error at N = 10 is 4.1e-3 m/s
+// and at N = 100 3.8e-2 m/s, which fail these bounds.
 class SingleParcel : public ::testing::TestWithParam<int> {};
 
 TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
@@ -254,8 +269,10 @@ TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
 
   OdeState s{{0.0, 0.0, 0.0}, 293.0};
   const OdeState a0 = ode_rhs(s, g);
-  const double tol_v = every * dt * std::sqrt(a0.v[0] * a0.v[0] + a0.v[1] * a0.v[1]);
-  const double tol_T = every * dt * std::fabs(a0.T);
+  const double tau = kSphereMass / drag_coefficient_at_rest(g);
+  const double allowance = 0.5 + every * every * dt / tau;
+  const double tol_v = allowance * dt * std::sqrt(a0.v[0] * a0.v[0] + a0.v[1] * a0.v[1]);
+  const double tol_T = allowance * dt * std::fabs(a0.T);
   double worst_v = 0.0, worst_T = 0.0;
   const int chunks = 20, steps_per_chunk = 1000;
   const double h = 1e-6;
@@ -654,9 +671,10 @@ TEST(ExternalField, SampleOnUpdateResamplesWhenTheParcelsAreReordered) {
 namespace {
 
 // Twelve parcels crossing the rank boundary at x = 0, two head-on pairs among them, every fix
-// on. Returns per tag: x, v, T, drag exchange, pgrad exchange, heat exchange.
-// `migrated` counts parcels whose owning rank changed during the runs.
-std::vector<double> parallel_scenario(MPI_Comm comm, int* migrated) {
+// on, coefficients refreshed every `every` steps. Returns per tag: x, v, T, drag exchange, pgrad
+// exchange, heat exchange. `migrated` counts parcels whose owning rank changed during the runs.
+std::vector<double> parallel_scenario(MPI_Comm comm, int every, int* migrated) {
+  const std::string every_kw = " every " + std::to_string(every);
   Dem dem(comm);
   auto setup = preamble(3, 0.01, 1e-7);
   setup.insert(setup.begin() + 7, "processors * 1 1");  // split along x, before create_box
@@ -674,8 +692,9 @@ std::vector<double> parallel_scenario(MPI_Comm comm, int* migrated) {
   dem.cmds(
       {"fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 3e4 0 "
        "alpha_g 0.9 nz 1447",
-       "fix drag all gas/drag gas", "fix pg all gas/pressure_gradient gas",
-       "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere", "run 0"});
+       "fix drag all gas/drag gas" + every_kw, "fix pg all gas/pressure_gradient gas" + every_kw,
+       "fix heat all gas/heat/gunn gas cp 840 T0 293" + every_kw, "fix integr all nve/sphere",
+       "run 0"});
   int me = 0;
   MPI_Comm_rank(comm, &me);
   auto owners = [&dem, me]() { return dem.by_tag(1, [me](int, double* r) { *r = me; }); };
@@ -698,18 +717,23 @@ std::vector<double> parallel_scenario(MPI_Comm comm, int* migrated) {
 
 }  // namespace
 
-TEST(TwoRanks, SameResultsAsOneRank) {
+// every 1, and every 10: then the drag's refresh state (the velocity at the last refresh, for the
+// mid-interval prediction) must migrate with the parcels too.
+class TwoRanks : public ::testing::TestWithParam<int> {};
+
+TEST_P(TwoRanks, SameResultsAsOneRank) {
+  const int every = GetParam();
   int size = 1, rank = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (size != 2) GTEST_SKIP() << "run under mpirun -np 2 (ctest: fixes.mpi_two_ranks)";
   int migrated = 0, unused = 0;
-  const auto two = parallel_scenario(MPI_COMM_WORLD, &migrated);
+  const auto two = parallel_scenario(MPI_COMM_WORLD, every, &migrated);
   EXPECT_GT(migrated, 0) << "no parcel changed rank: the scenario does not test migration";
   int worst_index = -1;
   double worst = 0.0;
   if (rank == 0) {
-    const auto one = parallel_scenario(MPI_COMM_SELF, &unused);
+    const auto one = parallel_scenario(MPI_COMM_SELF, every, &unused);
     ASSERT_EQ(one.size(), two.size());
     for (std::size_t k = 0; k < one.size(); ++k) {
       const double diff = std::fabs(one[k] - two[k]) / std::max(1e-30, std::fabs(one[k]) + 1e-12);
@@ -722,11 +746,14 @@ TEST(TwoRanks, SameResultsAsOneRank) {
   MPI_Bcast(&worst, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   MPI_Bcast(&worst_index, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank == 0)
-    std::printf("%d parcels changed rank; largest relative 1-rank/2-rank difference: %.3g\n",
-                migrated, worst);
+    std::printf(
+        "every %d: %d parcels changed rank; largest relative 1-rank/2-rank difference: %.3g\n",
+        every, migrated, worst);
   // Contact forces are summed in a rank-dependent order: round-off only.
   EXPECT_LT(worst, 1e-9) << "largest relative difference at value " << worst_index;
 }
+
+INSTANTIATE_TEST_SUITE_P(RefreshInterval, TwoRanks, ::testing::Values(1, 10));
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
