@@ -109,7 +109,7 @@ void FixGasDrag::step_block(int first, int last) {
 
 bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == update->ntimestep; }
 
-double FixGasDrag::reynolds(int i) const { return array_atom[i][kRe]; }
+double FixGasDrag::reynolds(int i) const { return reynolds_[i]; }
 
 void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   // With `every N` the coefficient acts for the next N steps, so it is evaluated at the parcel
@@ -126,6 +126,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
       diameter[kBlock];
   double** v = atom->v;
   const double* radius = atom->radius;
+  if (reynolds_.size() < static_cast<std::size_t>(atom->nlocal)) reynolds_.resize(atom->nmax);
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
     const GasAtPoint& g = gas[i];
@@ -162,6 +163,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   for (int j = 0; j < n; ++j) {
     double* c = current_row(index[j]);
     c[kRe] = Re[j];
+    reynolds_[index[j]] = Re[j];
     c[kMach] = M[j];
     c[kCoefficient] = K[j];
     for (int k = 0; k < 3; ++k) c[kUgx + k] = gas[index[j]].u[k];

@@ -9,6 +9,8 @@
 // Per-atom output: Fx Fy Fz Re M K ugx ugy ugz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
 #pragma once
 
+#include <vector>
+
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/models/tabulated_models.h"
@@ -41,6 +43,9 @@ class FixGasDrag : public FixGasExchange {
 
   models::DragLaw law_ = models::DragLaw::ling;
   LAMMPS_NS::bigint last_refresh_step_ = -1;
+  // Re of local parcel i at its last refresh, also in the rows: gas/heat/gunn reads it from this
+  // contiguous copy, which stays in cache where the rows (a cache line and more per parcel) do not.
+  std::vector<double> reynolds_;
   double phi_cap_ = 0.3;
   const models::TabulatedDragFactor* phi_table_ = &models::tabulated_drag_factor();
 };

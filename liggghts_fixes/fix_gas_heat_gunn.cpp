@@ -107,9 +107,14 @@ void FixGasHeatGunn::begin_step() {
 }
 
 void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* gas) {
+  // Structure of arrays over the block, as in gas/drag: gathers, Nu (table look-ups, then the
+  // correlation vectorised), G and the decay factor in a loop that vectorises (its division eight
+  // at a time), scatters.
   constexpr double kPi = 3.14159265358979323846;
   const double* radius = atom->radius;
-  double Re[kBlock];
+  const double* rmass = atom->rmass;
+  double Re[kBlock], alpha[kBlock], kappa[kBlock], cbrt_Pr[kBlock], diameter[kBlock],
+      heat_capacity[kBlock];
   if (shared_re_) {
     for (int j = 0; j < n; ++j) Re[j] = shared_re_->reynolds(index[j]);
   } else {
@@ -122,18 +127,32 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* ga
       Re[j] = models::reynolds_number(g.rho, speed, 2.0 * radius[i], g.mu);
     }
   }
-  const models::TabulatedGunnNusselt& nusselt = models::tabulated_gunn_nusselt();
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
     const GasAtPoint& g = gas[i];
-    double* c = current_row(i);
-    const double d = 2.0 * radius[i];
-    const double cbrt_Pr = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
-    c[kNu] = nusselt(g.alpha_g, Re[j], cbrt_Pr);   // Re^0.2, Re^0.7 tabulated
-    c[kConductance] = kPi * d * g.kappa * c[kNu];  // π d² h with h = Nu κ/d
-    c[kTg] = g.T;
-    c[kDecay] = models::relaxation_decay(c[kConductance], atom->rmass[i] * cp_particle_, dt_);
+    alpha[j] = g.alpha_g;
+    kappa[j] = g.kappa;
+    cbrt_Pr[j] = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
+    diameter[j] = 2.0 * radius[i];
+    heat_capacity[j] = rmass[i] * cp_particle_;
+  }
+  double Nu[kBlock], G[kBlock], x[kBlock], decay[kBlock];
+  models::tabulated_gunn_nusselt().evaluate(n, alpha, Re, cbrt_Pr, Nu);
+  for (int j = 0; j < n; ++j) {
+    G[j] = kPi * diameter[j] * kappa[j] * Nu[j];  // π d² h with h = Nu κ/d
+    x[j] = models::relaxation_exponent(G[j], heat_capacity[j], dt_);
+    decay[j] = models::relaxation_decay_series(x[j]);
+  }
+  for (int j = 0; j < n; ++j) {  // dt/τ too large for the series: one parcel at a time
+    if (!(std::fabs(x[j]) < models::kRelaxationSeriesLimit)) decay[j] = std::expm1(x[j]);
+  }
+  for (int j = 0; j < n; ++j) {
+    double* c = current_row(index[j]);
+    c[kNu] = Nu[j];
+    c[kConductance] = G[j];
+    c[kTg] = gas[index[j]].T;
+    c[kDecay] = decay[j];
   }
 }
 

@@ -24,15 +24,21 @@ double convective_heat_rate(double Nu, double kappa_g, double diameter, double T
 
 // Exact solution over dt of m c dT/dt = π d² h (T_g - T) for h and T_g held constant:
 // T(dt) = T_g + (T - T_g) exp(-dt/τ) = T + (T - T_g) decay, τ = m c / (π d² h), with
-// decay = exp(-dt/τ) - 1. Stable for any dt/τ. Inline: the heat fix evaluates them per parcel.
-inline double relaxation_decay(double conductance /* π d² h [W/K] */,
-                               double heat_capacity /* m c [J/K] */, double dt) {
-  // dt/τ is tiny in DEM (~1e-5): below 1e-3 the Taylor series to x^5 is exact to round-off
-  // (relative remainder x^5/720 < 2e-18) and much cheaper than expm1.
-  const double x = -dt * conductance / heat_capacity;
-  return std::fabs(x) < 1e-3
-             ? x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0)))))
-             : std::expm1(x);
+// decay = exp(x) - 1 and x = -dt/τ. Stable for any dt/τ. Inline: the heat fix evaluates them per
+// parcel.
+inline double relaxation_exponent(double conductance /* π d² h [W/K] */,
+                                  double heat_capacity /* m c [J/K] */, double dt) {
+  return -dt * conductance / heat_capacity;
+}
+// |x| is tiny in DEM (~1e-5): below kSeriesLimit the Taylor series of exp(x) - 1 to x^5 is exact
+// to round-off (relative remainder x^5/720 < 2e-18) and much cheaper than expm1.
+constexpr double kRelaxationSeriesLimit = 1e-3;
+inline double relaxation_decay_series(double x) {
+  return x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0)))));
+}
+inline double relaxation_decay(double conductance, double heat_capacity, double dt) {
+  const double x = relaxation_exponent(conductance, heat_capacity, dt);
+  return std::fabs(x) < kRelaxationSeriesLimit ? relaxation_decay_series(x) : std::expm1(x);
 }
 
 inline double relax_temperature(double T_p, double T_g, double decay) {

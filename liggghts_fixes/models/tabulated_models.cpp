@@ -59,6 +59,31 @@ TabulatedGunnNusselt::TabulatedGunnNusselt()
         out[1] = std::pow(Re, 0.7);
       }) {}
 
+void TabulatedGunnNusselt::evaluate(int n, const double* alpha_g, const double* Re,
+                                    const double* cbrt_Pr, double* Nu) const {
+  constexpr int kChunk = 64;
+  for (int first = 0; first < n; first += kChunk) {
+    const int m = std::min(kChunk, n - first);
+    double re02[kChunk], re07[kChunk];
+    bool tabulated[kChunk];
+    for (int j = 0; j < m; ++j) {
+      double powers[2] = {};
+      tabulated[j] = table_.lookup(Re[first + j], powers);
+      re02[j] = powers[0];
+      re07[j] = powers[1];
+    }
+    for (int j = 0; j < m; ++j) {
+      Nu[first + j] =
+          gunn_nusselt_from_powers(alpha_g[first + j], re02[j], re07[j], cbrt_Pr[first + j]);
+    }
+    for (int j = 0; j < m; ++j) {
+      if (!tabulated[j]) {
+        Nu[first + j] = gunn_nusselt_cbrt_pr(alpha_g[first + j], Re[first + j], cbrt_Pr[first + j]);
+      }
+    }
+  }
+}
+
 const TabulatedDragFactor& tabulated_drag_factor() {
   static const TabulatedDragFactor table;
   return table;

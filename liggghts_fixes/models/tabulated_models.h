@@ -99,6 +99,10 @@ class TabulatedGunnNusselt {
     if (!table_.lookup(Re, powers)) return gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr);
     return gunn_nusselt_from_powers(alpha_g, powers[0], powers[1], cbrt_Pr);
   }
+  // The same for n parcels, Nu[j] = (*this)(alpha_g[j], Re[j], cbrt_Pr[j]): the look-ups, then
+  // the correlation over the block in a loop that vectorises; outside the table one by one.
+  void evaluate(int n, const double* alpha_g, const double* Re, const double* cbrt_Pr,
+                double* Nu) const;
 
  private:
   OctaveGridTable<2> table_;

@@ -204,3 +204,25 @@ TEST(TabulatedModels, GunnNusseltMatchesExactModel) {
     EXPECT_EQ(table(0.8, Re, 0.9), gunn_nusselt_cbrt_pr(0.8, Re, 0.9)) << Re;
   }
 }
+
+TEST(TabulatedModels, NusseltBlockEvaluationMatchesOneByOne) {
+  // The heat fix evaluates Nu a block at a time (look-ups, then a vectorised correlation): the
+  // same values as one parcel at a time, also at the range ends and outside the table.
+  const TabulatedGunnNusselt& table = tabulated_gunn_nusselt();
+  std::vector<double> alpha, Re, cbrt_Pr;
+  for (double r : {0.0, 1e-4, 9.8e-4, 0.37, 3.0, 42.0, 850.0, 2.2e4, 1.05e6, 2e6}) {
+    for (double a : {0.4, 0.7, 0.95, 1.0}) {
+      for (double c : {std::cbrt(0.7), 1.0}) {
+        Re.push_back(r);
+        alpha.push_back(a);
+        cbrt_Pr.push_back(c);
+      }
+    }
+  }
+  const int n = static_cast<int>(Re.size());  // more than one internal chunk
+  std::vector<double> Nu(Re.size());
+  table.evaluate(n, alpha.data(), Re.data(), cbrt_Pr.data(), Nu.data());
+  for (int j = 0; j < n; ++j) {
+    EXPECT_EQ(Nu[j], table(alpha[j], Re[j], cbrt_Pr[j])) << "Re " << Re[j] << " alpha " << alpha[j];
+  }
+}

@@ -548,6 +548,22 @@ TEST(HeatGunn, StepFactorFollowsATimestepChange) {
   EXPECT_NEAR(heat_capacity * (T - T_before) / 3e-7, c[0], 1e-8 * c[0]);
 }
 
+// At dt/τ >= 1e-3 the step factor is expm1, not the series (the refresh's fall-back loop;
+// at dt/τ = 0.1 the two differ).
+TEST(HeatGunn, LargeStepFactorIsTheExactExponential) {
+  const double dt = 5e-3;  // dt/τ ≈ 0.1 for a Table 1 parcel in the post-shock gas
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere",
+            "run 3"});
+  const double* c = cfddem::FixGasExchange::find(dem.lmp(), "heat")->array_atom[0];
+  const double x = cfddem::models::relaxation_exponent(c[2], kSphereMass * kCpP, dt);
+  ASSERT_GT(std::fabs(x), cfddem::models::kRelaxationSeriesLimit);
+  EXPECT_EQ(c[4], std::expm1(x));
+  EXPECT_NE(c[4], cfddem::models::relaxation_decay_series(x));
+}
+
 // The parcel moves like one real particle whatever n_z is.
 TEST(CoarseGraining, MotionIndependentOfNz) {
   auto run = [](const char* nz) {
