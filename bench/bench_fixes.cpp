@@ -1,7 +1,7 @@
 // Cost of the gas–parcel fixes inside LIGGGHTS: parcel-steps per second of a 2-D granular
 // system (Table 1 linear spring–dashpot, gravity, nve/sphere) without gas fixes and with
 // gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
-// every step, every 10 and every 100 steps), for 3000 and 30000 parcels, the two systems run
+// every 1, 2, 5, 10, 20, 50 and 100 steps), for 3000 and 30000 parcels, the two systems run
 // alternately in the same process (cost_percent = median extra time per step); and each fix on
 // its own, every step (BM_EachFixCost). Built from liggghts_fixes/CMakeLists.txt.
 //
@@ -191,7 +191,7 @@ void BM_EachFixCost(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_FixCost)
-    ->ArgsProduct({{3000, 30000}, {1, 10, 100}})
+    ->ArgsProduct({{3000, 30000}, {1, 2, 5, 10, 20, 50, 100}})
     ->ArgNames({"parcels", "every"})
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()

@@ -297,7 +297,30 @@ TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
   EXPECT_GT(s.T, 296.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel, ::testing::Values(1, 10, 100));
+// N = 1, 10 and 100; CFDDEM_SINGLE_PARCEL_EVERY="1,2,5,..." runs others (bench/fixes_tradeoff.py
+// reads the errors this test prints).
+std::vector<int> single_parcel_refresh_intervals() {
+  const char* list = std::getenv("CFDDEM_SINGLE_PARCEL_EVERY");
+  if (!list) return {1, 10, 100};
+  std::vector<int> intervals;
+  for (const char* p = list; *p;) {
+    char* end = nullptr;
+    const long n = std::strtol(p, &end, 10);
+    if (end == p || n < 1 || n > 1000000 || (*end != ',' && *end != '\0')) {
+      std::fprintf(
+          stderr,
+          "CFDDEM_SINGLE_PARCEL_EVERY: expected positive integers separated by commas, got '%s'\n",
+          list);
+      std::exit(2);
+    }
+    intervals.push_back(static_cast<int>(n));
+    p = *end == ',' ? end + 1 : end;
+  }
+  return intervals;
+}
+
+INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel,
+                         ::testing::ValuesIn(single_parcel_refresh_intervals()));
 
 // Consecutive `run` commands re-apply the last step's force in setup, so splitting a run changes
 // nothing, bit for bit (this is what keeps sub-cycled coupling exchange exact).
