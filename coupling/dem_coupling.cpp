@@ -241,12 +241,14 @@ void DemCoupling::compute_alpha_g() {
   if (settings_.two_way && settings_.alpha_g_feedback)
     for (int i = 0; i < atom->nlocal; ++i) {
       const double* x = atom->x[i];
-      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
+      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
+        continue;
       if (!field_->stencils().build(x[0], x[1], stencil)) {
         ++unreachable;
         continue;
       }
-      deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
+      deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0,
+                    0.0);
     }
   stop_if_unreachable(unreachable);
   solver_.fold_ghost_deposits(deposits_.particle_volume);
@@ -285,7 +287,7 @@ void DemCoupling::start() {
 
 void DemCoupling::advance_parcels_and_deposit(int substeps) {
   const double t0 = MPI_Wtime();
-  for (auto* fix : field_fixes_) fix->invalidate_cache();  // the gas has moved on since last call
+  for (auto* fix : field_fixes_) fix->gas_updated();  // the gas has moved on since last call
   // start() did the set-up; every sub-cycle continues the same LIGGGHTS run.
   const std::string command = "run " + std::to_string(substeps) + " pre no post no";
   lmp_->input->one(command.c_str());

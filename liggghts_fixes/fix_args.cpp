@@ -35,6 +35,16 @@ double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::s
   return value;
 }
 
+bool parse_yes_no(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                  const char* text) {
+  const std::string value = text;
+  if (value != "yes" && value != "no") {
+    const std::string msg = "keyword '" + keyword + "' expects yes or no, got '" + value + "'";
+    error->fix_error(FLERR, fix, msg.c_str());
+  }
+  return value == "yes";
+}
+
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
                     int count) {
   if (iarg + 1 + count > narg) {

@@ -19,6 +19,10 @@ double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::str
 double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
                       const char* text, bool allow_zero = false);
 
+// true for "yes", false for "no"; stops otherwise.
+bool parse_yes_no(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
+                  const char* text);
+
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
                     int count);

@@ -25,7 +25,7 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz", "Re", "M", "K", "ugx", "ugy", "ugz"},
                      {"Fx", "Fy", "Fz", "W"}, kRefreshStateColumns) {
   for (int iarg = first_keyword_; iarg < narg;) {
-    if (const int used = parse_every_keyword(narg, arg, iarg)) {
+    if (const int used = parse_refresh_keyword(narg, arg, iarg)) {
       iarg += used;
       continue;
     }
@@ -94,7 +94,7 @@ void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const GasAtPoint
 }
 
 void FixGasDrag::begin_step() {
-  if (refresh_due()) last_refresh_step_ = update->ntimestep;
+  if (refreshing()) last_refresh_step_ = update->ntimestep;
 }
 
 void FixGasDrag::step_block(int first, int last) {
@@ -112,13 +112,13 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 double FixGasDrag::reynolds(int i) const { return reynolds_[i]; }
 
 void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
-  // With `every N` the coefficient acts for the next N steps, so it is evaluated at the parcel
-  // velocity predicted for the middle of them, u_p + (N-1)/(2N) × (u_p - u_p at the last
-  // refresh): freezing K then costs an error of second order in N dt, not first. Only for
-  // parcels refreshed exactly N steps before; at N = 1 there is nothing to predict.
+  // The coefficient acts for the next L steps (L = N with `every N`), so it is evaluated at the
+  // parcel velocity predicted for the middle of them, u_p + (L-1)/2 × (change of u_p per step
+  // since the parcel's last refresh): freezing K then costs an error of second order in L dt, not
+  // first. Not for parcels without an earlier refresh; at L = 1 there is nothing to predict.
   const bool predicting = every() > 1;
-  const double lead = (every() - 1) / (2.0 * every());
-  const double previous_refresh = static_cast<double>(update->ntimestep - every());
+  const double half_interval = (refresh_interval() - 1) / 2.0;
+  const double now = static_cast<double>(update->ntimestep);
   // Structure of arrays over the block: the gather and scatter loops move the data, the loops in
   // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
   // divisions eight at a time with AVX-512); Φ's table look-ups stay scalar.
@@ -133,11 +133,13 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
     double u_p[3] = {v[i][0], v[i][1], v[i][2]};
     if (predicting) {
       double* state = refresh_state(i);
-      if (state[kRefreshedAt] == previous_refresh && evaluated(i)) {
+      const double since = now - state[kRefreshedAt];  // steps
+      if (since > 0.0 && evaluated(i)) {
+        const double lead = half_interval / since;
         for (int k = 0; k < 3; ++k) u_p[k] += lead * (v[i][k] - state[kUpx + k]);
       }
       for (int k = 0; k < 3; ++k) state[kUpx + k] = v[i][k];
-      state[kRefreshedAt] = static_cast<double>(update->ntimestep);
+      state[kRefreshedAt] = now;
     }
     for (int k = 0; k < 3; ++k) slip[k][j] = g.u[k] - u_p[k];
     rho[j] = g.rho;

@@ -78,7 +78,8 @@ void FixGasExchange::init() {
 }
 
 void FixGasExchange::post_force(int /*vflag*/) {
-  due_ = refresh_due();
+  due_ = refresh_scheduled();
+  if (due_) field_updates_seen_ = field_->updates();
   check_ = parcels_may_have_changed();
   arrays_ = step_arrays();
   begin_step();
@@ -89,6 +90,7 @@ void FixGasExchange::post_force(int /*vflag*/) {
     process_block(first, last, gas);
   }
   count_step();
+  due_ = false;  // refreshing() is about this pass only (not, e.g., a later setup())
 }
 
 void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) {
@@ -195,7 +197,12 @@ void FixGasExchange::count_step() {
   global_sums_count_ = -1;
 }
 
-int FixGasExchange::parse_every_keyword(int narg, char** arg, int iarg) {
+int FixGasExchange::parse_refresh_keyword(int narg, char** arg, int iarg) {
+  if (std::strcmp(arg[iarg], "on_update") == 0) {
+    require_values(error, this, narg, arg, iarg, 1);
+    on_update_ = parse_yes_no(error, this, "on_update", arg[iarg + 1]);
+    return 2;
+  }
   if (std::strcmp(arg[iarg], "every") != 0) return 0;
   require_values(error, this, narg, arg, iarg, 1);
   const double value = parse_positive(error, this, "every", arg[iarg + 1]);
@@ -208,9 +215,18 @@ int FixGasExchange::parse_every_keyword(int narg, char** arg, int iarg) {
   return 2;
 }
 
-bool FixGasExchange::refresh_due() const {
-  // Tied to the global step number, so every rank refreshes on the same steps.
-  return every_ == 1 || update->ntimestep % every_ == 0;
+bool FixGasExchange::refresh_scheduled() const {
+  // Tied to the global step number and to updates every rank sees, so every rank refreshes on
+  // the same steps.
+  return every_ == 1 || update->ntimestep % every_ == 0 ||
+         (on_update_ && field_->updates() != field_updates_seen_);
+}
+
+int FixGasExchange::refresh_interval() const {
+  const LAMMPS_NS::bigint to_multiple = every_ - update->ntimestep % every_;
+  if (!on_update_) return static_cast<int>(to_multiple);
+  const LAMMPS_NS::bigint to_run_end = update->endstep - update->ntimestep + 1;
+  return static_cast<int>(std::max<LAMMPS_NS::bigint>(1, std::min(to_multiple, to_run_end)));
 }
 
 bool FixGasExchange::stored_values_are_current() const {

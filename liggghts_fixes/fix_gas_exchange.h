@@ -81,12 +81,19 @@ class FixGasExchange : public LAMMPS_NS::Fix {
                  std::vector<std::string> current_names, std::vector<std::string> exchange_names,
                  int refresh_state_columns = 0);
 
-  // Parses `every N` at arg[iarg]; returns the arguments consumed (0: not that keyword).
-  int parse_every_keyword(int narg, char** arg, int iarg);
-  // True on DEM steps where the gas is re-sampled and the coefficients (drag K, conductance G,
-  // pressure-gradient force) are re-evaluated: every `every` steps (default: every step).
-  bool refresh_due() const;
+  // Parses `every N` or `on_update yes|no` at arg[iarg]; returns the arguments consumed (0: not
+  // one of these keywords).
+  int parse_refresh_keyword(int narg, char** arg, int iarg);
+  // True on the DEM steps where the gas is re-sampled and the coefficients (drag K, conductance G,
+  // pressure-gradient force) are re-evaluated: every `every` steps (default: every step) and,
+  // with `on_update yes`, at the first step after the gas field was updated. Decided at the start
+  // of each post_force.
+  bool refreshing() const { return due_; }
   int every() const { return every_; }
+  // Steps the coefficients of this step's refresh will act for: to the next multiple of `every`,
+  // and with `on_update yes` at most to the end of the run (the coupling updates the gas between
+  // its runs).
+  int refresh_interval() const;
 
   // Parcels per block of the post_force pass (see post_force): the refresh's scratch arrays
   // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
@@ -175,14 +182,18 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   FixGasField* field_ = nullptr;
   int first_keyword_ = 4;
   int every_ = 1;
+  bool on_update_ = false;
 
  private:
+  // Whether this step refreshes (see refreshing()).
+  bool refresh_scheduled() const;
   // Refreshes (if due) or completes (new parcels) the block [first, last), then steps it.
   void process_block(int first, int last, const GasAtPoint*& gas);
 
   std::string field_id_;
   // This step's state, set before the blocks.
   bool due_ = false, check_ = false;
+  long long field_updates_seen_ = -1;  // field_->updates() at the last refresh
   StepArrays arrays_;
   std::vector<std::string> current_names_, exchange_names_;
   int n_current_ = 0, n_columns_ = 0;

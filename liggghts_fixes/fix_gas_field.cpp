@@ -68,7 +68,7 @@ void FixGasField::init() {
 
 void FixGasField::attach(const GasField* field) {
   field_ = field;
-  cache_valid_ = false;
+  gas_updated();
 }
 
 bool FixGasField::cache_holds_local_parcels() const {

@@ -7,7 +7,7 @@
 // naming this ID reads, and carries the coarse-graining multiplicity n_z (real particles per
 // parcel) that those fixes apply to the exchange they accumulate. `sample every_step` (default)
 // re-samples at each DEM step; `sample on_update` only when the field has changed
-// (invalidate_cache(), which the coupling calls after each gas step) or the rank's parcels have
+// (gas_updated(), which the coupling calls after each gas step) or the rank's parcels have
 // changed (created, lost, migrated or re-sorted).
 // gas/field/prescribed (fix_gas_field_prescribed.h) is the same fix with a built-in field.
 #pragma once
@@ -35,8 +35,16 @@ class FixGasField : public LAMMPS_NS::Fix {
   // Attach the field to sample (not owned; must outlive its use). nullptr detaches.
   void attach(const GasField* field);
   const GasField* field() const { return field_; }
-  // Force the next gas_at_local_parcels() to re-sample (e.g. the field changed within a step).
+  // Force the next gas_at_local_parcels() to re-sample (e.g. the parcels were re-sorted).
   void invalidate_cache() { cache_valid_ = false; }
+  // The gas has changed (the coupling calls it after each gas step): re-sample, and count it
+  // for the exchange fixes' `on_update yes`.
+  void gas_updated() {
+    invalidate_cache();
+    ++updates_;
+  }
+  // Number of gas_updated() and attach() calls so far.
+  long long updates() const { return updates_; }
 
   // The gas at atom->x[i] for 0 <= i < atom->nlocal, sampled at most once per time step.
   const GasAtPoint* gas_at_local_parcels();
@@ -67,6 +75,7 @@ class FixGasField : public LAMMPS_NS::Fix {
   std::vector<GasAtPoint> cache_;
   std::vector<LAMMPS_NS::tagint> cache_tags_;  // atom IDs of the cached rows (sample on_update)
   bool cache_valid_ = false;
+  long long updates_ = 0;
   bool sample_every_step_ = true;
   LAMMPS_NS::bigint cache_step_ = -1;
 

@@ -25,7 +25,7 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
     : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg", "decay"}, {"Q"}) {
   // Every keyword here takes one value, hence the fixed stride.
   for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
-    if (parse_every_keyword(narg, arg, iarg)) continue;
+    if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
     require_values(error, this, narg, arg, iarg, 1);
     if (key == "cp") {

@@ -14,7 +14,7 @@ namespace cfddem {
 FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz"}, {"Fx", "Fy", "Fz", "W"}) {
   for (int iarg = first_keyword_; iarg < narg;) {
-    const int used = parse_every_keyword(narg, arg, iarg);
+    const int used = parse_refresh_keyword(narg, arg, iarg);
     if (used == 0) {
       const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";
       error->fix_error(FLERR, this, msg.c_str());

@@ -58,6 +58,8 @@ bad_argument_test(heat_cp "fix heat all gas/heat/gunn gas T0 300"
                   "Fix gas/heat/gunn \\(id heat\\): keyword 'cp'")
 bad_argument_test(heat_value "fix heat all gas/heat/gunn gas cp -3 T0 300"
                   "Fix gas/heat/gunn \\(id heat\\): keyword 'cp' expects a positive number")
+bad_argument_test(refresh_on_update "fix pg all gas/pressure_gradient gas every 5 on_update maybe"
+                  "Fix gas/pressure_gradient \\(id pg\\): keyword 'on_update' expects yes or no, got 'maybe'")
 bad_argument_test(pgrad_extra "fix pg all gas/pressure_gradient gas extra"
                   "Fix gas/pressure_gradient \\(id pg\\): unknown keyword 'extra'")
 bad_argument_test(field_missing "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5"

@@ -249,36 +249,64 @@ OdeState rk4_step(const OdeState& s, const cfddem::GasAtPoint& g, double h) {
 // predicted for the middle of them, a second-order error: we allow dt·|a_0|·N² dt/τ on top.
 // Frozen at the refresh's velocity instead (first order), the error at N = 10 is 4.1e-3 m/s
 // and at N = 100 3.8e-2 m/s, which fail these bounds.
-class SingleParcel : public ::testing::TestWithParam<int> {};
+// How the single parcel's coefficients are refreshed: `every N`, or (gas_step > 0) as in a
+// coupled run, from a gas/field/external that is updated before each run of gas_step DEM steps,
+// the fixes with `every N on_update yes` (N larger than gas_step, so the updates decide).
+struct RefreshCase {
+  int every;
+  int gas_step;
+};
+
+class SingleParcel : public ::testing::TestWithParam<RefreshCase> {};
 
 TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
-  const int every = GetParam();
-  const std::string every_kw = " every " + std::to_string(every);
+  const RefreshCase refresh = GetParam();
+  const int interval = refresh.gas_step > 0 ? refresh.gas_step : refresh.every;
+  std::string refresh_kw = " every " + std::to_string(refresh.every);
+  if (refresh.gas_step > 0) refresh_kw += " on_update yes";
   const double dt = 1e-7;
   Dem dem(MPI_COMM_WORLD);
   dem.cmds(preamble(3, 0.05, dt));
   for (const auto& l : parcel(1, -0.04, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
-  dem.cmds({"fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 2e4 0",
-            "fix drag all gas/drag gas law ling phi_cap 0.3" + every_kw,
-            "fix pg all gas/pressure_gradient gas" + every_kw,
-            "fix heat all gas/heat/gunn gas cp 840 T0 293 prandtl 0.7" + every_kw,
+  const std::string prescribed =
+      "gas/field/prescribed u 302.4 0 0 p 308900 T 419 grad_p -1e5 2e4 0";
+  if (refresh.gas_step > 0) {
+    dem.cmds(
+        {"fix reference all " + prescribed, "fix gas all gas/field/external sample on_update"});
+  } else {
+    dem.cmd("fix gas all " + prescribed);
+  }
+  dem.cmds({"fix drag all gas/drag gas law ling phi_cap 0.3" + refresh_kw,
+            "fix pg all gas/pressure_gradient gas" + refresh_kw,
+            "fix heat all gas/heat/gunn gas cp 840 T0 293 prandtl 0.7" + refresh_kw,
             "fix integr all nve/sphere"});
-  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
-                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
-                                   ->state_at_reference();
+  const cfddem::GasField* field =
+      cfddem::FixGasField::find(dem.lmp(), refresh.gas_step > 0 ? "reference" : "gas")->field();
+  cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
+  if (refresh.gas_step > 0) gas->attach(field);
+  const cfddem::GasAtPoint g =
+      dynamic_cast<const cfddem::models::PrescribedGasField*>(field)->state_at_reference();
 
   OdeState s{{0.0, 0.0, 0.0}, 293.0};
   const OdeState a0 = ode_rhs(s, g);
   const double tau = kSphereMass / drag_coefficient_at_rest(g);
-  const double allowance = 0.5 + every * every * dt / tau;
+  const double allowance = 0.5 + interval * interval * dt / tau;
   const double tol_v = allowance * dt * std::sqrt(a0.v[0] * a0.v[0] + a0.v[1] * a0.v[1]);
   const double tol_T = allowance * dt * std::fabs(a0.T);
   double worst_v = 0.0, worst_T = 0.0;
   const int chunks = 20, steps_per_chunk = 1000;
   const double h = 1e-6;
   const int rk_per_chunk = static_cast<int>(std::lround(steps_per_chunk * dt / h));
+  if (refresh.gas_step > 0) dem.cmd("run 0");
   for (int c = 1; c <= chunks; ++c) {
-    dem.cmd("run " + std::to_string(steps_per_chunk));
+    if (refresh.gas_step > 0) {
+      for (int n = 0; n < steps_per_chunk; n += refresh.gas_step) {
+        gas->gas_updated();  // what the coupling does before each sub-cycle
+        dem.cmd("run " + std::to_string(refresh.gas_step) + " pre no post no");
+      }
+    } else {
+      dem.cmd("run " + std::to_string(steps_per_chunk));
+    }
     for (int n = 0; n < rk_per_chunk; ++n) s = rk4_step(s, g, h);
     const auto v = dem.velocities();
     const auto T = dem.temperatures("heat");
@@ -289,38 +317,48 @@ TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
     worst_v = std::max(worst_v, std::hypot(v[0] - s.v[0], v[1] - s.v[1]));
     worst_T = std::max(worst_T, std::fabs(T[0] - s.T));
   }
-  std::printf(
-      "every %d: largest |v - v_ode| = %.3g m/s (tol %.3g), |T - T_ode| = %.3g K (tol %.3g)\n",
-      every, worst_v, tol_v, worst_T, tol_T);
+  if (refresh.gas_step > 0) {
+    std::printf("every %d on_update yes, gas updated every %d steps:", refresh.every,
+                refresh.gas_step);
+  } else {
+    std::printf("every %d:", refresh.every);
+  }
+  std::printf(" largest |v - v_ode| = %.3g m/s (tol %.3g), |T - T_ode| = %.3g K (tol %.3g)\n",
+              worst_v, tol_v, worst_T, tol_T);
   // The parcel really was accelerated and heated (guards against a vacuous comparison).
   EXPECT_GT(s.v[0], 50.0);
   EXPECT_GT(s.T, 296.0);
 }
 
-// N = 1, 10 and 100; CFDDEM_SINGLE_PARCEL_EVERY="1,2,5,..." runs others (bench/fixes_tradeoff.py
-// reads the errors this test prints).
-std::vector<int> single_parcel_refresh_intervals() {
+// every N = 1, 10 and 100, and on_update with a gas step of 10 DEM steps;
+// CFDDEM_SINGLE_PARCEL_EVERY="1,2,5,..." runs other N (bench/fixes_tradeoff.py reads the errors
+// this test prints).
+std::vector<RefreshCase> single_parcel_refresh_cases() {
+  std::vector<RefreshCase> cases;
   const char* list = std::getenv("CFDDEM_SINGLE_PARCEL_EVERY");
-  if (!list) return {1, 10, 100};
-  std::vector<int> intervals;
-  for (const char* p = list; *p;) {
-    char* end = nullptr;
-    const long n = std::strtol(p, &end, 10);
-    if (end == p || n < 1 || n > 1000000 || (*end != ',' && *end != '\0')) {
-      std::fprintf(
-          stderr,
-          "CFDDEM_SINGLE_PARCEL_EVERY: expected positive integers separated by commas, got '%s'\n",
-          list);
-      std::exit(2);
+  if (!list) {
+    cases = {{1, 0}, {10, 0}, {100, 0}};
+  } else {
+    for (const char* p = list; *p;) {
+      char* end = nullptr;
+      const long n = std::strtol(p, &end, 10);
+      if (end == p || n < 1 || n > 1000000 || (*end != ',' && *end != '\0')) {
+        std::fprintf(stderr,
+                     "CFDDEM_SINGLE_PARCEL_EVERY: expected positive integers separated by commas, "
+                     "got '%s'\n",
+                     list);
+        std::exit(2);
+      }
+      cases.push_back({static_cast<int>(n), 0});
+      p = *end == ',' ? end + 1 : end;
     }
-    intervals.push_back(static_cast<int>(n));
-    p = *end == ',' ? end + 1 : end;
   }
-  return intervals;
+  cases.push_back({1000, 10});
+  return cases;
 }
 
 INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel,
-                         ::testing::ValuesIn(single_parcel_refresh_intervals()));
+                         ::testing::ValuesIn(single_parcel_refresh_cases()));
 
 // Consecutive `run` commands re-apply the last step's force in setup, so splitting a run changes
 // nothing, bit for bit (this is what keeps sub-cycled coupling exchange exact).
@@ -676,6 +714,42 @@ TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
 // `sample on_update` also re-samples, without being told, when LIGGGHTS re-orders the parcels
 // (here its spatial sort, every step: parcel 1 moves past parcel 2 into a lower bin along x, in
 // the same y and z bin row, 0.95 mm apart in y so that they do not touch).
+// `on_update yes`: the coefficients are refreshed at the first step after gas_updated(), however
+// far the next multiple of `every` is; without it, or without an update, they stay as they were.
+TEST(ExternalField, OnUpdateRefreshesWhenTheGasIsUpdated) {
+  struct SettableField final : cfddem::GasField {
+    void sample(int n, const double* /*x*/, cfddem::GasAtPoint* out) const override {
+      for (int i = 0; i < n; ++i) {
+        out[i] = cfddem::GasAtPoint{};
+        out[i].rho = 1.2, out[i].u[0] = speed, out[i].p = 1e5, out[i].T = 300.0;
+        out[i].mu = 1.8e-5, out[i].kappa = 0.026, out[i].sound_speed = 347.0;
+      }
+    }
+    double speed = 10.0;
+  } field;
+  Dem dem(MPI_COMM_WORLD);
+  add_two_parcels_at_rest(dem);
+  dem.cmds({"fix gas all gas/field/external sample on_update",
+            "fix updated all gas/drag gas law stokes every 1000 on_update yes",
+            "fix scheduled all gas/drag gas law stokes every 1000", "fix integr all nve/sphere"});
+  cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
+  gas->attach(&field);
+  auto u_g_used = [&dem](const char* id) {  // column 7 (u_g x) of parcel 1
+    return cfddem::FixGasExchange::find(dem.lmp(), id)->array_atom[0][6];
+  };
+  dem.cmd("run 10");
+  EXPECT_EQ(u_g_used("updated"), 10.0);
+  EXPECT_EQ(u_g_used("scheduled"), 10.0);
+  field.speed = -10.0;
+  gas->gas_updated();
+  dem.cmd("run 5 pre no post no");
+  EXPECT_EQ(u_g_used("updated"), -10.0);   // refreshed at step 11
+  EXPECT_EQ(u_g_used("scheduled"), 10.0);  // next refresh at step 1000
+  field.speed = 20.0;                      // changed without telling the fixes
+  dem.cmd("run 5 pre no post no");
+  EXPECT_EQ(u_g_used("updated"), -10.0);
+}
+
 TEST(ExternalField, SampleOnUpdateResamplesWhenTheParcelsAreReordered) {
   struct CountingField final : cfddem::GasField {
     void sample(int n, const double* /*x*/, cfddem::GasAtPoint* out) const override {
