@@ -1,11 +1,13 @@
 // Fix style gas/drag: quasi-steady drag of the gas on each parcel (DESIGN.md eq. 23).
 //
 //   fix ID group gas/drag FIELD_ID [law ling|clift_gauvin|schiller_naumann|stokes]
-//                                  [phi_cap VALUE | volume_fraction off] [every N]
+//                                  [phi_cap VALUE | volume_fraction off]
+//                                  [every N] [on_update yes|no]
 //
 // F = K (u_g - u_p), K = 3 pi mu d Φ(Re, M) Ψ(φ), for one real particle, added to the parcel.
-// K and u_g are re-evaluated every N DEM steps (default 1), K at the velocity predicted for the
-// middle of the N steps it acts for; F uses the current u_p every step.
+// K and u_g are re-evaluated every N DEM steps (default 1) and, with on_update yes, after each
+// update of the gas field; K at the velocity predicted for the middle of the steps it acts for.
+// F uses the current u_p every step.
 // Per-atom output: Fx Fy Fz Re M K ugx ugy ugz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
 #pragma once
 

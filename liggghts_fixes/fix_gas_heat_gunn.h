@@ -1,13 +1,15 @@
 // Fix style gas/heat/gunn: convective heating of each parcel by the gas (DESIGN.md eqs. 18–21).
 //
 //   fix ID group gas/heat/gunn FIELD_ID cp VALUE [T0 VALUE] [prandtl VALUE|gas] [every N]
+//                                     [on_update yes|no]
+//                                     [on_update yes|no]
 //
 // Q = π d² h (T_g - T_p), h = Nu κ_g / d, Nu of Gunn (1978), for one real particle; the parcel
 // temperature obeys m_p c_pp dT_p/dt = Q and is stored in the per-atom property Temp (the one
 // LIGGGHTS' own heat fixes use; dump it as f_Temp[0]). Per-atom output:
 //   Q Nu G Tg decay | n_z·Q | owner ID   (Q = heat rate actually delivered over the last DEM
 //   step, G = π d² h [W/K], decay = exp(-dt/τ) - 1 of one step; G, T_g and decay are
-//   re-evaluated every N DEM steps, default 1).
+//   re-evaluated every N DEM steps, default 1, and with on_update yes after each gas update).
 #pragma once
 
 #include "liggghts_fixes/fix_gas_exchange.h"

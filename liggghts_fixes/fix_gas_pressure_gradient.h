@@ -1,8 +1,9 @@
 // Fix style gas/pressure_gradient: F = -V_p ∇p_g on each parcel (one real particle).
 //
-//   fix ID group gas/pressure_gradient FIELD_ID [every N]
+//   fix ID group gas/pressure_gradient FIELD_ID [every N] [on_update yes|no]
 //
-// ∇p_g is re-sampled every N DEM steps (default 1).
+// ∇p_g is re-sampled every N DEM steps (default 1) and, with on_update yes, after each update of
+// the gas field.
 // Per-atom output: Fx Fy Fz | n_z·Fx n_z·Fy n_z·Fz n_z·F·u_p | owner ID.
 #pragma once
 
