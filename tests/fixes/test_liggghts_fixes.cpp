@@ -701,7 +701,7 @@ TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
   dem.cmd("run 5 pre no post no");
   EXPECT_EQ(field.batches, 1);
   EXPECT_GT(dem.velocities()[0], 0.0);  // still accelerated by the old +10 m/s
-  gas->invalidate_cache();              // what the coupling does after each gas step
+  gas->gas_updated();                   // what the coupling does after each gas step
   dem.cmd("run 5 pre no post no");
   EXPECT_EQ(field.batches, 2);
   // A new parcel (the run's set-up re-samples too): the sample covers all three.
