@@ -90,6 +90,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   for (const auto& [name, value] : settings_.variables)
     args.insert(args.end(), {"-var", name, value});
   std::vector<char*> argv;
+  argv.reserve(args.size());
   for (auto& arg : args) argv.push_back(arg.data());
   static bool handler_installed = false;
   if (!handler_installed) std::atexit(report_liggghts_errors_at_exit), handler_installed = true;
