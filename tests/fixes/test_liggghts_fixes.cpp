@@ -12,6 +12,7 @@
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -256,6 +257,10 @@ struct RefreshCase {
   int every;
   int gas_step;
 };
+void PrintTo(const RefreshCase& c, std::ostream* os) {
+  *os << "every " << c.every;
+  if (c.gas_step > 0) *os << " on_update yes, gas step " << c.gas_step;
+}
 
 class SingleParcel : public ::testing::TestWithParam<RefreshCase> {};
 
@@ -349,7 +354,9 @@ std::vector<RefreshCase> single_parcel_refresh_cases() {
                      list);
         std::exit(2);
       }
-      cases.push_back({static_cast<int>(n), 0});
+      const bool repeated = std::any_of(cases.begin(), cases.end(),
+                                        [n](const RefreshCase& c) { return c.every == n; });
+      if (!repeated) cases.push_back({static_cast<int>(n), 0});
       p = *end == ',' ? end + 1 : end;
     }
   }
@@ -358,7 +365,15 @@ std::vector<RefreshCase> single_parcel_refresh_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel,
-                         ::testing::ValuesIn(single_parcel_refresh_cases()));
+                         ::testing::ValuesIn(single_parcel_refresh_cases()),
+                         [](const ::testing::TestParamInfo<RefreshCase>& param_info) {
+                           const RefreshCase& c = param_info.param;
+                           std::string name = "every_" + std::to_string(c.every);
+                           if (c.gas_step > 0) {
+                             name += "_on_update_gas_step_" + std::to_string(c.gas_step);
+                           }
+                           return name;
+                         });
 
 // Consecutive `run` commands re-apply the last step's force in setup, so splitting a run changes
 // nothing, bit for bit (this is what keeps sub-cycled coupling exchange exact).
