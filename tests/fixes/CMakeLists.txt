@@ -11,7 +11,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_fixes.cpp)
   add_executable(test_liggghts_fixes test_liggghts_fixes.cpp)
   target_link_libraries(test_liggghts_fixes PRIVATE cfddem_liggghts_fixes GTest::gtest)
   # TwoRanks.* only means something under mpirun: it runs as fixes.mpi_two_ranks below.
-  gtest_discover_tests(test_liggghts_fixes DISCOVERY_TIMEOUT 60 TEST_FILTER "-*TwoRanks.*"
+  gtest_discover_tests(test_liggghts_fixes DISCOVERY_TIMEOUT 60 TEST_FILTER "-*TwoRanks.*" NO_PRETTY_VALUES
                        PROPERTIES LABELS fixes)
 
   # The same scenarios on 2 ranks, compared inside the test with a 1-rank run of each.
