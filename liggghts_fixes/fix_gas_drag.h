@@ -37,7 +37,8 @@ class FixGasDrag : public FixGasExchange {
   void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
   void begin_step() override;
   // Re-evaluates the K (and Re, M) of the parcels from the gas and their velocities (predicted
-  // for the middle of the next N steps); stores u_g, and u_p and the step as refresh state.
+  // for the middle of the steps K will act for); stores u_g, and u_p and the step as refresh
+  // state.
   void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
   void step_block(int first, int last) override;
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.

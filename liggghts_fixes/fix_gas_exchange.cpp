@@ -90,7 +90,6 @@ void FixGasExchange::post_force(int /*vflag*/) {
     process_block(first, last, gas);
   }
   count_step();
-  due_ = false;  // refreshing() is about this pass only (not, e.g., a later setup())
 }
 
 void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) {

@@ -2,7 +2,6 @@
 //
 //   fix ID group gas/heat/gunn FIELD_ID cp VALUE [T0 VALUE] [prandtl VALUE|gas] [every N]
 //                                     [on_update yes|no]
-//                                     [on_update yes|no]
 //
 // Q = π d² h (T_g - T_p), h = Nu κ_g / d, Nu of Gunn (1978), for one real particle; the parcel
 // temperature obeys m_p c_pp dT_p/dt = Q and is stored in the per-atom property Temp (the one
