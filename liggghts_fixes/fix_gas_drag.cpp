@@ -86,7 +86,7 @@ inline void FixGasDrag::apply_force(const StepArrays& a, int i, double F[3]) {
   }
 }
 
-void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
+void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) {
   refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   double F[3];
@@ -111,7 +111,7 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 
 double FixGasDrag::reynolds(int i) const { return reynolds_[i]; }
 
-void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
+void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   // The coefficient acts for the next L steps (L = N with `every N`), so it is evaluated at the
   // parcel velocity predicted for the middle of them, u_p + (L-1)/2 × (change of u_p per step
   // since the parcel's last refresh): freezing K then costs an error of second order in L dt, not
@@ -129,7 +129,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
   if (reynolds_.size() < static_cast<std::size_t>(atom->nlocal)) reynolds_.resize(atom->nmax);
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
-    const GasAtPoint& g = gas[i];
+    const GasAtPoint& g = gas.at(i);
     double u_p[3] = {v[i][0], v[i][1], v[i][2]};
     if (predicting) {
       double* state = refresh_state(i);
@@ -168,7 +168,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const GasAtPoint* gas) {
     reynolds_[index[j]] = Re[j];
     c[kMach] = M[j];
     c[kCoefficient] = K[j];
-    for (int k = 0; k < 3; ++k) c[kUgx + k] = gas[index[j]].u[k];
+    for (int k = 0; k < 3; ++k) c[kUgx + k] = gas.at(index[j]).u[k];
   }
 }
 

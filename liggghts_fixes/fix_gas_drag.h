@@ -29,17 +29,19 @@ class FixGasDrag : public FixGasExchange {
   double phi_cap() const { return phi_cap_; }  // < 0: Ψ switched off
 
   // For gas/heat/gunn on the same field and group (it needs the same Re): true if this step's
-  // post_force has refreshed every parcel of the group, so that reynolds(i) belongs to this step.
+  // post_force refreshes every parcel of the group, so that reynolds(i) belongs to this step once
+  // this fix has processed parcel i (in a pass shared with the heat fix, block by block, before
+  // the heat fix's refresh of the block).
   bool refreshed_this_step() const;
   double reynolds(int i) const;
 
  private:
-  void evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) override;
+  void evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) override;
   void begin_step() override;
   // Re-evaluates the K (and Re, M) of the parcels from the gas and their velocities (predicted
   // for the middle of the steps K will act for); stores u_g, and u_p and the step as refresh
   // state.
-  void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
+  void refresh_block(const int* index, int n, const BlockGas& gas) override;
   void step_block(int first, int last) override;
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.
   static void apply_force(const StepArrays& a, int i, double F[3]);

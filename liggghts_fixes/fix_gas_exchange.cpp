@@ -75,24 +75,48 @@ void FixGasExchange::init() {
     // Not needed for correctness (the field samples lazily) but keeps scripts readable.
     error->warning(FLERR, "gas field fix is defined after a gas exchange fix that uses it");
   }
+  // This fix's run of adjacent post_force fixes that are gas exchange fixes on the same field.
+  const auto same_pass = [this](int k) -> FixGasExchange* {
+    auto* fix = dynamic_cast<FixGasExchange*>(modify->fix[k]);
+    return fix && fix->field_id_ == field_id_ ? fix : nullptr;
+  };
+  const int me = modify->find_fix(id);
+  pass_.clear();
+  for (int k = me - 1; k >= 0; --k) {
+    if (!(modify->fmask[k] & POST_FORCE)) continue;
+    if (same_pass(k)) return;  // an earlier fix leads the pass
+    break;
+  }
+  for (int k = me; k < modify->nfix; ++k) {
+    if (!(modify->fmask[k] & POST_FORCE)) continue;
+    FixGasExchange* fix = same_pass(k);
+    if (!fix) break;
+    pass_.push_back(fix);
+  }
 }
 
 void FixGasExchange::post_force(int /*vflag*/) {
+  if (pass_.empty()) return;  // an earlier fix's pass does this one's work
+  for (FixGasExchange* fix : pass_) fix->begin_pass();
+  block_gas_.resize(kBlock);
+  const int nlocal = atom->nlocal;
+  for (int first = 0; first < nlocal; first += kBlock) {
+    const int last = std::min(first + kBlock, nlocal);
+    BlockGas gas;  // sampled when a fix first needs it
+    for (FixGasExchange* fix : pass_) fix->process_block(first, last, gas, block_gas_.data());
+  }
+  for (FixGasExchange* fix : pass_) fix->count_step();
+}
+
+void FixGasExchange::begin_pass() {
   due_ = refresh_scheduled();
   if (due_) field_updates_seen_ = field_->updates();
   check_ = parcels_may_have_changed();
   arrays_ = step_arrays();
   begin_step();
-  const GasAtPoint* gas = nullptr;  // sampled when first needed
-  const int nlocal = atom->nlocal;
-  for (int first = 0; first < nlocal; first += kBlock) {
-    const int last = std::min(first + kBlock, nlocal);
-    process_block(first, last, gas);
-  }
-  count_step();
 }
 
-void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) {
+void FixGasExchange::process_block(int first, int last, BlockGas& gas, GasAtPoint* scratch) {
   if (due_ || check_) {
     int parcels[kBlock];
     int n = group_parcels(first, last, parcels);
@@ -104,7 +128,7 @@ void FixGasExchange::process_block(int first, int last, const GasAtPoint*& gas) 
       n = n_new;
     }
     if (n > 0) {
-      if (!gas) gas = field_->gas_at_local_parcels();
+      if (!gas.base) gas = {field_->gas_at_atoms(first, last, scratch), first};
       refresh_block(parcels, n, gas);
       if (check_) {
         for (int j = 0; j < n; ++j) mark_evaluated(parcels[j]);
@@ -236,7 +260,7 @@ void FixGasExchange::reapply_or_evaluate_forces() {
   // Setup may have migrated or sorted the parcels since the field's cache of this timestep.
   field_->invalidate_cache();
   const bool reuse = stored_values_are_current();
-  const GasAtPoint* gas = nullptr;
+  BlockGas gas;  // this step's sample of all parcels, when first needed
   double** f = atom->f;
   const int nlocal = atom->nlocal;
   int parcels[kBlock], fresh[kBlock];
@@ -252,7 +276,7 @@ void FixGasExchange::reapply_or_evaluate_forces() {
       }
     }
     if (n_fresh == 0) continue;
-    if (!gas) gas = field_->gas_at_local_parcels();
+    if (!gas.base) gas.base = field_->gas_at_local_parcels();
     evaluate_fresh_forces(fresh, n_fresh, gas);
     for (int j = 0; j < n_fresh; ++j) mark_evaluated(fresh[j]);
   }

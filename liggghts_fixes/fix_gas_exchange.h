@@ -16,6 +16,13 @@
 // A fix may also keep per-parcel state that only its refresh reads (refresh_state(i)): a separate
 // array, not output, migrating with the parcel, so that the rows the per-step passes stream
 // through stay short.
+//
+// One pass for adjacent fixes: gas exchange fixes on the same gas field that follow each other
+// among the post_force fixes (nothing else adding or changing forces between them) do their work
+// in one pass over the parcels, run by the first of them: block by block of kBlock atoms, the
+// block's gas is sampled once and each fix refreshes and steps the block in turn, while its gas,
+// v, f and the fixes' rows are in the cache. Each parcel's forces are added in the fixes' order,
+// so the results are those of separate passes, to the bit.
 #pragma once
 
 // clang-format off
@@ -60,8 +67,11 @@ class FixGasExchange : public LAMMPS_NS::Fix {
 
   // ---- LIGGGHTS hooks ----------------------------------------------------------------------
   int setmask() override;
+  // Finds the gas field fix and the fixes this one's post_force pass includes (see "One pass for
+  // adjacent fixes").
   void init() override;
-  // One pass over the local parcels, block by block of kBlock consecutive atoms: on refresh
+  // The pass over the local parcels (the first fix of adjacent ones does it for all, the others
+  // nothing), block by block of kBlock consecutive atoms: for each fix in turn, on its refresh
   // steps refresh_block() for the block's group members, otherwise for those not evaluated yet;
   // then step_block() over the block.
   void post_force(int vflag) final;
@@ -99,6 +109,13 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // stay small, the vectorised loops long enough (16, 64 and 256 measured the same).
   static constexpr int kBlock = 64;
 
+  // The gas at the atoms of a block: at(i) for local atom i.
+  struct BlockGas {
+    const GasAtPoint* base = nullptr;  // nullptr: not sampled yet
+    int first = 0;
+    const GasAtPoint& at(int i) const { return base[i - first]; }
+  };
+
   // What a per-step pass reads and writes, hoisted out of its loop. LIGGGHTS' per-atom vectors
   // and the fix's rows are contiguous (v[i][k] = v[0][3 i + k]), so the pass indexes flat arrays
   // and the compiler need not reload a row pointer per parcel.
@@ -127,7 +144,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // gas: on refresh steps for every group member, otherwise for parcels not evaluated yet.
   // Refreshing a block at a time lets it gather its inputs into short contiguous arrays and
   // compute in loops the compiler vectorises.
-  virtual void refresh_block(const int* index, int n, const GasAtPoint* gas) = 0;
+  virtual void refresh_block(const int* index, int n, const BlockGas& gas) = 0;
   // This step's force or heat for the group's parcels among atoms [first, last), with the
   // stored coefficients, and its exchange.
   virtual void step_block(int first, int last) = 0;
@@ -173,7 +190,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   void reapply_or_evaluate_forces();
   // Evaluate the force on parcels index[0..n) from the gas, store it in columns 0-2 and add it
   // to atom->f (the rows are marked evaluated afterwards).
-  virtual void evaluate_fresh_forces(const int* /*index*/, int /*n*/, const GasAtPoint* /*gas*/) {}
+  virtual void evaluate_fresh_forces(const int* /*index*/, int /*n*/, const BlockGas& /*gas*/) {}
 
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
@@ -187,10 +204,17 @@ class FixGasExchange : public LAMMPS_NS::Fix {
  private:
   // Whether this step refreshes (see refreshing()).
   bool refresh_scheduled() const;
-  // Refreshes (if due) or completes (new parcels) the block [first, last), then steps it.
-  void process_block(int first, int last, const GasAtPoint*& gas);
+  // This step's state, before the blocks.
+  void begin_pass();
+  // Refreshes (if due) or completes (new parcels) the block [first, last), then steps it; samples
+  // the block's gas into `scratch` if it is the first fix of the pass to need it.
+  void process_block(int first, int last, BlockGas& gas, GasAtPoint* scratch);
 
   std::string field_id_;
+  // The fixes whose work this fix's post_force does, this one first (empty: an earlier fix's
+  // pass includes this one); and the gas of a block.
+  std::vector<FixGasExchange*> pass_;
+  std::vector<GasAtPoint> block_gas_;
   // This step's state, set before the blocks.
   bool due_ = false, check_ = false;
   long long field_updates_seen_ = -1;  // field_->updates() at the last refresh

@@ -89,17 +89,29 @@ const GasAtPoint* FixGasField::gas_at_local_parcels() {
       return cache_.data();
     }
   }
-  if (!field_) {
-    error->fix_error(FLERR, this,
-                     "no gas field attached (gas/field/external needs FixGasField::attach() from "
-                     "the coupling before the run; use gas/field/prescribed in scripts)");
-  }
+  require_field();
   cache_.resize(static_cast<std::size_t>(nlocal));
   if (nlocal > 0) field_->sample(nlocal, atom->x[0], cache_.data());
   if (!sample_every_step_) cache_tags_.assign(atom->tag, atom->tag + nlocal);
   cache_step_ = update->ntimestep;
   cache_valid_ = true;
   return cache_.data();
+}
+
+const GasAtPoint* FixGasField::gas_at_atoms(int first, int last, GasAtPoint* scratch) {
+  const bool sampled_this_step = cache_valid_ && cache_step_ == update->ntimestep &&
+                                 cache_.size() == static_cast<std::size_t>(atom->nlocal);
+  if (!sample_every_step_ || sampled_this_step) return gas_at_local_parcels() + first;
+  require_field();
+  field_->sample(last - first, atom->x[first], scratch);
+  return scratch;
+}
+
+void FixGasField::require_field() {
+  if (field_) return;
+  error->fix_error(FLERR, this,
+                   "no gas field attached (gas/field/external needs FixGasField::attach() from "
+                   "the coupling before the run; use gas/field/prescribed in scripts)");
 }
 
 FixGasField* FixGasField::find(LAMMPS_NS::LAMMPS* instance, const char* id) {

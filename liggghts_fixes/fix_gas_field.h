@@ -3,12 +3,13 @@
 //   fix ID group gas/field/external [nz value | nz property NAME] [sample every_step | on_update]
 //
 // It holds a (non-owning) GasField pointer that C++ code attaches after the script has created
-// the fix, samples it at the local parcels into a per-atom cache that every force/heat fix
-// naming this ID reads, and carries the coarse-graining multiplicity n_z (real particles per
-// parcel) that those fixes apply to the exchange they accumulate. `sample every_step` (default)
-// re-samples at each DEM step; `sample on_update` only when the field has changed
-// (gas_updated(), which the coupling calls after each gas step) or the rank's parcels have
-// changed (created, lost, migrated or re-sorted).
+// the fix, samples it at the local parcels for the force/heat fixes naming this ID, and carries
+// the coarse-graining multiplicity n_z (real particles per parcel) that those fixes apply to the
+// exchange they accumulate. `sample every_step` (default) samples at each DEM step, a block of
+// parcels at a time as the fixes' pass needs it (gas_at_atoms); `sample on_update` samples all
+// local parcels into a cache, again only when the field has changed (gas_updated(), which the
+// coupling calls after each gas step) or the rank's parcels have changed (created, lost,
+// migrated or re-sorted).
 // gas/field/prescribed (fix_gas_field_prescribed.h) is the same fix with a built-in field.
 #pragma once
 
@@ -48,6 +49,12 @@ class FixGasField : public LAMMPS_NS::Fix {
 
   // The gas at atom->x[i] for 0 <= i < atom->nlocal, sampled at most once per time step.
   const GasAtPoint* gas_at_local_parcels();
+  // The gas at the local atoms [first, last): element i - first for atom i. With `sample
+  // every_step` they are sampled into `scratch` (room for last - first values), unless this
+  // step's sample of all parcels exists already; otherwise it is that sample, from
+  // gas_at_local_parcels(). Sampling a block at a time keeps the values in the cache while the
+  // fixes of one post_force pass read them (fix_gas_exchange.h).
+  const GasAtPoint* gas_at_atoms(int first, int last, GasAtPoint* scratch);
 
   // Real particles represented by local parcel i (per unit depth in a 2-D run).
   double nz(int i) const { return nz_fix_ ? nz_fix_->vector_atom[i] : nz_value_; }
@@ -70,6 +77,8 @@ class FixGasField : public LAMMPS_NS::Fix {
   int parse_sample_keyword(int narg, char** arg, int iarg);
   // True if the local parcels are the ones (same IDs, same order) the cache was sampled for.
   bool cache_holds_local_parcels() const;
+  // Stops with an error unless a field is attached.
+  void require_field();
 
   const GasField* field_ = nullptr;
   std::vector<GasAtPoint> cache_;

@@ -106,7 +106,7 @@ void FixGasHeatGunn::begin_step() {
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }
 
-void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* gas) {
+void FixGasHeatGunn::refresh_block(const int* index, int n, const BlockGas& gas) {
   // Structure of arrays over the block, as in gas/drag: gathers, Nu (table look-ups, then the
   // correlation vectorised), G and the decay factor in a loop that vectorises (its division eight
   // at a time), scatters.
@@ -121,7 +121,7 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* ga
     double** v = atom->v;
     for (int j = 0; j < n; ++j) {
       const int i = index[j];
-      const GasAtPoint& g = gas[i];
+      const GasAtPoint& g = gas.at(i);
       const double slip[3] = {g.u[0] - v[i][0], g.u[1] - v[i][1], g.u[2] - v[i][2]};
       const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
       Re[j] = models::reynolds_number(g.rho, speed, 2.0 * radius[i], g.mu);
@@ -130,7 +130,7 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* ga
   const double cbrt_Pr_fixed = prandtl_ > 0.0 ? std::cbrt(prandtl_) : 0.0;
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
-    const GasAtPoint& g = gas[i];
+    const GasAtPoint& g = gas.at(i);
     alpha[j] = g.alpha_g;
     kappa[j] = g.kappa;
     cbrt_Pr[j] = prandtl_ > 0.0 ? cbrt_Pr_fixed : std::cbrt(g.mu * g.cp / g.kappa);
@@ -151,7 +151,7 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const GasAtPoint* ga
     double* c = current_row(index[j]);
     c[kNu] = Nu[j];
     c[kConductance] = G[j];
-    c[kTg] = gas[index[j]].T;
+    c[kTg] = gas.at(index[j]).T;
     c[kDecay] = decay[j];
   }
 }

@@ -33,7 +33,7 @@ class FixGasHeatGunn : public FixGasExchange {
   void begin_step() override;
   // The decay factor exp(-dt/τ) - 1 of every evaluated parcel, for the present dt and masses.
   void update_decay();
-  void refresh_block(const int* index, int n, const GasAtPoint* gas) override;
+  void refresh_block(const int* index, int n, const BlockGas& gas) override;
   void step_block(int first, int last) override;
 
   double cp_particle_ = -1.0;  // c_pp [J/kg/K]

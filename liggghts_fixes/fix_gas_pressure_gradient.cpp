@@ -42,7 +42,7 @@ void FixGasPressureGradient::step_block(int first, int last) {
   }
 }
 
-void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const GasAtPoint* gas) {
+void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) {
   refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   for (int j = 0; j < n; ++j) {
@@ -50,14 +50,14 @@ void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, cons
   }
 }
 
-void FixGasPressureGradient::refresh_block(const int* index, int n, const GasAtPoint* gas) {
+void FixGasPressureGradient::refresh_block(const int* index, int n, const BlockGas& gas) {
   constexpr double kPi = 3.14159265358979323846;
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
     const double r = atom->radius[i];
     const double volume = 4.0 / 3.0 * kPi * r * r * r;  // real sphere, also in a 2-D run
     double* c = current_row(i);
-    for (int k = 0; k < 3; ++k) c[k] = -volume * gas[i].grad_p[k];
+    for (int k = 0; k < 3; ++k) c[k] = -volume * gas.at(i).grad_p[k];
   }
 }
 

@@ -655,6 +655,85 @@ TEST(CoarseGraining, MotionIndependentOfNz) {
   EXPECT_NEAR(many.second, 1447.0 * one.second, 1e-13 * std::fabs(many.second));
 }
 
+// ---- one pass for adjacent fixes -------------------------------------------------------------
+
+// Gas exchange fixes that follow each other among the post_force fixes share one pass over the
+// parcels and one sample of the gas per step; a force fix between them (here `addforce 0 0 0`,
+// which changes no force) separates their passes, and each samples the gas itself. Either way
+// every parcel gets the same forces in the same order, so the results agree to the bit. 216
+// jittered parcels in contact (four blocks of the pass), a gas that varies in space.
+TEST(OnePass, AdjacentFixesGiveTheResultsOfSeparatePasses) {
+  struct GradedGas final : cfddem::GasField {
+    void sample(int n, const double* x, cfddem::GasAtPoint* out) const override {
+      for (int i = 0; i < n; ++i) {
+        cfddem::GasAtPoint& g = out[i];
+        g = cfddem::GasAtPoint{};
+        g.u[0] = 300.0 + 2e4 * x[3 * i + 1];
+        g.u[1] = -1e4 * x[3 * i + 2];
+        g.p = 3e5 - 1e6 * x[3 * i];
+        g.grad_p[0] = -1e6;
+        g.T = 419.0 + 1e4 * x[3 * i + 1];
+        g.rho = g.p / (287.0 * g.T);
+        g.alpha_g = 0.9 - 20.0 * std::fabs(x[3 * i + 2]);
+        g.mu = 2.4e-5, g.kappa = 0.034, g.sound_speed = 410.0;
+      }
+      points += n;
+    }
+    mutable long points = 0;
+  };
+  struct Outcome {
+    std::vector<double> values;
+    long points_per_step = 0;
+  };
+  const auto run = [](int every, bool separated) {
+    GradedGas field;
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.003, 1e-7));
+    dem.cmds({"lattice sc 0.0009 origin 0.5 0.5 0.5",
+              "region cube block -0.003 0.0027 -0.003 0.0027 -0.003 0.0027 units box",
+              "create_atoms 1 region cube",
+              "set group all diameter " + g17(2 * kRadius) + " density " + g17(kRhoP),
+              "set group all mass " + g17(kSphereMass), "variable vx atom normal(0.0,0.5,48271)",
+              "variable vy atom normal(0.0,0.5,10007)", "variable vz atom normal(0.0,0.5,7919)",
+              "velocity all set v_vx v_vy v_vz units box",
+              "fix gas all gas/field/external nz 1447"});
+    const std::string e = " every " + std::to_string(every);
+    dem.cmd("fix drag all gas/drag gas" + e);
+    if (separated) dem.cmd("fix zero1 all addforce 0 0 0");
+    dem.cmd("fix pg all gas/pressure_gradient gas" + e);
+    if (separated) dem.cmd("fix zero2 all addforce 0 0 0");
+    dem.cmds({"fix heat all gas/heat/gunn gas cp 840 T0 293" + e, "fix integr all nve/sphere"});
+    cfddem::FixGasField::find(dem.lmp(), "gas")->attach(&field);
+    dem.cmd("run 10");
+    const long before = field.points;
+    dem.cmd("run 60 pre no post no");
+    Outcome out;
+    out.points_per_step = (field.points - before) / 60;
+    auto append = [&out](const std::vector<double>& a) {
+      out.values.insert(out.values.end(), a.begin(), a.end());
+    };
+    append(dem.positions());
+    append(dem.velocities());
+    append(dem.temperatures("heat"));
+    for (int col = 0; col < 14; ++col) append(dem.fix_column("drag", col));
+    for (int col = 0; col < 8; ++col) append(dem.fix_column("pg", col));
+    for (int col = 0; col < 7; ++col) append(dem.fix_column("heat", col));
+    return out;
+  };
+  for (const int every : {1, 3}) {
+    const Outcome one_pass = run(every, false), separate = run(every, true);
+    ASSERT_EQ(one_pass.values.size(), separate.values.size());
+    int differing = 0;
+    for (std::size_t k = 0; k < one_pass.values.size(); ++k)
+      differing += one_pass.values[k] != separate.values[k];
+    EXPECT_EQ(differing, 0) << "every " << every;
+    if (every == 1) {  // one sample of the 216 parcels per step, against one per fix
+      EXPECT_EQ(one_pass.points_per_step, 216);
+      EXPECT_EQ(separate.points_per_step, 3 * 216);
+    }
+  }
+}
+
 // The coupling's path: a gas/field/external fix with a C++ GasField attached.
 TEST(ExternalField, CouplingAttachesItsOwnField) {
   struct LinearShear final : cfddem::GasField {
@@ -683,7 +762,7 @@ TEST(ExternalField, CouplingAttachesItsOwnField) {
   EXPECT_GT(v[0], 0.0);
   EXPECT_LT(v[3], 0.0);
   EXPECT_NEAR(v[0] / v[3], -0.5, 1e-3);  // Stokes drag is linear in the slip
-  // One batch per step shared by both fixes: 2 parcels × (10 steps + setup).
+  // One sample per step shared by both fixes: 2 parcels × (10 steps + setup).
   EXPECT_EQ(field.calls, 2 * 11);
 }
 
