@@ -75,28 +75,36 @@ void FixGasExchange::init() {
     // Not needed for correctness (the field samples lazily) but keeps scripts readable.
     error->warning(FLERR, "gas field fix is defined after a gas exchange fix that uses it");
   }
+}
+
+bool FixGasExchange::collect_pass() {
   // This fix's run of adjacent post_force fixes that are gas exchange fixes on the same field.
+  const auto is_post_force = [this](int k) { return (modify->fmask[k] & POST_FORCE) != 0; };
   const auto same_pass = [this](int k) -> FixGasExchange* {
     auto* fix = dynamic_cast<FixGasExchange*>(modify->fix[k]);
     return fix && fix->field_id_ == field_id_ ? fix : nullptr;
   };
-  const int me = modify->find_fix(id);
+  int me = 0;
+  while (modify->fix[me] != this) ++me;
   pass_.clear();
   for (int k = me - 1; k >= 0; --k) {
-    if (!(modify->fmask[k] & POST_FORCE)) continue;
-    if (same_pass(k)) return;  // an earlier fix leads the pass
+    if (!is_post_force(k)) continue;
+    if (same_pass(k)) return false;  // an earlier fix leads the pass
     break;
   }
   for (int k = me; k < modify->nfix; ++k) {
-    if (!(modify->fmask[k] & POST_FORCE)) continue;
+    if (!is_post_force(k)) continue;
     FixGasExchange* fix = same_pass(k);
     if (!fix) break;
     pass_.push_back(fix);
   }
+  return true;
 }
 
 void FixGasExchange::post_force(int /*vflag*/) {
-  if (pass_.empty()) return;  // an earlier fix's pass does this one's work
+  // Found again at each step (a few pointer tests), not kept from init(): a fix redefined since
+  // the set-up (`run ... pre no`) must get an error, not be skipped or leave a stale pointer.
+  if (!collect_pass()) return;  // an earlier fix's pass does this one's work
   for (FixGasExchange* fix : pass_) fix->begin_pass();
   block_gas_.resize(kBlock);
   const int nlocal = atom->nlocal;
@@ -109,6 +117,11 @@ void FixGasExchange::post_force(int /*vflag*/) {
 }
 
 void FixGasExchange::begin_pass() {
+  if (!field_) {  // init() has not run since the fix was (re)defined
+    error->fix_error(FLERR, this,
+                     "was defined after the set-up of this run: a 'run' with 'pre no' must not "
+                     "follow a new or redefined gas fix");
+  }
   due_ = refresh_scheduled();
   if (due_) field_updates_seen_ = field_->updates();
   check_ = parcels_may_have_changed();

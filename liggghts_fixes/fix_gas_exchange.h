@@ -18,7 +18,7 @@
 // through stay short.
 //
 // One pass for adjacent fixes: gas exchange fixes on the same gas field that follow each other
-// among the post_force fixes (nothing else adding or changing forces between them) do their work
+// among the post_force fixes (no other post_force fix between them) do their work
 // in one pass over the parcels, run by the first of them: block by block of kBlock atoms, the
 // block's gas is sampled once and each fix refreshes and steps the block in turn, while its gas,
 // v, f and the fixes' rows are in the cache. Each parcel's forces are added in the fixes' order,
@@ -67,8 +67,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
 
   // ---- LIGGGHTS hooks ----------------------------------------------------------------------
   int setmask() override;
-  // Finds the gas field fix and the fixes this one's post_force pass includes (see "One pass for
-  // adjacent fixes").
+  // Finds the gas field fix.
   void init() override;
   // The pass over the local parcels (the first fix of adjacent ones does it for all, the others
   // nothing), block by block of kBlock consecutive atoms: for each fix in turn, on its refresh
@@ -204,6 +203,9 @@ class FixGasExchange : public LAMMPS_NS::Fix {
  private:
   // Whether this step refreshes (see refreshing()).
   bool refresh_scheduled() const;
+  // Fills pass_ with this fix and the adjacent ones after it (see "One pass for adjacent
+  // fixes"); false if an earlier adjacent fix leads the pass.
+  bool collect_pass();
   // This step's state, before the blocks.
   void begin_pass();
   // Refreshes (if due) or completes (new parcels) the block [first, last), then steps it; samples
@@ -211,8 +213,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   void process_block(int first, int last, BlockGas& gas, GasAtPoint* scratch);
 
   std::string field_id_;
-  // The fixes whose work this fix's post_force does, this one first (empty: an earlier fix's
-  // pass includes this one); and the gas of a block.
+  // This step's pass (this fix first; see collect_pass) and the gas of a block.
   std::vector<FixGasExchange*> pass_;
   std::vector<GasAtPoint> block_gas_;
   // This step's state, set before the blocks.

@@ -28,9 +28,10 @@ class GasField {
  public:
   virtual ~GasField() = default;
 
-  // Fill out[i] with the gas state at x[3i], x[3i+1], x[3i+2] for 0 <= i < n. Called once per DEM
-  // step per `gas/field/*` fix with the positions of the MPI rank's local parcels; must not keep
-  // the pointers. In a 2-D run the z coordinate may be ignored.
+  // Fill out[i] with the gas state at x[3i], x[3i+1], x[3i+2] for 0 <= i < n. Called with the
+  // positions of a block of the MPI rank's local parcels (`sample every_step`: at most 64 per
+  // call, once per DEM step for fixes that share a pass) or of all of them (`sample on_update`,
+  // run set-up); must not keep the pointers. In a 2-D run the z coordinate may be ignored.
   virtual void sample(int n, const double* x, GasAtPoint* out) const = 0;
 };
 

@@ -70,3 +70,22 @@ bad_argument_test(external_sample "fix ext2 all gas/field/external sample someti
                   "Fix gas/field/external \\(id ext2\\): keyword 'sample' expects every_step or on_update")
 bad_argument_test(external_unattached "fix d2 all gas/drag ext"
                   "no gas field attached")
+# A gas fix redefined between runs and a `run ... pre no` (no set-up): an error naming the fix,
+# whether it leads the fixes' shared pass or follows in it.
+foreach(redefined drag pg)
+  if(redefined STREQUAL "drag")
+    set(line "fix drag all gas/drag gas law stokes")
+    set(style "gas/drag")
+  else()
+    set(line "fix pg all gas/pressure_gradient gas every 2")
+    set(style "gas/pressure_gradient")
+  endif()
+  add_test(NAME fixes.bad_argument.redefined_without_setup_${redefined}
+           COMMAND $<TARGET_FILE:liggghts_cfddem>
+                   -in ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.redefined_without_setup
+                   -var redefine "${line}" -log none -echo none)
+  set_tests_properties(fixes.bad_argument.redefined_without_setup_${redefined} PROPERTIES
+                       LABELS fixes TIMEOUT 30
+                       PASS_REGULAR_EXPRESSION
+                       "Fix ${style} \\(id ${redefined}\\): was defined after the set-up")
+endforeach()
