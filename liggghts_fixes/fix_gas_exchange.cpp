@@ -26,6 +26,7 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
                                std::vector<std::string> current_names,
                                std::vector<std::string> exchange_names, int refresh_state_columns)
     : Fix(instance, narg, arg),
+      block_gas_(kBlock),
       current_names_(std::move(current_names)),
       exchange_names_(std::move(exchange_names)),
       n_state_(refresh_state_columns) {
@@ -106,7 +107,6 @@ void FixGasExchange::post_force(int /*vflag*/) {
   // the set-up (`run ... pre no`) must get an error, not be skipped or leave a stale pointer.
   if (!collect_pass()) return;  // an earlier fix's pass does this one's work
   for (FixGasExchange* fix : pass_) fix->begin_pass();
-  block_gas_.resize(kBlock);
   const int nlocal = atom->nlocal;
   for (int first = 0; first < nlocal; first += kBlock) {
     const int last = std::min(first + kBlock, nlocal);

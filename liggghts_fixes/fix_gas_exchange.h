@@ -213,7 +213,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   void process_block(int first, int last, BlockGas& gas, GasAtPoint* scratch);
 
   std::string field_id_;
-  // This step's pass (this fix first; see collect_pass) and the gas of a block.
+  // This step's pass (this fix first; see collect_pass) and the gas of one of its blocks.
   std::vector<FixGasExchange*> pass_;
   std::vector<GasAtPoint> block_gas_;
   // This step's state, set before the blocks.
