@@ -318,10 +318,23 @@ void FixGasExchange::check_sphere_masses() {
 double FixGasExchange::compute_vector(int k) {
   // Thermo may ask for the columns in any order: sum all of them once per state of the sums.
   if (global_sums_count_ != steps_accumulated_ || global_sums_step_ != update->ntimestep) {
-    const int ncols = exchange_columns();
+    // One sweep over the rows (peratom_ is one contiguous block) per four columns, each summed
+    // in a register: summing into local[c] made each addition wait for the store of the previous
+    // one. Thermo asks at the start and end of every run, and a coupled run runs LIGGGHTS once
+    // per gas step.
+    const int ncols = exchange_columns(), nlocal = atom->nlocal;
     std::vector<double> local(static_cast<std::size_t>(ncols), 0.0);
-    for (int i = 0; i < atom->nlocal; ++i) {
-      for (int c = 0; c < ncols; ++c) local[c] += peratom_[i][n_current_ + c];
+    constexpr int kSweep = 4;
+    for (int first = 0; first < ncols && nlocal > 0; first += kSweep) {
+      const int m = std::min(kSweep, ncols - first);
+      const double* e = peratom_[0] + n_current_ + first;
+      double sum[kSweep] = {};
+      for (int i = 0; i < nlocal; ++i, e += n_columns_) {
+        for (int c = 0; c < kSweep; ++c) {
+          if (c < m) sum[c] += e[c];
+        }
+      }
+      std::copy(sum, sum + m, local.begin() + first);
     }
     MPI_Allreduce(local.data(), global_sums_.data(), ncols, MPI_DOUBLE, MPI_SUM, world);
     global_sums_count_ = steps_accumulated_;

@@ -529,8 +529,16 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
   }
   auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
   EXPECT_EQ(drag->steps_accumulated(), steps);
-  // The global vector (thermo f_drag[1]) is the sum over parcels.
+  // The global vector (thermo f_drag[1] ... f_drag[4]) is the sum over parcels, column by column.
   EXPECT_DOUBLE_EQ(drag->compute_vector(0), drag_sum[0] + drag_sum[3] + drag_sum[6]);
+  for (const char* id : {"drag", "pg", "heat"}) {
+    auto* fix = cfddem::FixGasExchange::find(dem.lmp(), id);
+    for (int k = 0; k < fix->exchange_columns(); ++k) {
+      const auto column = dem.exchange_column(id, k);
+      EXPECT_DOUBLE_EQ(fix->compute_vector(k), column[0] + column[1] + column[2])
+          << id << " column " << k;
+    }
+  }
   // Reset from C++ and from the script.
   drag->reset_exchange();
   EXPECT_EQ(drag->steps_accumulated(), 0);
