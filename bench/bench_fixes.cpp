@@ -2,8 +2,9 @@
 // system (Table 1 linear spring–dashpot, gravity, nve/sphere) without gas fixes and with
 // gas/field/prescribed + gas/drag + gas/pressure_gradient + gas/heat/gunn (coefficients refreshed
 // every 1, 2, 5, 10, 20, 50 and 100 steps), for 3000 and 30000 parcels, the two systems run
-// alternately in the same process (cost_percent = median extra time per step); and each fix on
-// its own, every step (BM_EachFixCost). Built from liggghts_fixes/CMakeLists.txt.
+// alternately in the same process (cost_percent = median extra time per step); each fix on its
+// own, every step (BM_EachFixCost); and, as a lower bound, the models' arithmetic alone
+// (BM_ArithmeticFloor). Built from liggghts_fixes/CMakeLists.txt.
 //
 // The gas's pressure gradient holds the parcels against its drag (a fixed bed), so with the gas
 // the parcels keep the velocities they have without it: otherwise the gas accelerates them, the
@@ -29,6 +30,8 @@
 
 #include "liggghts_fixes/fix_gas_field_prescribed.h"
 #include "liggghts_fixes/models/drag_models.h"
+#include "liggghts_fixes/models/heat_models.h"
+#include "liggghts_fixes/models/tabulated_models.h"
 #include "liggghts_fixes/register_fixes.h"
 
 namespace {
@@ -188,6 +191,167 @@ void BM_EachFixCost(benchmark::State& state) {
   fix_cost(state, static_cast<Fixes>(state.range(1)), 1);
 }
 
+// A lower bound for the fixes' cost: the models' arithmetic of the three fixes at every step,
+// fused into one loop per block of parcels, over one contiguous array per quantity (only
+// LIGGGHTS' v and f interleave x, y, z), with the gas already sampled at the parcels and none of
+// a fix's bookkeeping (rows, owners, group masks, refresh schedule, per-parcel n_z, migration).
+// It calls the models the fixes call, on the lattice's own velocities, and adds the forces to f,
+// the exchange sums and the new temperatures; with `outputs:1` it also stores the per-step values
+// the fixes output (F, Re, M, K, Q, Nu, G, decay). Paired with the bare DEM step like BM_FixCost:
+// `cost_percent` is what that arithmetic alone adds to a DEM step.
+template <bool kStoreOutputs>
+class FusedArithmetic {
+ public:
+  FusedArithmetic(const LAMMPS_NS::Atom& atom, const cfddem::GasAtPoint& gas, double cp_particle,
+                  double dt, double nz)
+      : n_(atom.nlocal), dt_(dt), nz_(nz) {
+    v_.assign(atom.v[0], atom.v[0] + 3 * n_);
+    f_.assign(3 * n_, 0.0);
+    diameter_.resize(n_);
+    heat_capacity_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      diameter_[i] = 2.0 * atom.radius[i];
+      heat_capacity_[i] = atom.rmass[i] * cp_particle;
+    }
+    T_p_.assign(n_, 293.0);
+    rho_g_.assign(n_, gas.rho);
+    mu_g_.assign(n_, gas.mu);
+    sound_speed_.assign(n_, gas.sound_speed);
+    alpha_g_.assign(n_, gas.alpha_g);
+    kappa_g_.assign(n_, gas.kappa);
+    T_g_.assign(n_, gas.T);
+    for (int k = 0; k < 3; ++k) {
+      u_g_[k].assign(n_, gas.u[k]);
+      grad_p_[k].assign(n_, gas.grad_p[k]);
+    }
+    for (auto* column : {&Re_, &M_, &K_, &Q_, &Nu_, &G_, &decay_, &exchange_Q_}) {
+      column->assign(n_, 0.0);
+    }
+    for (int k = 0; k < 3; ++k) {
+      F_drag_[k].assign(n_, 0.0);
+      F_pgrad_[k].assign(n_, 0.0);
+    }
+    for (int k = 0; k < 4; ++k) {
+      exchange_drag_[k].assign(n_, 0.0);
+      exchange_pgrad_[k].assign(n_, 0.0);
+    }
+  }
+
+  void step() {
+    for (int first = 0; first < n_; first += kBlock) block(first, std::min(n_, first + kBlock));
+  }
+
+ private:
+  static constexpr int kBlock = 64;
+  static constexpr double kPhiCap = 0.3;                      // gas/drag's default
+  static constexpr double kCbrtPrandtl = 0.8879040017426006;  // 0.7^(1/3): gas/heat/gunn's
+
+  void block(int first, int last) {
+    namespace models = cfddem::models;
+    constexpr double kPi = 3.14159265358979323846;
+    const int n = last - first;
+    double slip[3][kBlock], Re[kBlock], M[kBlock], Phi[kBlock], Nu[kBlock], cbrt_Pr[kBlock];
+    const double* v = v_.data() + 3 * first;
+#pragma omp simd
+    for (int j = 0; j < n; ++j) {
+      const int i = first + j;
+      for (int k = 0; k < 3; ++k) slip[k][j] = u_g_[k][i] - v[3 * j + k];
+      const double speed =
+          std::sqrt(slip[0][j] * slip[0][j] + slip[1][j] * slip[1][j] + slip[2][j] * slip[2][j]);
+      Re[j] = models::reynolds_number(rho_g_[i], speed, diameter_[i], mu_g_[i]);
+      M[j] = models::mach_number(speed, sound_speed_[i]);
+      cbrt_Pr[j] = kCbrtPrandtl;
+    }
+    models::tabulated_drag_factor().evaluate(models::DragLaw::ling, n, Re, M, Phi);
+    models::tabulated_gunn_nusselt().evaluate(n, &alpha_g_[first], Re, cbrt_Pr, Nu);
+    double* f = f_.data() + 3 * first;
+    const double inv_dt = 1.0 / dt_;
+#pragma omp simd
+    for (int j = 0; j < n; ++j) {
+      const int i = first + j;
+      const double d = diameter_[i];
+      const double K = models::stokes_coefficient(mu_g_[i], d) * Phi[j] *
+                       models::volume_fraction_factor(1.0 - alpha_g_[i], kPhiCap);
+      const double volume = kPi / 6.0 * d * d * d;
+      double power_drag = 0.0, power_pgrad = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double F_drag = K * slip[k][j];
+        const double F_pgrad = -volume * grad_p_[k][i];
+        f[3 * j + k] += F_drag + F_pgrad;
+        exchange_drag_[k][i] += nz_ * F_drag;
+        exchange_pgrad_[k][i] += nz_ * F_pgrad;
+        power_drag += F_drag * v[3 * j + k];
+        power_pgrad += F_pgrad * v[3 * j + k];
+        if constexpr (kStoreOutputs) {
+          F_drag_[k][i] = F_drag;
+          F_pgrad_[k][i] = F_pgrad;
+        }
+      }
+      exchange_drag_[3][i] += nz_ * power_drag;
+      exchange_pgrad_[3][i] += nz_ * power_pgrad;
+      const double G = kPi * d * kappa_g_[i] * Nu[j];  // π d² h with h = Nu κ/d
+      const double decay =
+          models::relaxation_decay_series(models::relaxation_exponent(G, heat_capacity_[i], dt_));
+      const double T_new = models::relax_temperature(T_p_[i], T_g_[i], decay);
+      const double Q = heat_capacity_[i] * (T_new - T_p_[i]) * inv_dt;
+      T_p_[i] = T_new;
+      exchange_Q_[i] += nz_ * Q;
+      if constexpr (kStoreOutputs) {
+        Re_[i] = Re[j];
+        M_[i] = M[j];
+        K_[i] = K;
+        Q_[i] = Q;
+        Nu_[i] = Nu[j];
+        G_[i] = G;
+        decay_[i] = decay;
+      }
+    }
+  }
+
+  int n_;
+  double dt_, nz_;
+  std::vector<double> v_, f_, diameter_, heat_capacity_, T_p_;
+  std::vector<double> rho_g_, u_g_[3], grad_p_[3], mu_g_, sound_speed_, alpha_g_, kappa_g_, T_g_;
+  std::vector<double> F_drag_[3], F_pgrad_[3], exchange_drag_[4], exchange_pgrad_[4], exchange_Q_;
+  std::vector<double> Re_, M_, K_, Q_, Nu_, G_, decay_;
+};
+
+void BM_ArithmeticFloor(benchmark::State& state) {
+  const int requested = static_cast<int>(state.range(0));
+  const bool store_outputs = state.range(1) != 0;
+  auto bare = make_system(requested, Fixes::none, 1);
+  auto with_fixes = make_system(requested, Fixes::all_three, 1);  // for its gas and atoms
+  const auto* field = dynamic_cast<cfddem::FixGasFieldPrescribed*>(
+      cfddem::FixGasField::find(with_fixes.get(), "gas"));
+  const cfddem::GasAtPoint& gas = field->prescribed().state_at_reference();
+  const auto& atom = *with_fixes->atom;
+  // The benchmark's scripts: cp 840, n_z 1447, dt 1e-7 s.
+  FusedArithmetic<false> bare_arithmetic(atom, gas, 840.0, 1e-7, 1447.0);
+  FusedArithmetic<true> with_outputs(atom, gas, 840.0, 1e-7, 1447.0);
+  const std::string run = "run " + std::to_string(kStepsPerIteration) + " pre no post no";
+  std::vector<double> ratios;
+  for (auto _ : state) {
+    const double a = seconds_for(bare.get(), run);
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < kStepsPerIteration; ++s) {
+      if (store_outputs) {
+        with_outputs.step();
+      } else {
+        bare_arithmetic.step();
+      }
+    }
+    const double b =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ratios.push_back(b / a);
+    state.SetIterationTime(a + b);
+  }
+  std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+  state.counters["parcels"] = static_cast<double>(bare->atom->natoms);
+  state.counters["cost_percent"] = 100.0 * ratios[ratios.size() / 2];
+  state.SetLabel(store_outputs ? "models' arithmetic fused, with the output values"
+                               : "models' arithmetic fused");
+}
+
 }  // namespace
 
 BENCHMARK(BM_FixCost)
@@ -201,6 +365,13 @@ BENCHMARK(BM_EachFixCost)
                    {static_cast<int>(Fixes::drag), static_cast<int>(Fixes::pressure_gradient),
                     static_cast<int>(Fixes::heat)}})
     ->ArgNames({"parcels", "fix"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->MinTime(4.0);
+
+BENCHMARK(BM_ArithmeticFloor)
+    ->ArgsProduct({{3000, 30000}, {0, 1}})
+    ->ArgNames({"parcels", "outputs"})
     ->Unit(benchmark::kMillisecond)
     ->UseManualTime()
     ->MinTime(4.0);
