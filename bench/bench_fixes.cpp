@@ -197,8 +197,9 @@ void BM_EachFixCost(benchmark::State& state) {
 // a fix's bookkeeping (rows, owners, group masks, refresh schedule, per-parcel n_z, migration).
 // It calls the models the fixes call, on the lattice's own velocities, and adds the forces to f,
 // the exchange sums and the new temperatures; with `outputs:1` it also stores the per-step values
-// the fixes output (F, Re, M, K, Q, Nu, G, decay). Paired with the bare DEM step like BM_FixCost:
-// `cost_percent` is what that arithmetic alone adds to a DEM step.
+// the fixes output (F, Re, M, K, u_g, Q, Nu, G, T_g, decay). Paired with the bare DEM step like
+// BM_FixCost, but run on its own (its arrays keep the caches to themselves): `cost_percent` is
+// what that arithmetic alone would add to a DEM step.
 template <bool kStoreOutputs>
 class FusedArithmetic {
  public:
@@ -224,12 +225,13 @@ class FusedArithmetic {
       u_g_[k].assign(n_, gas.u[k]);
       grad_p_[k].assign(n_, gas.grad_p[k]);
     }
-    for (auto* column : {&Re_, &M_, &K_, &Q_, &Nu_, &G_, &decay_, &exchange_Q_}) {
+    for (auto* column : {&Re_, &M_, &K_, &Q_, &Nu_, &G_, &T_g_out_, &decay_, &exchange_Q_}) {
       column->assign(n_, 0.0);
     }
     for (int k = 0; k < 3; ++k) {
       F_drag_[k].assign(n_, 0.0);
       F_pgrad_[k].assign(n_, 0.0);
+      u_g_out_[k].assign(n_, 0.0);
     }
     for (int k = 0; k < 4; ++k) {
       exchange_drag_[k].assign(n_, 0.0);
@@ -265,7 +267,7 @@ class FusedArithmetic {
     models::tabulated_drag_factor().evaluate(models::DragLaw::ling, n, Re, M, Phi);
     models::tabulated_gunn_nusselt().evaluate(n, &alpha_g_[first], Re, cbrt_Pr, Nu);
     double* f = f_.data() + 3 * first;
-    const double inv_dt = 1.0 / dt_;
+    double x[kBlock], decay[kBlock];
 #pragma omp simd
     for (int j = 0; j < n; ++j) {
       const int i = first + j;
@@ -285,25 +287,37 @@ class FusedArithmetic {
         if constexpr (kStoreOutputs) {
           F_drag_[k][i] = F_drag;
           F_pgrad_[k][i] = F_pgrad;
+          u_g_out_[k][i] = u_g_[k][i];
         }
       }
       exchange_drag_[3][i] += nz_ * power_drag;
       exchange_pgrad_[3][i] += nz_ * power_pgrad;
       const double G = kPi * d * kappa_g_[i] * Nu[j];  // π d² h with h = Nu κ/d
-      const double decay =
-          models::relaxation_decay_series(models::relaxation_exponent(G, heat_capacity_[i], dt_));
-      const double T_new = models::relax_temperature(T_p_[i], T_g_[i], decay);
-      const double Q = heat_capacity_[i] * (T_new - T_p_[i]) * inv_dt;
-      T_p_[i] = T_new;
-      exchange_Q_[i] += nz_ * Q;
+      x[j] = models::relaxation_exponent(G, heat_capacity_[i], dt_);
+      decay[j] = models::relaxation_decay_series(x[j]);
       if constexpr (kStoreOutputs) {
         Re_[i] = Re[j];
         M_[i] = M[j];
         K_[i] = K;
-        Q_[i] = Q;
         Nu_[i] = Nu[j];
         G_[i] = G;
-        decay_[i] = decay;
+      }
+    }
+    for (int j = 0; j < n; ++j) {  // as gas/heat/gunn: dt/τ too large for the series
+      if (!(std::fabs(x[j]) < models::kRelaxationSeriesLimit)) decay[j] = std::expm1(x[j]);
+    }
+    const double inv_dt = 1.0 / dt_;
+#pragma omp simd
+    for (int j = 0; j < n; ++j) {
+      const int i = first + j;
+      const double T_new = models::relax_temperature(T_p_[i], T_g_[i], decay[j]);
+      const double Q = heat_capacity_[i] * (T_new - T_p_[i]) * inv_dt;
+      T_p_[i] = T_new;
+      exchange_Q_[i] += nz_ * Q;
+      if constexpr (kStoreOutputs) {
+        Q_[i] = Q;
+        T_g_out_[i] = T_g_[i];
+        decay_[i] = decay[j];
       }
     }
   }
@@ -313,7 +327,7 @@ class FusedArithmetic {
   std::vector<double> v_, f_, diameter_, heat_capacity_, T_p_;
   std::vector<double> rho_g_, u_g_[3], grad_p_[3], mu_g_, sound_speed_, alpha_g_, kappa_g_, T_g_;
   std::vector<double> F_drag_[3], F_pgrad_[3], exchange_drag_[4], exchange_pgrad_[4], exchange_Q_;
-  std::vector<double> Re_, M_, K_, Q_, Nu_, G_, decay_;
+  std::vector<double> Re_, M_, K_, u_g_out_[3], Q_, Nu_, G_, T_g_out_, decay_;
 };
 
 void BM_ArithmeticFloor(benchmark::State& state) {
