@@ -292,9 +292,8 @@ class FusedArithmetic {
       }
       exchange_drag_[3][i] += nz_ * power_drag;
       exchange_pgrad_[3][i] += nz_ * power_pgrad;
-      const double G = kPi * d * kappa_g_[i] * Nu[j];  // π d² h with h = Nu κ/d
+      const double G = models::heat_conductance(Nu[j], kappa_g_[i], d);
       x[j] = models::relaxation_exponent(G, heat_capacity_[i], dt_);
-      decay[j] = models::relaxation_decay_series(x[j]);
       if constexpr (kStoreOutputs) {
         Re_[i] = Re[j];
         M_[i] = M[j];
@@ -303,9 +302,7 @@ class FusedArithmetic {
         G_[i] = G;
       }
     }
-    for (int j = 0; j < n; ++j) {  // as gas/heat/gunn: dt/τ too large for the series
-      if (!(std::fabs(x[j]) < models::kRelaxationSeriesLimit)) decay[j] = std::expm1(x[j]);
-    }
+    models::relaxation_decays(n, x, decay);
     const double inv_dt = 1.0 / dt_;
 #pragma omp simd
     for (int j = 0; j < n; ++j) {

@@ -110,7 +110,6 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const BlockGas& gas)
   // Structure of arrays over the block, as in gas/drag: gathers, Nu (table look-ups, then the
   // correlation vectorised), G and the decay factor in a loop that vectorises (its division eight
   // at a time), scatters.
-  constexpr double kPi = 3.14159265358979323846;
   const double* radius = atom->radius;
   const double* rmass = atom->rmass;
   double Re[kBlock], alpha[kBlock], kappa[kBlock], cbrt_Pr[kBlock], diameter[kBlock],
@@ -140,13 +139,10 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const BlockGas& gas)
   double Nu[kBlock], G[kBlock], x[kBlock], decay[kBlock];
   models::tabulated_gunn_nusselt().evaluate(n, alpha, Re, cbrt_Pr, Nu);
   for (int j = 0; j < n; ++j) {
-    G[j] = kPi * diameter[j] * kappa[j] * Nu[j];  // π d² h with h = Nu κ/d
+    G[j] = models::heat_conductance(Nu[j], kappa[j], diameter[j]);
     x[j] = models::relaxation_exponent(G[j], heat_capacity[j], dt_);
-    decay[j] = models::relaxation_decay_series(x[j]);
   }
-  for (int j = 0; j < n; ++j) {  // dt/τ too large for the series: one parcel at a time
-    if (!(std::fabs(x[j]) < models::kRelaxationSeriesLimit)) decay[j] = std::expm1(x[j]);
-  }
+  models::relaxation_decays(n, x, decay);
   for (int j = 0; j < n; ++j) {
     double* c = current_row(index[j]);
     c[kNu] = Nu[j];

@@ -19,6 +19,13 @@ inline double gunn_nusselt_from_powers(double alpha_g, double re02, double re07,
          (1.33 - 2.4 * a + 1.2 * a * a) * re07 * cbrt_Pr;
 }
 
+// π d² h with h = Nu κ/d: the conductance between gas and sphere [W/K]. Inline: the heat fix
+// evaluates it per parcel.
+inline double heat_conductance(double Nu, double kappa_g, double diameter) {
+  constexpr double kPi = 3.14159265358979323846;
+  return kPi * diameter * kappa_g * Nu;
+}
+
 // h = Nu κ/d and Q = π d² h (T_g - T_p): heat rate into the sphere [W].
 double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p);
 
@@ -39,6 +46,14 @@ inline double relaxation_decay_series(double x) {
 inline double relaxation_decay(double conductance, double heat_capacity, double dt) {
   const double x = relaxation_exponent(conductance, heat_capacity, dt);
   return std::fabs(x) < kRelaxationSeriesLimit ? relaxation_decay_series(x) : std::expm1(x);
+}
+// The same from x = relaxation_exponent(...) for n parcels: the series in a loop that vectorises,
+// then expm1 one parcel at a time where |x| is too large for the series.
+inline void relaxation_decays(int n, const double* x, double* decay) {
+  for (int j = 0; j < n; ++j) decay[j] = relaxation_decay_series(x[j]);
+  for (int j = 0; j < n; ++j) {
+    if (!(std::fabs(x[j]) < kRelaxationSeriesLimit)) decay[j] = std::expm1(x[j]);
+  }
 }
 
 inline double relax_temperature(double T_p, double T_g, double decay) {

@@ -813,9 +813,6 @@ TEST(ExternalField, SampleOnUpdateReusesTheLastSample) {
   EXPECT_EQ(field.last_n, 3);
 }
 
-// `sample on_update` also re-samples, without being told, when LIGGGHTS re-orders the parcels
-// (here its spatial sort, every step: parcel 1 moves past parcel 2 into a lower bin along x, in
-// the same y and z bin row, 0.95 mm apart in y so that they do not touch).
 // `on_update yes`: the coefficients are refreshed at the first step after gas_updated(), however
 // far the next multiple of `every` is; without it, or without an update, they stay as they were.
 TEST(ExternalField, OnUpdateRefreshesWhenTheGasIsUpdated) {
@@ -852,6 +849,9 @@ TEST(ExternalField, OnUpdateRefreshesWhenTheGasIsUpdated) {
   EXPECT_EQ(u_g_used("updated"), -10.0);
 }
 
+// `sample on_update` also re-samples, without being told, when LIGGGHTS re-orders the parcels
+// (here its spatial sort, every step: parcel 1 moves past parcel 2 into a lower bin along x, in
+// the same y and z bin row, 0.95 mm apart in y so that they do not touch).
 TEST(ExternalField, SampleOnUpdateResamplesWhenTheParcelsAreReordered) {
   struct CountingField final : cfddem::GasField {
     void sample(int n, const double* /*x*/, cfddem::GasAtPoint* out) const override {
