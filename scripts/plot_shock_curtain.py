@@ -349,8 +349,9 @@ def energy_budget(run, nz):
             "mean_rate_*_W_per_m": "value / (t_end - t_impact)",
             "heat_from_particles_csv_J_per_m": "cross-check: integral over time (t >= t_impact) of "
                 "n * n_z * heat_mean from particles.csv (n = parcels, n_z from --nz)",
-            "note": "exchange totals run from t = 0, the boundary energies from t_impact; before "
-                    "impact the exchange is only the still-air drag on the falling curtain",
+            "note": "the exchange and the boundary energies both run from t_impact (summary.json's "
+                    "*_after_impact keys; runs without them fall back to the exchange totals since "
+                    "t = 0, which before impact hold only the still-air drag on the falling curtain)",
         },
         "t_impact_s": run.t_impact, "t_end_s": None if t_end is None else float(t_end),
         "duration_after_impact_s": duration,

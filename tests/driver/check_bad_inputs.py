@@ -71,10 +71,9 @@ CASE = "@CASE@"
 BAD_INPUTS = [
     ("unknown key", replace("cfl = 0.5", "cfl = 0.5\nflx = \"hllc\""), [CASE], 1,
      ["case.toml", "unknown key 'numerics.flx'"]),
-    # Names the table 'output' rather than 'output.probe_intervall' at present (no key of [output]
-    # is read, as all have defaults); either is accepted here.
+    # No key of [output] is read (all have defaults): the message must still name the misspelt key.
     ("misspelt key in an optional table", append("[output]\nprobe_intervall = 1e-3\n"), [CASE], 1,
-     ["unknown key 'output"]),
+     ["unknown key 'output.probe_intervall'"]),
     ("unknown top-level table", append("[numerix]\ncfl = 0.4\n"), [CASE], 1,
      ["unknown key 'numerix'"]),
     ("wrong type: string for an integer", replace("nx = 20", "nx = \"20\""), [CASE], 1,
