@@ -154,13 +154,22 @@ double GasSolver::stable_time_step() const {
   double max_rate = 0.0;
   std::visit(
       [&](const auto& gas) {
+        const auto rate = [&](double u, double v, double T) {
+          const double sound = gas.sound_speed(T);
+          return (std::abs(u) + sound) * inv_dx + (std::abs(v) + sound) * inv_dy;
+        };
         for (int j = 0; j < grid.ny; ++j)
           for (int i = 0; i < slab_.nx_local; ++i) {
             const int c = index(i, j);
-            const double sound = gas.sound_speed(T_[c]);
-            max_rate = std::max(
-                max_rate, (std::abs(u_[c]) + sound) * inv_dx + (std::abs(v_[c]) + sound) * inv_dy);
+            max_rate = std::max(max_rate, rate(u_[c], v_[c], T_[c]));
           }
+        // The waves entering through an inflow face carry the boundary state's speeds, which the
+        // cells next to it may not have yet (a shock entering still gas).
+        for (const BoundaryCondition& bc : config_.boundary) {
+          if (bc.type != BoundaryType::inflow) continue;
+          const GasPrimitive& s = bc.state;
+          max_rate = std::max(max_rate, rate(s.u, s.v, s.p / (s.rho * gas.gas_constant())));
+        }
       },
       config_.gas);
   MPI_Allreduce(MPI_IN_PLACE, &max_rate, 1, MPI_DOUBLE, MPI_MAX, comm_);

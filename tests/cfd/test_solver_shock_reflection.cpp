@@ -28,15 +28,20 @@ constexpr double kMach = 1.66;
 constexpr double kTubeLength = 1.0;  // m
 constexpr int kCells = 400;
 
-std::string tube_case(const std::string& gas_model) {
+std::string tube_case(const std::string& gas_model, double mach = kMach,
+                      const std::string& flux = "slau2") {
   return "[grid]\nnx = " + std::to_string(kCells) +
          "\nx_min = 0.0\nx_max = 1.0\n"
          "[gas]\nmodel = \"" +
          gas_model +
          "\"\n"
-         "[numerics]\nflux = \"slau2\"\nreconstruction = \"muscl\"\nlimiter = \"minmod\"\n"
+         "[numerics]\nflux = \"" +
+         flux +
+         "\"\nreconstruction = \"muscl\"\nlimiter = \"minmod\"\n"
          "time_integrator = \"rk3\"\ncfl = 0.5\n"
-         "[boundary.x_min]\ntype = \"shock_inflow\"\nmach = 1.66\np_ambient = 101325.0\n"
+         "[boundary.x_min]\ntype = \"shock_inflow\"\nmach = " +
+         std::to_string(mach) +
+         "\np_ambient = 101325.0\n"
          "T_ambient = 293.0\n"
          "[boundary.x_max]\ntype = \"wall\"\n"
          "[initial]\ntype = \"uniform\"\nstate = { p = 101325.0, T = 293.0 }\n";
@@ -176,6 +181,34 @@ TEST(ShockTube, CaloricallyPerfectPlateausMatchRankineHugoniot) {
 
 TEST(ShockTube, ThermallyPerfectPlateausMatchRankineHugoniot) {
   check_incident_and_reflected_shock("thermally_perfect", cfd::ThermallyPerfectAir{}, 0.001, 0.005);
+}
+
+// A Mach 3 shock entering still air: the first time step must already respect the waves of the
+// inflow state (u2 + c2 = 2.5 c1), not only those of the still cells, or the inflow face runs at
+// CFL 1.3 and the run turns unphysical within the first step (it did, with HLLC and Rusanov).
+TEST(ShockTube, TimeStepCountsTheInflowState) {
+  const cfd::CaloricallyPerfectGas air{1.4, 287.05};
+  const double mach = 3.0;
+  for (const std::string flux : {"slau2", "hllc", "rusanov"}) {
+    const cfd::CaseFile file =
+        cfd::CaseFile::from_string(tube_case("calorically_perfect", mach, flux), flux + ".toml");
+    const cfd::GasCase gas_case = cfd::read_gas_case(file);
+    cfd::GasSolver solver(gas_case.solver, MPI_COMM_WORLD);
+    solver.set_state(gas_case.initial_state);
+    const cfd::NormalShock incident =
+        cfd::moving_normal_shock(air, mach, kAmbientPressure, kAmbientTemperature);
+    const double dx = kTubeLength / kCells;
+    const double inflow_speed = incident.post.u + air.sound_speed(incident.post.T);
+    EXPECT_NEAR(solver.stable_time_step(), 0.5 * dx / inflow_speed, 1e-12 * dx / inflow_speed)
+        << flux;
+    const double t_end = 0.5 / incident.shock_speed;
+    ASSERT_NO_THROW(run_to(solver, t_end)) << flux;
+    const Profile prof = profile(solver);
+    const Plateau p2 = plateau(prof, prof.p, 0.1, 0.4);
+    EXPECT_NEAR(p2.mean, incident.post.p, 0.002 * incident.post.p) << flux;
+    EXPECT_NEAR(crossing(prof, 0.5 * (incident.post.p + kAmbientPressure), true), 0.5, 2.0 * dx)
+        << flux;
+  }
 }
 
 }  // namespace
