@@ -1,6 +1,8 @@
 #include "cfd/gas_case.hpp"
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "cfd/shock_relations.hpp"
 
@@ -60,21 +62,37 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
 namespace {
 
 Grid read_grid(const CaseFile& file) {
+  // Cell indices are int: the cells with their ghost layers must be countable in one.
+  constexpr long kMaxCells = std::numeric_limits<int>::max();
+  const long nx = file.get_int("grid.nx"), ny = file.get_int("grid.ny", 1);
+  if (nx < kGhostLayers || nx > kMaxCells)
+    file.fail("grid.nx",
+              "must be in [" + std::to_string(kGhostLayers) + ", 2^31), got " + std::to_string(nx));
+  if (ny < 1 || ny > kMaxCells)
+    file.fail("grid.ny", "must be in [1, 2^31), got " + std::to_string(ny));
+  if ((nx + 2 * kGhostLayers) > kMaxCells / (ny + 2 * kGhostLayers))
+    file.fail("grid.ny", "grid.nx x grid.ny = " + std::to_string(nx) + " x " + std::to_string(ny) +
+                             " cells is more than the solver can index (2^31 with ghost cells)");
   Grid grid;
-  grid.nx = static_cast<int>(file.get_int("grid.nx"));
-  grid.ny = static_cast<int>(file.get_int("grid.ny", 1));
-  if (grid.nx < 1) file.fail("grid.nx", "must be >= 1, got " + std::to_string(grid.nx));
-  if (grid.ny < 1) file.fail("grid.ny", "must be >= 1, got " + std::to_string(grid.ny));
+  grid.nx = static_cast<int>(nx);
+  grid.ny = static_cast<int>(ny);
   grid.x_min = file.get_double("grid.x_min");
   grid.x_max = file.get_double("grid.x_max");
   grid.y_min = file.get_double("grid.y_min", 0.0);
-  grid.y_max = file.get_double("grid.y_max", grid.y_min + (grid.x_max - grid.x_min) / grid.nx);
-  if (!(grid.x_max > grid.x_min)) file.fail("grid.x_max", "must be > grid.x_min");
-  if (!(grid.y_max > grid.y_min)) file.fail("grid.y_max", "must be > grid.y_min");
+  // A 1-D run's height is one dx by default; a 2-D run must say how high it is.
+  grid.y_max =
+      grid.ny > 1 ? file.get_double("grid.y_max")
+                  : file.get_double("grid.y_max", grid.y_min + (grid.x_max - grid.x_min) / grid.nx);
+  if (!std::isfinite(grid.x_min)) file.fail("grid.x_min", "must be finite");
+  if (!std::isfinite(grid.y_min)) file.fail("grid.y_min", "must be finite");
+  if (!(grid.x_max > grid.x_min && std::isfinite(grid.x_max - grid.x_min)))
+    file.fail("grid.x_max", "must be finite and > grid.x_min");
+  if (!(grid.y_max > grid.y_min && std::isfinite(grid.y_max - grid.y_min)))
+    file.fail("grid.y_max", "must be finite and > grid.y_min");
   return grid;
 }
 
-Numerics read_numerics(const CaseFile& file) {
+Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings) {
   Numerics numerics;
   const std::string flux = file.get_choice("numerics.flux", {"slau2", "hllc", "rusanov"}, "slau2");
   numerics.flux = flux == "slau2"  ? FluxScheme::slau2
@@ -89,24 +107,40 @@ Numerics read_numerics(const CaseFile& file) {
   numerics.kappa = file.get_double("numerics.kappa", 1.0 / 3.0);
   if (!(numerics.kappa >= -1.0 && numerics.kappa < 1.0))
     file.fail("numerics.kappa", "must be in [-1, 1)");
+  const auto ignored = [&](const std::string& key, const std::string& why) {
+    if (file.has(key)) warnings.push_back(file.name() + ": key '" + key + "': ignored, " + why);
+  };
+  if (numerics.reconstruction == Reconstruction::first_order) {
+    ignored("numerics.limiter", "first_order reconstruction has no limiter");
+    ignored("numerics.kappa", "first_order reconstruction has no kappa");
+  } else if (numerics.reconstruction == Reconstruction::muscl_van_leer) {
+    ignored("numerics.kappa", "kappa is the MUSCL-minmod parameter (van_leer has none)");
+  }
   const std::string time = file.get_choice("numerics.time_integrator", {"rk3", "euler"}, "rk3");
   numerics.time_integrator = time == "rk3" ? TimeIntegrator::rk3 : TimeIntegrator::euler;
   numerics.cfl = file.get_double("numerics.cfl", 0.5);
-  if (!(numerics.cfl > 0.0 && numerics.cfl <= 1.0))
-    file.fail("numerics.cfl", "must be in (0, 1], got " + std::to_string(numerics.cfl));
+  // Below 1e-4 a run would take 10^4 times its normal number of steps: a typo, not a choice.
+  if (!(numerics.cfl >= 1e-4 && numerics.cfl <= 1.0))
+    file.fail("numerics.cfl",
+              "must be in [1e-4, 1], got " + (std::ostringstream() << numerics.cfl).str());
   return numerics;
 }
 
-// A shock of Mach `mach` into the ambient state, moving towards +x (or -x if `leftward`).
-GasPrimitive post_shock_primitive(const GasModel& gas, double mach, double p1, double T1,
-                                  bool leftward) {
-  return std::visit(
-      [&](const auto& g) {
-        const NormalShock shock = moving_normal_shock(g, mach, p1, T1);
-        return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0,
-                            shock.post.p};
-      },
-      gas);
+// The shock of Mach `mach` (read from `mach_key`) into gas at rest at p1, T1, moving towards +x;
+// a Mach number the Rankine-Hugoniot solution cannot be found for is an error naming that key.
+NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const GasModel& gas,
+                     double mach, double p1, double T1) {
+  try {
+    return std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
+  } catch (const std::exception& error) {
+    file.fail(mach_key, "no shock with this Mach number and ambient state for the gas model (" +
+                            std::string(error.what()) + ")");
+  }
+}
+
+// Its post-shock state, moving towards +x (or -x if `leftward`).
+GasPrimitive post_shock_primitive(const NormalShock& shock, bool leftward) {
+  return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0, shock.post.p};
 }
 
 double read_mach(const CaseFile& file, const std::string& key) {
@@ -130,9 +164,10 @@ BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& 
   if (type == "shock_inflow") {
     if (side != kXMin && side != kXMax) file.fail(key + ".type", "shock_inflow is for the x sides");
     bc.type = BoundaryType::inflow;
-    bc.state = post_shock_primitive(gas, read_mach(file, key + ".mach"),
-                                    file.get_positive(key + ".p_ambient"),
-                                    file.get_positive(key + ".T_ambient"), side == kXMax);
+    const NormalShock shock =
+        shock_of(file, key + ".mach", gas, read_mach(file, key + ".mach"),
+                 file.get_positive(key + ".p_ambient"), file.get_positive(key + ".T_ambient"));
+    bc.state = post_shock_primitive(shock, side == kXMax);
   }
   return bc;
 }
@@ -160,15 +195,13 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
     file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
   const double T1 =
       ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
-  const GasPrimitive post = post_shock_primitive(gas, mach, ambient.p, T1, false);
+  const NormalShock shock = shock_of(file, "initial.mach", gas, mach, ambient.p, T1);
+  const GasPrimitive post = post_shock_primitive(shock, false);
   if (file.has("initial.impact_x")) {
     const double impact_x = file.get_double("initial.impact_x");
     if (!(impact_x > x_shock))
       file.fail("initial.impact_x", "must lie ahead of (> ) initial.x_shock");
-    const double speed = std::visit(
-        [&](const auto& g) { return moving_normal_shock(g, mach, ambient.p, T1).shock_speed; },
-        gas);
-    t_impact = (impact_x - x_shock) / speed;
+    t_impact = (impact_x - x_shock) / shock.shock_speed;
   }
   return [=](double x, double) { return x < x_shock ? post : ambient; };
 }
@@ -180,7 +213,7 @@ GasCase read_gas_case(const CaseFile& file) {
   GasSolverConfig& config = gas_case.solver;
   config.grid = read_grid(file);
   config.gas = read_gas_model(file);
-  config.numerics = read_numerics(file);
+  config.numerics = read_numerics(file, gas_case.warnings);
   for (int side = 0; side < 4; ++side)
     config.boundary[side] = read_boundary(file, side, config.gas);
   for (int axis = 0; axis < 2; ++axis)

@@ -24,6 +24,10 @@ struct GasCase {
   /// For an initial shock with [initial] impact_x: when it reaches x = impact_x (the time origin
   /// of the validation plots); negative if not defined.
   double t_impact = -1.0;
+  /// Keys that are valid but have no effect with the other choices (e.g. a MUSCL kappa with the
+  /// van Leer limiter), as "CASE.toml: key '...': ..." lines for the driver to print. Kept rather
+  /// than rejected so that --set can switch a scheme in a case file that sets the other's keys.
+  std::vector<std::string> warnings;
   double alpha_g_at(double x, double y) const;  // product of the boxes' fields
 };
 

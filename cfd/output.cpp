@@ -6,6 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "cfd/collective.hpp"
+
 namespace cfd {
 
 namespace {
@@ -16,10 +18,14 @@ std::array<const std::vector<double>*, 6> field_arrays(const GasSolver& solver) 
   return {&solver.rho(), &solver.u(), &solver.v(), &solver.p(), &solver.T(), &solver.alpha_g()};
 }
 
+// Collective: a failure on rank 0 is thrown on every rank.
 std::FILE* open_on_root(const GasSolver& solver, const std::string& path) {
-  if (solver.rank() != 0) return nullptr;
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  std::FILE* file = nullptr;
+  run_collectively(solver.comm(), [&] {
+    if (solver.rank() != 0) return;
+    file = std::fopen(path.c_str(), "w");
+    if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  });
   return file;
 }
 
@@ -187,14 +193,16 @@ void FieldWriter::write(const GasSolver& solver) {
   H5Fclose(file);
 
   times_.push_back(time);
-  if (solver.rank() != 0) return;
-  write_xdmf(grid);
-  const std::string index_path = directory_ + "/snapshots.csv";
-  std::FILE* index = std::fopen(index_path.c_str(), times_.size() == 1 ? "w" : "a");
-  if (index == nullptr) throw std::runtime_error(index_path + ": cannot open for writing");
-  if (times_.size() == 1) std::fprintf(index, "index,t\n");
-  std::fprintf(index, "%d,%.10e\n", snapshots() - 1, time);
-  std::fclose(index);
+  run_collectively(solver.comm(), [&] {
+    if (solver.rank() != 0) return;
+    write_xdmf(grid);
+    const std::string index_path = directory_ + "/snapshots.csv";
+    std::FILE* index = std::fopen(index_path.c_str(), times_.size() == 1 ? "w" : "a");
+    if (index == nullptr) throw std::runtime_error(index_path + ": cannot open for writing");
+    if (times_.size() == 1) std::fprintf(index, "index,t\n");
+    std::fprintf(index, "%d,%.10e\n", snapshots() - 1, time);
+    std::fclose(index);
+  });
 }
 
 void FieldWriter::write_xdmf(const Grid& grid) const {

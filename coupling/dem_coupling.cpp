@@ -23,6 +23,7 @@
 #include "update.h"
 // clang-format on
 
+#include "cfd/collective.hpp"
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/fix_gas_field.h"
 #include "liggghts_fixes/register_fixes.h"
@@ -434,16 +435,18 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
   std::vector<double> all(solver_.rank() == 0 ? total : 0);
   MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
               MPI_DOUBLE, 0, solver_.comm());
-  if (solver_.rank() != 0) return;
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
-  std::fprintf(file, "id,x,y,y0,vx,vy,T,drag_x,pgrad_x,contact_x,heat,re\n");
-  for (int k = 0; k < total; k += kColumns) {
-    std::fprintf(file, "%ld", static_cast<long>(all[k]));
-    for (int c = 1; c < kColumns; ++c) std::fprintf(file, ",%.8e", all[k + c]);
-    std::fprintf(file, "\n");
-  }
-  std::fclose(file);
+  cfd::run_collectively(solver_.comm(), [&] {
+    if (solver_.rank() != 0) return;
+    std::FILE* file = std::fopen(path.c_str(), "w");
+    if (file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+    std::fprintf(file, "id,x,y,y0,vx,vy,T,drag_x,pgrad_x,contact_x,heat,re\n");
+    for (int k = 0; k < total; k += kColumns) {
+      std::fprintf(file, "%ld", static_cast<long>(all[k]));
+      for (int c = 1; c < kColumns; ++c) std::fprintf(file, ",%.8e", all[k + c]);
+      std::fprintf(file, "\n");
+    }
+    std::fclose(file);
+  });
 }
 
 ParticleStatistics DemCoupling::statistics() const {

@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
     cfd::CaseFile file(line.case_path);
     for (const auto& assignment : line.overrides) file.set_override(assignment);
     const cfd::GasCase gas_case = cfd::read_gas_case(file);
+    if (rank == 0)
+      for (const std::string& warning : gas_case.warnings)
+        std::cerr << "cfddem: warning: " << warning << "\n";
     driver::RunSettings settings = driver::read_run_settings(file, line.out_dir, gas_case.t_impact);
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);

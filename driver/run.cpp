@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "cfd/collective.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/output.hpp"
 #include "driver/summary.hpp"
@@ -14,6 +15,19 @@
 namespace driver {
 
 namespace {
+
+// Creates `dir` and checks that files can be written in it, before LIGGGHTS opens its log there
+// (LIGGGHTS aborts the MPI job without a message when it cannot).
+void prepare_output_directory(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw std::runtime_error("output directory " + dir + ": " + error.message());
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".cfddem_write_test";
+  std::FILE* file = std::fopen(probe.c_str(), "w");
+  if (file == nullptr) throw std::runtime_error("output directory " + dir + ": cannot write in it");
+  std::fclose(file);
+  std::filesystem::remove(probe, error);
+}
 
 std::string format_seconds(double seconds) {
   char text[32];
@@ -31,8 +45,9 @@ class Run::Impl {
   Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
        MPI_Comm comm)
       : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
-    if (solver_.rank() == 0) std::filesystem::create_directories(settings_.output_dir);
-    MPI_Barrier(comm);
+    cfd::run_collectively(comm, [&] {
+      if (solver_.rank() == 0) prepare_output_directory(settings_.output_dir);
+    });
     const double t0 = MPI_Wtime();
     if (dem != nullptr) {
       if (!gas_case.porosity.empty())
@@ -42,14 +57,15 @@ class Run::Impl {
       dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
       solver_.set_alpha_g(dem_->parcel_alpha_g());
       particle_interval_ = dem->particle_interval;
-      particles_ = std::fopen(path("particles.csv").c_str(), "w");
-      if (solver_.rank() == 0 && particles_ == nullptr)
-        throw std::runtime_error(path("particles.csv") + ": cannot open for writing");
-      if (solver_.rank() != 0) std::fclose(particles_), particles_ = nullptr;
-      if (particles_ != nullptr)
+      cfd::run_collectively(comm, [&] {
+        if (solver_.rank() != 0) return;
+        particles_ = std::fopen(path("particles.csv").c_str(), "w");
+        if (particles_ == nullptr)
+          throw std::runtime_error(path("particles.csv") + ": cannot open for writing");
         std::fprintf(particles_,
                      "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,"
                      "re_mean\n");
+      });
     } else {
       solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
     }
@@ -87,6 +103,14 @@ class Run::Impl {
           dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
         if (settings_.t_impact > solver_.time())
           dt = std::min(dt, settings_.t_impact - solver_.time());
+        if (!(solver_.time() + dt > solver_.time())) {
+          char message[192];
+          std::snprintf(message, sizeof message,
+                        "at t = %.6e s the time step %.3e s no longer advances the time (is "
+                        "numerics.cfl far too small?)",
+                        solver_.time(), dt);
+          throw std::runtime_error(message);
+        }
         if (dem_) dt = advance_parcels(dt_cfl, dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
@@ -132,13 +156,23 @@ class Run::Impl {
       }
     } catch (const cfd::UnphysicalState& error) {
       failure = error.what();
+    } catch (const std::exception& error) {
+      // Any other error on the way (a LIGGGHTS timestep the gas step no longer allows, a file
+      // that cannot be written): the summary records it and how far the run got, then main
+      // reports it. The outputs written so far stay as they are.
+      wall_seconds_ = MPI_Wtime() - wall_start;
+      try {
+        write_summary("error: " + std::string(error.what()));
+      } catch (const std::exception&) {  // the original error is the one to report
+      }
+      throw;
     }
     wall_seconds_ = MPI_Wtime() - wall_start;
     if (failure.empty()) {
       write_outputs(false);
       print_progress(wall_seconds_);
     }
-    write_summary(failure);
+    write_summary(failure.empty() ? std::string("completed") : "unphysical: " + failure);
     return failure;
   }
 
@@ -181,6 +215,7 @@ class Run::Impl {
   }
 
   void write_snapshot() {
+    last_snapshot_time_ = solver_.time();
     if (dem_) {
       char name[64];
       std::snprintf(name, sizeof name, "parcels_%04d.csv", fields_->snapshots());
@@ -194,8 +229,7 @@ class Run::Impl {
     if (at_start) probes_->record(solver_);
     if (at_start && dem_) record_particles();
     if (at_start && row_history_) row_history_->record(solver_);
-    if (at_start || (settings_.field_interval == 0.0 && settings_.field_times.empty()))
-      write_snapshot();
+    if (at_start || solver_.time() != last_snapshot_time_) write_snapshot();
     if (!at_start) cfd::write_centerline(solver_, path("final_centerline.csv"));
     output_seconds_ += MPI_Wtime() - t0;
   }
@@ -210,7 +244,8 @@ class Run::Impl {
     std::fflush(stdout);
   }
 
-  void write_summary(const std::string& failure) {
+  // `status`: completed, unphysical: <message> or error: <message>.
+  void write_summary(const std::string& status) {
     const cfd::ConservedTotals end = solver_.conserved_totals();
     coupling::ParticleStatistics particles_end;
     if (dem_) particles_end = dem_->statistics();
@@ -228,7 +263,7 @@ class Run::Impl {
     const double cells = static_cast<double>(grid.nx) * grid.ny;
     const cfd::GasTimers& timers = solver_.timers();
     JsonSummary summary;
-    summary.add("status", failure.empty() ? std::string("completed") : "unphysical: " + failure);
+    summary.add("status", status);
     summary.add("wall_seconds", wall_seconds_);
     summary.add("cfd_steps", solver_.steps());
     summary.add("cells", static_cast<long>(cells));
@@ -337,6 +372,7 @@ class Run::Impl {
   coupling::ParticleStatistics particles_start_;
   double setup_seconds_ = 0.0, gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0,
          last_dt_ = 0.0;
+  double last_snapshot_time_ = -1.0;  // of the last field snapshot (none yet: -1)
 };
 
 Run::Run(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,

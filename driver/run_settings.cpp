@@ -1,6 +1,8 @@
 #include "driver/run_settings.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace driver {
 
@@ -37,8 +39,14 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
 
   if (file.has("output.field_times_after_impact")) {
     require_impact("output.field_times_after_impact");
-    for (double t : file.get_double_array("output.field_times_after_impact"))
+    for (double t : file.get_double_array("output.field_times_after_impact")) {
+      if (!(std::isfinite(t) && t_impact + t >= 0.0))
+        file.fail("output.field_times_after_impact",
+                  "each time must be finite and not before the start of the run (t_impact + t >= "
+                  "0, t_impact = " +
+                      std::to_string(t_impact) + " s), got " + std::to_string(t));
       settings.field_times.push_back(t_impact + t);
+    }
     std::sort(settings.field_times.begin(), settings.field_times.end());
   }
   if (file.has("output.row_history_y")) {

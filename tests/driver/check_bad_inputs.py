@@ -91,7 +91,7 @@ BAD_INPUTS = [
     ("cfl = 0", replace("cfl = 0.5", "cfl = 0.0"), [CASE], 1, ["key 'numerics.cfl'"]),
     ("cfl < 0", replace("cfl = 0.5", "cfl = -0.3"), [CASE], 1, ["key 'numerics.cfl'"]),
     ("cfl > 1", replace("cfl = 0.5", "cfl = 1.5"), [CASE], 1, ["key 'numerics.cfl'"]),
-    ("nx = 0", replace("nx = 20", "nx = 0"), [CASE], 1, ["key 'grid.nx'", ">= 1"]),
+    ("nx = 0", replace("nx = 20", "nx = 0"), [CASE], 1, ["key 'grid.nx'", "must be in [2, 2^31)"]),
     ("nx < 0", replace("nx = 20", "nx = -4"), [CASE], 1, ["key 'grid.nx'"]),
     ("x_max <= x_min", replace("x_max = 1.0", "x_max = 0.0"), [CASE], 1, ["key 'grid.x_max'"]),
     ("unknown flux name", replace("flux = \"slau2\"", "flux = \"roe\""), [CASE], 1,
@@ -170,10 +170,36 @@ BAD_INPUTS = [
      ["--set porosity[0].alpha_g=0.9", "array of tables"]),
     ("--set of an out-of-range cfl", None, [CASE, "--set", "numerics.cfl=0"], 1,
      ["key 'numerics.cfl'"]),
+    # Used to run for ever in steps of 1e-300 s.
+    ("a vanishing cfl", None, [CASE, "--set", "numerics.cfl=1e-300"], 1,
+     ["key 'numerics.cfl'", "got 1e-300"]),
+    # Used to wrap round to 400 cells and run.
+    ("grid.nx beyond an int", None, [CASE, "--set", "grid.nx=4294967696"], 1,
+     ["key 'grid.nx'", "4294967696"]),
+    # Used to overflow the cell count and crash writing past the arrays.
+    ("more cells than an int indexes", None,
+     [CASE, "--set", "grid.nx=65532", "--set", "grid.ny=65533", "--set", "grid.y_max=1"], 1,
+     ["key 'grid.ny'", "65532 x 65533"]),
+    # Used to "complete" with dx = inf.
+    ("an infinitely wide domain", None,
+     [CASE, "--set", "grid.x_min=-1e308", "--set", "grid.x_max=1e308"], 1,
+     ["key 'grid.x_max'", "finite"]),
+    # Used to run silently with a height of one dx (the 1-D default).
+    ("a 2-D grid without y_max", None, [CASE, "--set", "grid.ny=4"], 1,
+     ["key 'grid.y_max'", "missing"]),
+    # The Rankine-Hugoniot iteration's failure used to name neither file nor key.
+    ("a shock the relations cannot be solved for", None,
+     [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=1.000001",
+      "--set", "boundary.x_min.p_ambient=1.0", "--set", "boundary.x_min.T_ambient=1.0"], 1,
+     ["case.toml", "key 'boundary.x_min.mach'", "did not converge"]),
     # Slab split on 2 ranks gives 2 + 1 columns: rank 1 alone cannot hold the stencil. All ranks
     # must agree on the error, or the other one waits forever in the first collective call.
     ("grid too small for 2 ranks", replace("nx = 20", "nx = 3"), [CASE], 2,
      ["grid.nx = 3", "too small for 2 MPI ranks"]),
+    # Only rank 0 creates the directory and opens the files: the other rank must learn of its
+    # failure (it used to wait for it in a barrier forever).
+    ("output directory below a file, 2 ranks", None, [CASE, "--out", CASE + "/out"], 2,
+     ["output directory", "case.toml/out", "Not a directory"]),
 ]
 
 
@@ -193,7 +219,7 @@ def main():
         case_path = os.path.join(directory, "case.toml")
         with open(case_path, "w") as f:
             f.write(text)
-        command = [args.cfddem] + [case_path if a == CASE else a for a in arguments]
+        command = [args.cfddem] + [a.replace(CASE, case_path) for a in arguments]
         if arguments == [CASE]:
             command += ["--out", os.path.join(directory, "out")]
         if ranks > 1:
