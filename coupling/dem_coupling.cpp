@@ -24,6 +24,7 @@
 // clang-format on
 
 #include "cfd/collective.hpp"
+#include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/fix_gas_field.h"
 #include "liggghts_fixes/register_fixes.h"
@@ -105,6 +106,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' did not create a simulation box");
+  check_box_within_gas_domain();
   align_decomposition();
   find_fixes();
   check_resolution();
@@ -204,6 +206,26 @@ void DemCoupling::align_decomposition() {
   irregular.migrate_atoms();
 }
 
+void DemCoupling::check_box_within_gas_domain() const {
+  // A parcel outside the gas domain would feel the gas (sampled at the nearest cell) while its
+  // reaction had no cell to go to: the exchange would no longer be what the gas gives up.
+  const cfd::Grid& grid = solver_.grid();
+  const double* lo = lmp_->domain->boxlo;
+  const double* hi = lmp_->domain->boxhi;
+  const double tolerance_x = 1e-9 * (grid.x_max - grid.x_min);
+  const double tolerance_y = 1e-9 * (grid.y_max - grid.y_min);
+  if (lo[0] < grid.x_min - tolerance_x || hi[0] > grid.x_max + tolerance_x ||
+      lo[1] < grid.y_min - tolerance_y || hi[1] > grid.y_max + tolerance_y) {
+    std::ostringstream message;
+    message << "LIGGGHTS script '" << settings_.script << "': the box x [" << lo[0] << ", " << hi[0]
+            << "], y [" << lo[1] << ", " << hi[1] << "] extends beyond the gas domain x ["
+            << grid.x_min << ", " << grid.x_max << "], y [" << grid.y_min << ", " << grid.y_max
+            << "]: parcels there would feel the gas but the gas not them; make the box lie "
+               "within the gas domain";
+    throw std::runtime_error(message.str());
+  }
+}
+
 void DemCoupling::check_decomposition() const {
   // Each rank's LIGGGHTS sub-domain must lie within its gas slab plus the half cell that the
   // stencils can reach beyond it, else parcels would need gas data from another rank.
@@ -285,6 +307,33 @@ void DemCoupling::start() {
   const double t0 = MPI_Wtime();
   lmp_->input->one("run 0 post no");
   timers_.dem += MPI_Wtime() - t0;
+  stop_if_drag_unstable(0);
+}
+
+void DemCoupling::stop_if_drag_unstable(int substeps) const {
+  auto* drag = dynamic_cast<cfddem::FixGasDrag*>(drag_);
+  if (drag == nullptr) return;
+  // gas/drag records the worst parcel beyond its stability limit at any refresh of the
+  // sub-cycle, also one that has since flown out of the box and been lost.
+  const cfddem::FixGasDrag::Instability found = drag->instability();
+  drag->clear_instability();
+  try {
+    cfd::run_collectively(solver_.comm(), [&] {
+      if (!found.found) return;
+      const auto first_step = static_cast<double>(lmp_->update->ntimestep - substeps);
+      const double t =
+          solver_.time() + (static_cast<double>(found.step) - first_step) * dem_time_step();
+      char message[320];
+      std::snprintf(message, sizeof message,
+                    "at t = %.6e s the drag on parcel %ld at (x, y) = (%.6g, %.6g) m is beyond the "
+                    "stability limit of its explicit integration: dt K/m_p = %.3g >= 2 (dt = "
+                    "%.3g s): reduce 'timestep' in the LIGGGHTS script",
+                    t, found.tag, found.x[0], found.x[1], found.stability_number, dem_time_step());
+      throw std::runtime_error(message);
+    });
+  } catch (const std::runtime_error& error) {
+    throw cfd::UnphysicalState(error.what());
+  }
 }
 
 void DemCoupling::advance_parcels_and_deposit(int substeps) {
@@ -321,6 +370,9 @@ void DemCoupling::deposit(double dt_cfd) {
     }
     if (pressure_gradient_ != nullptr) {
       const double* e = pressure_gradient_->exchange_row(i);
+      // With alpha_g feedback the alpha_g grad p term is its reaction; without it (alpha_g = 1)
+      // the gas must give it up like the drag.
+      if (!settings_.alpha_g_feedback) fx += e[0], fy += e[1], power += e[3];
       step_totals.pressure_gradient_impulse_x += e[0] * dt_dem;
       step_totals.pressure_gradient_impulse_y += e[1] * dt_dem;
       step_totals.pressure_gradient_work += e[3] * dt_dem;
@@ -344,6 +396,7 @@ void DemCoupling::deposit(double dt_cfd) {
     deposits_.add(stencil, volume, -fx / steps, -fy / steps, -power / steps);
   }
   stop_if_unreachable(unreachable);
+  stop_if_drag_unstable(static_cast<int>(steps));
   for (auto* fix : {drag_, pressure_gradient_, heat_})
     if (fix != nullptr) fix->reset_exchange();
   totals_.drag_impulse_x += step_totals.drag_impulse_x;
@@ -466,6 +519,8 @@ ParticleStatistics DemCoupling::statistics() const {
     kKe,
     kDragX,
     kDragY,
+    kPgradX,
+    kPgradY,
     kCount
   };
   double sums[kCount] = {};
@@ -487,6 +542,10 @@ ParticleStatistics DemCoupling::statistics() const {
     sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (drag_ != nullptr)
       sums[kDragX] += nz * drag_->array_atom[i][0], sums[kDragY] += nz * drag_->array_atom[i][1];
+    if (pressure_gradient_ != nullptr) {
+      sums[kPgradX] += nz * pressure_gradient_->array_atom[i][0];
+      sums[kPgradY] += nz * pressure_gradient_->array_atom[i][1];
+    }
     upf = std::min(upf, atom->x[i][0]);
     dpf = std::max(dpf, atom->x[i][0]);
   }
@@ -500,6 +559,8 @@ ParticleStatistics DemCoupling::statistics() const {
   s.parcels = parcels;
   const double w =
       sums[kWeight] > 0.0 ? 1.0 / sums[kWeight] : std::numeric_limits<double>::quiet_NaN();
+  // No parcels left: no fronts (not the reduction's +-DBL_MAX).
+  if (parcels == 0) upf = dpf = std::numeric_limits<double>::quiet_NaN();
   s.upf = upf, s.dpf = dpf;
   s.u_mean = sums[kU] * w, s.T_mean = sums[kT] * w, s.drag_x_mean = sums[kDrag] * w;
   s.pgrad_x_mean = sums[kPgrad] * w, s.contact_x_mean = sums[kContact] * w;
@@ -507,6 +568,8 @@ ParticleStatistics DemCoupling::statistics() const {
   s.momentum_x = sums[kPx], s.momentum_y = sums[kPy], s.kinetic_energy = sums[kKe];
   s.pending_drag_impulse_x = 0.5 * dem_time_step() * sums[kDragX];
   s.pending_drag_impulse_y = 0.5 * dem_time_step() * sums[kDragY];
+  s.pending_pressure_gradient_impulse_x = 0.5 * dem_time_step() * sums[kPgradX];
+  s.pending_pressure_gradient_impulse_y = 0.5 * dem_time_step() * sums[kPgradY];
   return s;
 }
 

@@ -8,7 +8,8 @@
 //      cell with the interpolation weights; alpha_g(t + dt_cfd) from the parcels' new positions.
 //   3. Gas: one step dt_cfd with those sources and alpha_g moving linearly to its new value.
 // Both clocks end at t + dt_cfd exactly. The pressure-gradient force needs no deposit: its
-// reaction is the alpha_g grad p term of the gas momentum equation.
+// reaction is the alpha_g grad p term of the gas momentum equation (with dem.alpha_g_feedback =
+// false, alpha_g = 1, it is deposited like the drag).
 
 #include <mpi.h>
 
@@ -54,9 +55,10 @@ struct ParticleStatistics {
   double u_mean = 0.0, T_mean = 0.0, drag_x_mean = 0.0, pgrad_x_mean = 0.0, contact_x_mean = 0.0,
          heat_mean = 0.0, re_mean = 0.0;
   double momentum_x = 0.0, momentum_y = 0.0;  // sum of n_z m_p v over parcels (per unit depth)
-  // Velocity Verlet applies each step's drag half at the end of its step and half at the start
-  // of the next: dt/2 sum n_z F_drag is already given up by the gas but not yet in v.
+  // Velocity Verlet applies each step's force half at the end of its step and half at the start
+  // of the next: dt/2 sum n_z F of the last step is already in the exchange but not yet in v.
   double pending_drag_impulse_x = 0.0, pending_drag_impulse_y = 0.0;
+  double pending_pressure_gradient_impulse_x = 0.0, pending_pressure_gradient_impulse_y = 0.0;
   double kinetic_energy = 0.0;  // sum of n_z m_p |v|^2 / 2 (per unit depth)
 };
 
@@ -106,7 +108,11 @@ class DemCoupling {
   void check_resolution() const;
   void align_decomposition();
   void stop_if_unreachable(long unreachable) const;
+  // Stops (cfd::UnphysicalState, on every rank) if gas/drag found a parcel beyond the stability
+  // limit of its explicit integration, dt_dem K/m_p < 2, in the last `substeps` DEM steps.
+  void stop_if_drag_unstable(int substeps) const;
   void check_decomposition() const;
+  void check_box_within_gas_domain() const;
   void deposit(double dt_cfd);
   void compute_alpha_g();
   void alpha_g_from_parcel_volume();

@@ -327,6 +327,14 @@ class Run::Impl {
       summary.add("particle_pending_drag_impulse_x_end", particles_end.pending_drag_impulse_x);
       summary.add("particle_pending_drag_impulse_y_start", particles_start_.pending_drag_impulse_y);
       summary.add("particle_pending_drag_impulse_y_end", particles_end.pending_drag_impulse_y);
+      summary.add("particle_pending_pressure_gradient_impulse_x_start",
+                  particles_start_.pending_pressure_gradient_impulse_x);
+      summary.add("particle_pending_pressure_gradient_impulse_x_end",
+                  particles_end.pending_pressure_gradient_impulse_x);
+      summary.add("particle_pending_pressure_gradient_impulse_y_start",
+                  particles_start_.pending_pressure_gradient_impulse_y);
+      summary.add("particle_pending_pressure_gradient_impulse_y_end",
+                  particles_end.pending_pressure_gradient_impulse_y);
       summary.add("particle_kinetic_energy_start", particles_start_.kinetic_energy);
       summary.add("particle_kinetic_energy_end", particles_end.kinetic_energy);
       summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);

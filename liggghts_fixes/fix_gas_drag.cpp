@@ -111,6 +111,30 @@ bool FixGasDrag::refreshed_this_step() const { return last_refresh_step_ == upda
 
 double FixGasDrag::reynolds(int i) const { return reynolds_[i]; }
 
+void FixGasDrag::record_instability(const int* index, int n, const double* K, const double* mass) {
+  if (instability_.found) return;  // the first is where it started
+  int worst = 0;
+  for (int j = 1; j < n; ++j) {
+    if (K[j] / mass[j] > K[worst] / mass[worst]) worst = j;
+  }
+  const int i = index[worst];
+  const double number = update->dt * K[worst] / mass[worst];
+  if (!warned_) {
+    const std::string msg = "Fix " + std::string(style) + " (id " + id + "): step " +
+                            std::to_string(update->ntimestep) + ", parcel " +
+                            std::to_string(atom->tag[i]) +
+                            ": dt K/m_p = " + std::to_string(number) +
+                            " >= 2, the explicit drag is unstable (reduce the timestep)";
+    error->warning(FLERR, msg.c_str());
+    warned_ = true;
+  }
+  instability_ = {true,
+                  number,
+                  static_cast<long>(atom->tag[i]),
+                  {atom->x[i][0], atom->x[i][1]},
+                  static_cast<long long>(update->ntimestep)};
+}
+
 void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   // The coefficient acts for the next L steps (L = N with `every N`), so it is evaluated at the
   // parcel velocity predicted for the middle of them, u_p + (L-1)/2 × (change of u_p per step
@@ -123,9 +147,10 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   // between are branch-free arithmetic on contiguous arrays, which GCC vectorises (sqrt and the
   // divisions eight at a time with AVX-512); Φ's table look-ups stay scalar.
   double slip[3][kBlock], rho[kBlock], mu[kBlock], sound_speed[kBlock], alpha[kBlock],
-      diameter[kBlock];
+      diameter[kBlock], mass[kBlock];
   double** v = atom->v;
   const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
   if (reynolds_.size() < static_cast<std::size_t>(atom->nlocal)) reynolds_.resize(atom->nmax);
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
@@ -147,6 +172,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
     sound_speed[j] = g.sound_speed;
     alpha[j] = g.alpha_g;
     diameter[j] = 2.0 * radius[i];
+    mass[j] = rmass[i];
   }
   double Re[kBlock], M[kBlock], Phi[kBlock], K[kBlock];
   for (int j = 0; j < n; ++j) {
@@ -157,11 +183,14 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   }
   // Φ from the table (tabulated_models.h): the exact Φ costs a log and up to eight exp.
   phi_table_->evaluate(law_, n, Re, M, Phi);
-  const double cap = phi_cap_;
+  const double cap = phi_cap_, dt = update->dt;
+  int beyond_limit = 0;
   for (int j = 0; j < n; ++j) {
     const double Psi = cap < 0.0 ? 1.0 : models::volume_fraction_factor(1.0 - alpha[j], cap);
     K[j] = models::stokes_coefficient(mu[j], diameter[j]) * Phi[j] * Psi;
+    beyond_limit |= dt * K[j] >= kStabilityLimit * mass[j];
   }
+  if (beyond_limit) record_instability(index, n, K, mass);
   for (int j = 0; j < n; ++j) {
     double* c = current_row(index[j]);
     c[kRe] = Re[j];

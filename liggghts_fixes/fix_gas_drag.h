@@ -35,6 +35,20 @@ class FixGasDrag : public FixGasExchange {
   bool refreshed_this_step() const;
   double reynolds(int i) const;
 
+  // The drag is integrated explicitly: each step multiplies the slip by 1 - dt K/m_p, so it is
+  // stable only for dt K/m_p < kStabilityLimit. The first refresh beyond it on this rank since
+  // the last clear (a LIGGGHTS warning, once, names it too), for the coupling to stop the run with.
+  static constexpr double kStabilityLimit = 2.0;
+  struct Instability {
+    bool found = false;
+    double stability_number = 0.0;  // dt K/m_p
+    long tag = 0;                   // the parcel
+    double x[2] = {0.0, 0.0};       // where it was
+    long long step = 0;             // LIGGGHTS timestep
+  };
+  const Instability& instability() const { return instability_; }
+  void clear_instability() { instability_ = {}; }
+
  private:
   void evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) override;
   void begin_step() override;
@@ -45,6 +59,10 @@ class FixGasDrag : public FixGasExchange {
   void step_block(int first, int last) override;
   // F = K (u_g - u_p) with the stored K, u_g: stores F, adds it to atom->f and returns it in F.
   static void apply_force(const StepArrays& a, int i, double F[3]);
+  // Records the worst parcel of the first block where dt K/m_p reached kStabilityLimit.
+  void record_instability(const int* index, int n, const double* K, const double* mass);
+  Instability instability_;
+  bool warned_ = false;
 
   models::DragLaw law_ = models::DragLaw::ling;
   LAMMPS_NS::bigint last_refresh_step_ = -1;

@@ -17,6 +17,7 @@ from cfddem_outputs import read_csv as csv, read_summary  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BOX = os.path.join(HERE, "cases", "box.toml")
+SMALL = os.path.abspath(os.path.join(HERE, "..", "..", "cases", "coupled_small", "coupled_small.toml"))
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"]
 
 
@@ -66,6 +67,25 @@ def drag_momentum_exact(build, out):
         check(transferred > 1e-3 * abs(start), f"{axis}: drag moved {transferred:.4e} N s/m")
         check(abs(end - start) <= 1e-10 * transferred,
               f"{axis}: momentum change {end - start:.3e} vs exchanged {transferred:.3e}")
+
+
+def pressure_gradient_momentum_exact(build, out):
+    """A shock through the small curtain with alpha_g feedback off (alpha_g = 1): the gas gives
+    up the pressure-gradient impulse too (with feedback, the alpha_g grad p term is its
+    reaction), so gas + parcels + what entered through the sides close to round-off in x. It did
+    not: the imbalance was the whole pressure-gradient impulse."""
+    run(build, out, "dem.alpha_g_feedback=false", case=SMALL)
+    s = summary(out)
+    change = lambda key: s[key + "_end"] - s[key + "_start"]
+    inflow = sum(v for k, v in s.items() if k.startswith("inflow_") and k.endswith("_momentum_x"))
+    residual = (change("gas_momentum_x") + change("particle_momentum_x")
+                + change("particle_pending_drag_impulse_x")
+                + change("particle_pending_pressure_gradient_impulse_x") - inflow)
+    pgrad = abs(s["exchange_pressure_gradient_impulse_x"])
+    exchanged = abs(s["exchange_drag_impulse_x"]) + pgrad
+    check(pgrad > 0.1 * exchanged, f"pressure-gradient impulse {pgrad:.4e} N s/m")
+    check(abs(residual) <= 1e-10 * exchanged,
+          f"x-momentum residual {residual:.3e} N s/m of {exchanged:.4e} exchanged")
 
 
 def drag_momentum_with_alpha(build, out):
@@ -217,13 +237,35 @@ def bad_inputs(build, out):
         (["dem.variables.sphere_mass=0"], "not the sphere mass"),
         (["dem.variables.law=no_such_law"], "ERROR"),
         (["dem.unknown_key=1"], "unknown key 'dem.unknown_key'"),
+        # Parcels beyond the gas domain used to feel the gas without the gas feeling them.
+        (["dem.variables.x_hi=0.06"], "extends beyond the gas domain"),
+        # So light that dt K/m_p = 38 in the still gas: the drag would blow up at the first step.
+        (["dem.variables.density=1e-5"], "beyond the stability limit"),
     ]
     for settings, expected in cases:
-        result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1)
+        result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
+                     case=SMALL if settings[0].startswith("dem.variables.density") else BOX)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
     # Uneven slabs must be cut where the gas has cell faces, and leave every rank some columns.
     result = run(build, os.path.join(out, "cuts"), "parallel.x_cuts=[0.0399]", ranks=2, expect_exit=1)
     check("fewer than 2 columns" in result.stderr, "bad parallel.x_cuts refused: " + result.stderr.strip()[:120])
+
+
+def drag_unstable(build, out):
+    """Parcels light enough that the drag becomes unstable (dt K/m_p >= 2) once the shock hits
+    them: the run stops as unphysical at the end of that gas step, naming the time and the parcel,
+    and keeps its outputs (it used to 'complete' with every parcel lost)."""
+    result = run(build, out, "dem.variables.density=0.01", case=SMALL, expect_exit=3)
+    check("beyond the stability limit" in result.stderr and "at t = " in result.stderr,
+          "stopped: " + result.stderr.strip()[:200])
+    s = summary(out)
+    check(s["status"].startswith("unphysical: ") and "parcel" in s["status"],
+          f"summary status: {s['status'][:100]}")
+    t_stop = float(s["status"].split("at t = ")[1].split(" s")[0])
+    particles = csv(os.path.join(out, "particles.csv"))
+    check(particles["n"][-1] == s["parcels_start"] and t_stop - particles["t"][-1] < 1e-5,
+          f"stopped at t = {t_stop:.3e} s, the step after the last record with all "
+          f"{s['parcels_start']} parcels (t = {particles['t'][-1]:.3e} s)")
 
 
 def sample_on_update(build, out):
@@ -235,9 +277,10 @@ def sample_on_update(build, out):
     ranks_dilute(build, os.path.join(out, "ranks"))
 
 
-CHECKS = {f.__name__: f for f in (drag_momentum_exact, drag_momentum_with_alpha, heat_exact, energy_total,
+CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentum_exact,
+                                  drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
-                                  bad_inputs, sample_on_update)}
+                                  bad_inputs, drag_unstable, sample_on_update)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
