@@ -117,7 +117,6 @@ class GasSolver {
 
   /// Index of local cell (i, j) (i local, j global, both may be ghosts) in the field arrays.
   int index(int i, int j) const { return (j + kGhostLayers) * row_stride_ + (i + kGhostLayers); }
-  int row_stride() const { return row_stride_; }
   /// Primitive fields with ghost cells (after the last step), indexed by index(i, j).
   const std::vector<double>& rho() const { return rho_; }
   const std::vector<double>& u() const { return u_; }

@@ -33,6 +33,15 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
   if (narg < 4)
     error->fix_error(FLERR, this, "expects the ID of a gas/field/* fix as first argument");
   field_id_ = arg[3];
+  // Checked here, before the keywords: with the ID left out (`gas/drag law ling`) the first
+  // keyword would be taken for it and the error would blame the next word.
+  if (FixGasField::find(lmp, arg[3]) == nullptr) {
+    const std::string msg = std::string(
+                                "expects the ID of a gas/field/* fix defined before it as "
+                                "first argument, got '") +
+                            arg[3] + "' (no such gas field fix)";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
   if (!atom->radius_flag || !atom->rmass_flag) {
     error->fix_error(FLERR, this, "needs per-atom radius and mass (atom_style granular/sphere)");
   }
@@ -73,6 +82,7 @@ void FixGasExchange::init() {
     error->fix_error(FLERR, this, msg.c_str());
   }
   if (modify->find_fix(field_id_.c_str()) > modify->find_fix(id)) {
+    // The field was redefined since this fix was created (the constructor requires it before).
     // Not needed for correctness (the field samples lazily) but keeps scripts readable.
     error->warning(FLERR, "gas field fix is defined after a gas exchange fix that uses it");
   }

@@ -37,8 +37,4 @@ inline Flux physical_flux(const FaceState& s, double vn, double nx, double ny) {
   return {mass, mass * s.u + s.p * nx, mass * s.v + s.p * ny, mass * s.H};
 }
 
-inline Flux physical_flux(const FaceState& s, double nx, double ny) {
-  return physical_flux(s, normal_velocity(s, nx, ny), nx, ny);
-}
-
 }  // namespace cfd

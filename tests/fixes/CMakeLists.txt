@@ -53,7 +53,10 @@ bad_argument_test(drag_law "fix drag all gas/drag gas law magic"
 bad_argument_test(drag_cap "fix drag all gas/drag gas phi_cap abc"
                   "Fix gas/drag \\(id drag\\): keyword 'phi_cap' expects a number, got 'abc'")
 bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
-                  "Fix gas/drag \\(id drag\\): gas field fix 'nosuchfield' not found")
+                  "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'nosuchfield'")
+# The field ID left out: the error must say so, not blame the keyword after the first.
+bad_argument_test(drag_field_missing "fix drag all gas/drag law ling phi_cap 0.3"
+                  "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'law'")
 bad_argument_test(heat_cp "fix heat all gas/heat/gunn gas T0 300"
                   "Fix gas/heat/gunn \\(id heat\\): keyword 'cp'")
 bad_argument_test(heat_value "fix heat all gas/heat/gunn gas cp -3 T0 300"
