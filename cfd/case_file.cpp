@@ -1,6 +1,7 @@
 #include "cfd/case_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -53,6 +54,9 @@ CaseFile::CaseFile(toml::table table, std::string name)
     : root_(std::move(table)), name_(std::move(name)) {}
 
 CaseFile::CaseFile(const std::string& path) : name_(path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw CaseError(path + ": is a directory, not a case file");
   std::ifstream file(path);
   if (!file) throw CaseError(path + ": cannot open case file");
   std::stringstream text;

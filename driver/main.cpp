@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
     if (rank == 0)
       for (const std::string& warning : gas_case.warnings)
         std::cerr << "cfddem: warning: " << warning << "\n";
-    driver::RunSettings settings = driver::read_run_settings(file, line.out_dir, gas_case.t_impact);
+    driver::RunSettings settings =
+        driver::read_run_settings(file, line.out_dir, gas_case.t_impact, gas_case.solver.grid);
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
     file.reject_unused_keys();

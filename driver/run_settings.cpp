@@ -7,7 +7,7 @@
 namespace driver {
 
 RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
-                              double t_impact) {
+                              double t_impact, const cfd::Grid& grid) {
   RunSettings settings;
   settings.t_impact = t_impact;
   auto require_impact = [&](const std::string& key) {
@@ -51,6 +51,10 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
   }
   if (file.has("output.row_history_y")) {
     settings.row_history_y = file.get_double("output.row_history_y");
+    if (!(settings.row_history_y >= grid.y_min && settings.row_history_y <= grid.y_max))
+      file.fail("output.row_history_y", "lies outside the domain's y range [" +
+                                            std::to_string(grid.y_min) + ", " +
+                                            std::to_string(grid.y_max) + "]");
     settings.row_history_interval = file.get_double("output.row_history_interval", 0.0);
     if (settings.row_history_interval < 0.0)
       file.fail("output.row_history_interval", "must be >= 0");
@@ -60,6 +64,11 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
     const std::string key = "probes." + name;
     const std::vector<double> point = file.get_double_array(key);
     if (point.size() != 2) file.fail(key, "expected [x, y]");
+    if (!(point[0] >= grid.x_min && point[0] <= grid.x_max && point[1] >= grid.y_min &&
+          point[1] <= grid.y_max))
+      file.fail(key, "lies outside the domain [" + std::to_string(grid.x_min) + ", " +
+                         std::to_string(grid.x_max) + "] x [" + std::to_string(grid.y_min) + ", " +
+                         std::to_string(grid.y_max) + "]");
     settings.probes.push_back(cfd::Probe{name, point[0], point[1]});
   }
   return settings;

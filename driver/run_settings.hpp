@@ -24,8 +24,9 @@ struct RunSettings {
 };
 
 /// Reads [time], [output] and [probes]; `out_override` (from --out) wins over output.dir.
-/// t_impact (< 0 if none) gives meaning to the *_after_impact keys.
+/// t_impact (< 0 if none) gives meaning to the *_after_impact keys; probes and the history row
+/// must lie in `grid`.
 RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
-                              double t_impact);
+                              double t_impact, const cfd::Grid& grid);
 
 }  // namespace driver
