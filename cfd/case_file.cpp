@@ -237,7 +237,7 @@ double CaseFile::get_positive(const std::string& key, double fallback) const {
 
 std::string CaseFile::get_choice(const std::string& key, const std::vector<std::string>& allowed,
                                  const std::string& fallback) const {
-  const std::string value = get_string(key, fallback);
+  std::string value = get_string(key, fallback);
   for (const auto& option : allowed)
     if (value == option) return value;
   std::string list;
