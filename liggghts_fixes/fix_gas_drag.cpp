@@ -24,12 +24,17 @@ enum RefreshState { kUpx, kUpy, kUpz, kRefreshedAt, kRefreshStateColumns };
 FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz", "Re", "M", "K", "ugx", "ugy", "ugz"},
                      {"Fx", "Fy", "Fz", "W"}, kRefreshStateColumns) {
+  bool volume_fraction = true;
   for (int iarg = first_keyword_; iarg < narg;) {
     if (const int used = parse_refresh_keyword(narg, arg, iarg)) {
       iarg += used;
       continue;
     }
     const std::string key = arg[iarg];
+    if (key != "law" && key != "phi_cap" && key != "volume_fraction") {
+      const std::string msg = "unknown keyword '" + key + "'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
     require_values(error, this, narg, arg, iarg, 1);
     const std::string value = arg[iarg + 1];
     if (key == "law") {
@@ -51,19 +56,16 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     } else if (key == "phi_cap") {
       phi_cap_ = parse_positive(error, this, key, arg[iarg + 1], true);
       if (phi_cap_ >= 1.0) error->fix_error(FLERR, this, "keyword 'phi_cap' must be below 1");
-    } else if (key == "volume_fraction") {
-      if (value == "off") {
-        phi_cap_ = -1.0;
-      } else if (value != "on") {
+    } else {  // volume_fraction: on or off whatever the order, the cap kept for `on`
+      if (value != "on" && value != "off") {
         const std::string msg = "keyword 'volume_fraction' expects on or off, got '" + value + "'";
         error->fix_error(FLERR, this, msg.c_str());
       }
-    } else {
-      const std::string msg = "unknown keyword '" + key + "'";
-      error->fix_error(FLERR, this, msg.c_str());
+      volume_fraction = value == "on";
     }
     iarg += 2;
   }
+  if (!volume_fraction) phi_cap_ = -1.0;
 }
 
 void FixGasDrag::setup(int /*vflag*/) {

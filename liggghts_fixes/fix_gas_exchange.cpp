@@ -327,7 +327,9 @@ void FixGasExchange::check_sphere_masses() {
 
 double FixGasExchange::compute_vector(int k) {
   // Thermo may ask for the columns in any order: sum all of them once per state of the sums.
-  if (global_sums_count_ != steps_accumulated_ || global_sums_step_ != update->ntimestep) {
+  // Keyed also on the parcel count: atoms deleted between runs change the sums, not the step.
+  if (global_sums_count_ != steps_accumulated_ || global_sums_step_ != update->ntimestep ||
+      global_sums_natoms_ != atom->natoms) {
     // One sweep over the rows (peratom_ is one contiguous block) per four columns, each summed
     // in a register: summing into local[c] made each addition wait for the store of the previous
     // one. Thermo asks at the start and end of every run, and a coupled run runs LIGGGHTS once
@@ -349,6 +351,7 @@ double FixGasExchange::compute_vector(int k) {
     MPI_Allreduce(local.data(), global_sums_.data(), ncols, MPI_DOUBLE, MPI_SUM, world);
     global_sums_count_ = steps_accumulated_;
     global_sums_step_ = update->ntimestep;
+    global_sums_natoms_ = atom->natoms;
   }
   return global_sums_[k];
 }

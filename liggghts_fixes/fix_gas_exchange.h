@@ -231,6 +231,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   std::vector<double> global_sums_;
   LAMMPS_NS::bigint global_sums_step_ = -1;
   long long global_sums_count_ = -1;
+  LAMMPS_NS::bigint global_sums_natoms_ = -1;
 };
 
 }  // namespace cfddem

@@ -27,18 +27,19 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
   for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
     if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
+    if (key != "cp" && key != "T0" && key != "prandtl") {
+      const std::string msg = "unknown keyword '" + key + "'";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
     require_values(error, this, narg, arg, iarg, 1);
     if (key == "cp") {
       cp_particle_ = parse_positive(error, this, key, arg[iarg + 1]);
     } else if (key == "T0") {
       T0_ = parse_positive(error, this, key, arg[iarg + 1]);
-    } else if (key == "prandtl") {
+    } else {  // prandtl
       prandtl_ = std::string(arg[iarg + 1]) == "gas"
                      ? -1.0
                      : parse_positive(error, this, key, arg[iarg + 1]);
-    } else {
-      const std::string msg = "unknown keyword '" + key + "'";
-      error->fix_error(FLERR, this, msg.c_str());
     }
   }
   if (cp_particle_ <= 0.0) {

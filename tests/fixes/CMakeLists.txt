@@ -54,6 +54,11 @@ bad_argument_test(drag_cap "fix drag all gas/drag gas phi_cap abc"
                   "Fix gas/drag \\(id drag\\): keyword 'phi_cap' expects a number, got 'abc'")
 bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
                   "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'nosuchfield'")
+# An unknown last keyword is unknown (it was reported as lacking a value).
+bad_argument_test(drag_unknown_last "fix drag all gas/drag gas bogus"
+                  "Fix gas/drag \\(id drag\\): unknown keyword 'bogus'")
+bad_argument_test(heat_unknown_last "fix heat all gas/heat/gunn gas cp 840 bogus"
+                  "Fix gas/heat/gunn \\(id heat\\): unknown keyword 'bogus'")
 # The field ID left out: the error must say so, not blame the keyword after the first.
 bad_argument_test(drag_field_missing "fix drag all gas/drag law ling phi_cap 0.3"
                   "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'law'")

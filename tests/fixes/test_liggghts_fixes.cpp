@@ -25,6 +25,7 @@
 #include "update.h"
 // clang-format on
 
+#include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/fix_gas_field.h"
 #include "liggghts_fixes/fix_gas_heat_gunn.h"
@@ -572,6 +573,43 @@ TEST(Exchange, NewParcelStartsFromZero) {
   EXPECT_GT(F, 0.0);
   EXPECT_NEAR(drag->exchange(fresh, 0), 3 * 1447 * F, 1e-3 * 3 * 1447 * F);
   EXPECT_GT(drag->array_atom[fresh][3], 1e4);  // Re of a parcel at rest in the post-shock gas
+}
+
+// The thermo sums (compute_vector) follow parcels deleted between runs: they were cached on the
+// step and the step count alone, so `run 0` after a delete_atoms still printed the old sum.
+TEST(Exchange, GlobalSumsFollowDeletedParcels) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
+  dem.cmds({std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas",
+            "fix integr all nve/sphere", "run 10"});
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  LAMMPS_NS::Atom* atom = dem.lmp()->atom;
+  const double both = drag->compute_vector(0);
+  const double second = drag->exchange(atom->map(2), 0);
+  ASSERT_GT(both - second, 0.1 * both);  // the first parcel's share is not negligible
+  dem.cmds({"group first id 1", "delete_atoms group first compress no", "run 0"});
+  EXPECT_DOUBLE_EQ(drag->compute_vector(0), second);
+}
+
+// `volume_fraction on|off` switches Ψ whatever the order of the keywords; `phi_cap` only sets
+// the cap. (`off` then `on` used to leave Ψ off, and a later `phi_cap` to switch it back on.)
+TEST(DragArguments, VolumeFractionSwitchIsOrderIndependent) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  dem.cmds({kPostShock, "fix d1 all gas/drag gas volume_fraction off volume_fraction on",
+            "fix d2 all gas/drag gas volume_fraction off phi_cap 0.2",
+            "fix d3 all gas/drag gas phi_cap 0.2 volume_fraction on",
+            "fix d4 all gas/drag gas volume_fraction on volume_fraction off"});
+  const auto cap = [&](const char* id) {
+    return dynamic_cast<cfddem::FixGasDrag*>(cfddem::FixGasExchange::find(dem.lmp(), id))
+        ->phi_cap();
+  };
+  EXPECT_EQ(cap("d1"), 0.3);
+  EXPECT_LT(cap("d2"), 0.0);
+  EXPECT_EQ(cap("d3"), 0.2);
+  EXPECT_LT(cap("d4"), 0.0);
 }
 
 // Parcels LIGGGHTS inserts during a run, on a step between refreshes (here step 17, refresh
