@@ -52,6 +52,15 @@ INCIDENT_SETTLE_S = 0.1e-3
 PROVISIONAL_WINDOW_S = 0.1e-3
 PLATEAU_WINDOW_S = 0.5e-3
 SNAPSHOT_X_RANGE = (-0.2, 0.8)
+# Particles "reach" a probe when its cell's alpha_g first drops by more than this (round-off of
+# the deposition is ~1e-16).
+ALPHA_ARRIVAL = 1e-6
+# The paper reads the transmitted pressure off its x-t diagram (Fig. 3) at this time.
+XT_TRANSMITTED_TIME_S = 2e-3
+# Contact statistics over the snapshots in (0, CONTACT_WINDOW_S]; a parcel is in contact when
+# |contact_x| exceeds CONTACT_FLOOR_N (round-off of f - drag - pgrad is ~1e-18 N).
+CONTACT_WINDOW_S = 2e-3
+CONTACT_FLOOR_N = 1e-9
 
 
 class RunError(Exception):
@@ -222,6 +231,19 @@ def extract_numbers(run):
         "transmitted_to_incident": "p_P2_transmitted_plateau_Pa / p_P1_incident_plateau_Pa",
         "t_dpf_reaches_P2_s": f"first time the largest parcel x (particles.csv dpf) >= P2 x "
                               f"({run.probe_x['P2']} m), interpolated; null if never",
+        "t_particles_at_P2_s": f"first time alpha_g in the P2 probe's cell (probes.csv P2_alpha_g) "
+                               f"falls below 1 - {ALPHA_ARRIVAL:g}: particles arrive at the top-wall "
+                               "probe (the paper's 'particles reach P2'); null if never",
+        "p_P2_transmitted_xt_2ms_Pa": "median top-wall pressure (row_history.csv) at the sample "
+                                      f"nearest t - t_impact = {XT_TRANSMITTED_TIME_S * 1e3:g} ms "
+                                      "over the cells between the DPF (particles.csv) and the "
+                                      "transmitted shock (the largest x where p > "
+                                      f"{ARRIVAL_FACTOR} p_ambient): the paper's reading of its x-t "
+                                      "diagram",
+        "contact_in_contact_N": "|contact_x| of the parcels in contact (|contact_x| > "
+                                f"{CONTACT_FLOOR_N:g} N) in the snapshots with 0 < t - t_impact <= "
+                                f"{CONTACT_WINDOW_S * 1e3:g} ms: 99th percentile and largest, "
+                                "against the mean |drag_x| of all parcels in those snapshots",
         "fronts": "upf/dpf [m] = smallest/largest parcel x, interpolated in particles.csv at the "
                   "listed t - t_impact; null outside the record",
         "means": f"trapezoidal time means of particles.csv columns (per real particle) over "
@@ -294,6 +316,26 @@ def extract_numbers(run):
             means["interval_covered_s"] = covered
         out["means_per_particle"] = means
 
+    out["t_particles_at_P2_s"] = None
+    if pr is not None and "P2_alpha_g" in pr:
+        out["t_particles_at_P2_s"] = rel(run, first_crossing(pr["t"], 1.0 - pr["P2_alpha_g"],
+                                                             ALPHA_ARRIVAL))
+    out["p_P2_transmitted_xt_2ms_Pa"] = None
+    out["transmitted_xt_2ms_to_incident"] = None
+    if run.row is not None and parts is not None:
+        x, t, p = run.row
+        k = int(np.argmin(np.abs(t - run.t_impact - XT_TRANSMITTED_TIME_S)))
+        dpf = interp_or_none(parts["t"] - run.t_impact, parts["dpf"], XT_TRANSMITTED_TIME_S)
+        shocked = np.nonzero(p[k] > thr_amb)[0]
+        if dpf is not None and len(shocked):
+            between = (x > dpf) & (x < x[shocked[-1]])
+            if between.any():
+                out["p_P2_transmitted_xt_2ms_Pa"] = float(np.median(p[k][between]))
+                if out["p_P1_incident_plateau_Pa"]:
+                    out["transmitted_xt_2ms_to_incident"] = (out["p_P2_transmitted_xt_2ms_Pa"]
+                                                             / out["p_P1_incident_plateau_Pa"])
+    out["contact_in_contact_N"] = contact_statistics(run)
+
     out["t_shock_emergence_s"] = None
     out["x_emergence_cell_m"] = None
     if run.row is not None:
@@ -302,6 +344,28 @@ def extract_numbers(run):
         out["x_emergence_cell_m"] = float(x[k])
         out["t_shock_emergence_s"] = rel(run, first_crossing(t, p[:, k], thr_amb))
     return out
+
+
+def contact_statistics(run):
+    """See the definition of contact_in_contact_N; None without snapshots in the window."""
+    contact, drag, used = [], [], []
+    for k, t in run.snapshots:
+        if not 0.0 < t - run.t_impact <= CONTACT_WINDOW_S * (1 + 1e-9):
+            continue
+        parc = run.parcels(k)
+        if parc is None or "contact_x" not in parc or "drag_x" not in parc:
+            continue
+        c = np.abs(parc["contact_x"])
+        contact.append(c[c > CONTACT_FLOOR_N])
+        drag.append(np.abs(parc["drag_x"]))
+        used.append((t - run.t_impact) * 1e3)
+    if not used:
+        return None
+    c = np.concatenate(contact)
+    mean_drag = float(np.mean(np.concatenate(drag)))
+    return {"snapshots_ms": used, "parcels_in_contact": int(len(c)),
+            "p99": float(np.percentile(c, 99)) if len(c) else None,
+            "max": float(c.max()) if len(c) else None, "mean_abs_drag": mean_drag}
 
 
 def energy_budget(run, nz):
@@ -421,7 +485,14 @@ def print_numbers(v):
     ratio = v["transmitted_to_incident"]
     print(f"  transmitted/incident {'n/a' if ratio is None else f'{ratio:.3f}'} (paper 0.65)")
     print(f"  shock emergence behind the curtain {ms(v['t_shock_emergence_s'])} (paper 0.05 ms)")
-    print(f"  DPF reaches P2 {ms(v['t_dpf_reaches_P2_s'])} (paper 8.5 ms)")
+    xt = v["p_P2_transmitted_xt_2ms_Pa"]
+    print(f"  transmitted on the x-t diagram at 2 ms {kpa(xt)} (paper 200 kPa)")
+    print(f"  DPF reaches x(P2) {ms(v['t_dpf_reaches_P2_s'])}, particles at the P2 probe "
+          f"{ms(v['t_particles_at_P2_s'])} (paper 8.5 ms)")
+    c = v["contact_in_contact_N"]
+    if c and c["p99"] is not None:
+        print(f"  contact |F_x| of parcels in contact (0-2 ms): 99th percentile {c['p99']:.3g} N, "
+              f"largest {c['max']:.3g} N, against a mean |drag| of {c['mean_abs_drag']:.3g} N")
 
 
 # ---- figures ------------------------------------------------------------------------------------

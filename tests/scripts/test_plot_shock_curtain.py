@@ -27,6 +27,7 @@ T_P1_INCIDENT = T_IMPACT - 0.732 / 569.8   # incident shock passes P1
 T_P1_REFLECTED = T_IMPACT + 3.0e-3         # reflected wave reaches P1
 T_P2_TRANSMITTED = T_IMPACT + 1.3e-3       # transmitted shock reaches P2
 T_LEAVES = T_IMPACT + 0.05e-3              # transmitted shock leaves the curtain (x = 0.024)
+T_P2_PARTICLES = T_IMPACT + 7.5e-3         # alpha_g at P2 starts to fall (ramp to 0.95 in 0.1 ms)
 TRANSMITTED_SPEED = 450.0
 DPF_ACCEL = (0.608 - 0.024) / 8.5e-3 ** 2  # DPF = 0.024 + a t'^2 reaches P2 at 8.5 ms
 NX, NY = 100, 10
@@ -76,9 +77,10 @@ def write_run(directory, parts=("probes", "row", "particles", "snapshots")):
     if "probes" in parts:
         cols = ["t"]
         data = [t]
-        for name, p in (("P1", p1(t)), ("P2", p2(t))):
+        for name, p, alpha in (("P1", p1(t), 1 + 0 * t),
+                               ("P2", p2(t), step(t, T_P2_PARTICLES, 1.0, 0.95, rise=1e-4))):
             cols += [f"{name}_{q}" for q in ("p", "T", "u", "v", "rho", "alpha_g")]
-            data += [p, 293 + 0 * t, 0 * t, 0 * t, p / (287 * 293), 1 + 0 * t]
+            data += [p, 293 + 0 * t, 0 * t, 0 * t, p / (287 * 293), alpha]
         np.savetxt(d / "probes.csv", np.column_stack(data), delimiter=",",
                    header=",".join(cols), comments="", fmt="%.10e")
     if "row" in parts:
@@ -186,6 +188,32 @@ class FullRun(unittest.TestCase):
             f = v["fronts_m"][f"{ms}ms"]
             self.assertAlmostEqual(f["dpf"], 0.024 + DPF_ACCEL * (ms * 1e-3) ** 2, delta=2e-4)
             self.assertAlmostEqual(f["upf"], 3.0 * (ms * 1e-3) ** 2, delta=1e-6)
+
+    def test_particles_at_P2(self):
+        # 1 - alpha_g crosses 1e-6 after 1e-6 / 0.05 of the 0.1 ms ramp
+        self.assertAlmostEqual(self.numbers["t_particles_at_P2_s"],
+                               T_P2_PARTICLES - T_IMPACT + 1e-4 * 1e-6 / 0.05, delta=1e-9)
+
+    def test_transmitted_on_the_xt_diagram(self):
+        # At 2 ms the top row holds 200 kPa from the DPF (0.056 m) to the transmitted shock
+        self.assertAlmostEqual(self.numbers["p_P2_transmitted_xt_2ms_Pa"], 200e3, places=3)
+        self.assertAlmostEqual(self.numbers["transmitted_xt_2ms_to_incident"], 200 / 310,
+                               delta=0.005)
+
+    def test_contact_statistics(self):
+        c = self.numbers["contact_in_contact_N"]
+        # the snapshots at 0.01, 1 and 2 ms after impact
+        self.assertEqual(len(c["snapshots_ms"]), 3)
+        values, drags = [], []
+        for k in (1, 2, 3):
+            table = np.genfromtxt(self.dir / f"parcels_{k:04d}.csv", delimiter=",", names=True)
+            values.append(np.abs(table["contact_x"]))
+            drags.append(np.abs(table["drag_x"]))
+        values = np.concatenate(values)
+        self.assertEqual(c["parcels_in_contact"], len(values))
+        self.assertAlmostEqual(c["p99"], float(np.percentile(values, 99)), places=12)
+        self.assertAlmostEqual(c["max"], float(values.max()), places=12)
+        self.assertAlmostEqual(c["mean_abs_drag"], float(np.mean(np.concatenate(drags))), places=12)
 
     def test_means(self):
         m = self.numbers["means_per_particle"]
