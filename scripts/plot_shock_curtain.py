@@ -57,9 +57,10 @@ SNAPSHOT_X_RANGE = (-0.2, 0.8)
 ALPHA_ARRIVAL = 1e-6
 # The paper reads the transmitted pressure off its x-t diagram (Fig. 3) at this time.
 XT_TRANSMITTED_TIME_S = 2e-3
-# Contact statistics over the snapshots in (0, CONTACT_WINDOW_S]; a parcel is in contact when
-# |contact_x| exceeds CONTACT_FLOOR_N (round-off of f - drag - pgrad is ~1e-18 N).
-CONTACT_WINDOW_S = 2e-3
+# Contact statistics over the snapshots in (0, CONTACT_WINDOW_S] (those at 0.01, 0.45, 1 and 2 ms,
+# each a DEM step or so late); a parcel is in contact when |contact_x| exceeds CONTACT_FLOOR_N
+# (round-off of f - drag - pgrad is ~1e-18 N).
+CONTACT_WINDOW_S = 2.5e-3
 CONTACT_FLOOR_N = 1e-9
 
 
@@ -242,7 +243,8 @@ def extract_numbers(run):
                                       "diagram",
         "contact_in_contact_N": "|contact_x| of the parcels in contact (|contact_x| > "
                                 f"{CONTACT_FLOOR_N:g} N) in the snapshots with 0 < t - t_impact <= "
-                                f"{CONTACT_WINDOW_S * 1e3:g} ms: 99th percentile and largest, "
+                                f"{CONTACT_WINDOW_S * 1e3:g} ms (samples = parcels x snapshots): 99th "
+                                "percentile and largest, "
                                 "against the mean |drag_x| of all parcels in those snapshots",
         "fronts": "upf/dpf [m] = smallest/largest parcel x, interpolated in particles.csv at the "
                   "listed t - t_impact; null outside the record",
@@ -350,7 +352,7 @@ def contact_statistics(run):
     """See the definition of contact_in_contact_N; None without snapshots in the window."""
     contact, drag, used = [], [], []
     for k, t in run.snapshots:
-        if not 0.0 < t - run.t_impact <= CONTACT_WINDOW_S * (1 + 1e-9):
+        if not 0.0 < t - run.t_impact <= CONTACT_WINDOW_S:
             continue
         parc = run.parcels(k)
         if parc is None or "contact_x" not in parc or "drag_x" not in parc:
@@ -363,7 +365,7 @@ def contact_statistics(run):
         return None
     c = np.concatenate(contact)
     mean_drag = float(np.mean(np.concatenate(drag)))
-    return {"snapshots_ms": used, "parcels_in_contact": int(len(c)),
+    return {"snapshots_ms": used, "samples_in_contact": int(len(c)),
             "p99": float(np.percentile(c, 99)) if len(c) else None,
             "max": float(c.max()) if len(c) else None, "mean_abs_drag": mean_drag}
 
@@ -491,7 +493,8 @@ def print_numbers(v):
           f"{ms(v['t_particles_at_P2_s'])} (paper 8.5 ms)")
     c = v["contact_in_contact_N"]
     if c and c["p99"] is not None:
-        print(f"  contact |F_x| of parcels in contact (0-2 ms): 99th percentile {c['p99']:.3g} N, "
+        print(f"  contact |F_x| of parcels in contact (snapshots to {CONTACT_WINDOW_S * 1e3:g} ms): "
+              f"99th percentile {c['p99']:.3g} N, "
               f"largest {c['max']:.3g} N, against a mean |drag| of {c['mean_abs_drag']:.3g} N")
 
 

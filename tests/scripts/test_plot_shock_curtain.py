@@ -210,7 +210,7 @@ class FullRun(unittest.TestCase):
             values.append(np.abs(table["contact_x"]))
             drags.append(np.abs(table["drag_x"]))
         values = np.concatenate(values)
-        self.assertEqual(c["parcels_in_contact"], len(values))
+        self.assertEqual(c["samples_in_contact"], len(values))
         self.assertAlmostEqual(c["p99"], float(np.percentile(values, 99)), places=12)
         self.assertAlmostEqual(c["max"], float(values.max()), places=12)
         self.assertAlmostEqual(c["mean_abs_drag"], float(np.mean(np.concatenate(drags))), places=12)

@@ -40,7 +40,9 @@ def main(build):
         settings = ["grid.nx=200", "grid.x_min=-0.4", "grid.x_max=0.4", "initial.x_shock=-0.35",
                     f"dem.variables.data_file={data}", f"dem.variables.nz={NZ}", "time.t_end_after_impact=2e-3",
                     "probes.P1=[-0.3, 0.2]", "probes.P2=[0.3, 0.2]", "probes.bottom=[0.1, 0.0]",
-                    "probes.top=[0.1, 0.2]", "output.field_times_after_impact=[]", "output.progress_interval=1000.0"]
+                    "probes.top=[0.1, 0.2]", "output.field_times_after_impact=[]", "output.progress_interval=1000.0",
+                    # particles.csv at every gas step, so that its last line is the end of the run
+                    "dem.particle_interval=0"]
         command = [os.path.join(build, "cfddem"), CASE, "--out", out]
         for setting in settings:
             command += ["--set", setting]
@@ -81,11 +83,13 @@ def main(build):
         residual = s[f"gas_{quantity}_end"] - s[f"gas_{quantity}_start"] - inflow - source
         ok &= check(abs(residual) <= 1e-10 * abs(scale), f"gas {quantity} budget closes: residual {residual:.2e} "
                                                            f"of {abs(scale):.3e} through x_min")
-    # Parcels leave through the bottom of the test section and take what they gained with them:
-    # the parcel-side checks allow 0.5 % plus twice the fraction lost.
+    # Parcels can leave only through the outflow (the floor and ceiling are walls for them too) and
+    # would take what they gained with them: the parcel-side checks allow twice the fraction lost.
+    # The momentum check allows 0.5 % more for the walls' friction on the parcels sliding along
+    # them, which no exchange counts.
     lost = 1.0 - particles["n"][-1] / particles["n"][0]
     tolerance = 0.005 + 2.0 * lost
-    print(f"parcels lost through the bottom: {100 * lost:.2f} %")
+    print(f"parcels lost: {100 * lost:.2f} %")
     # Gas + parcels, x-momentum: the parcels' gain is the drag and pressure-gradient impulses;
     # the gas pays the drag exactly and the pressure-gradient force through alpha_g grad p, which
     # matches it only to discretisation level (p grad alpha_p and alpha_p grad p on the grid).
@@ -97,13 +101,15 @@ def main(build):
     reaction = -(s["gas_source_momentum_x"] + s["exchange_drag_impulse_x"])  # alpha_g grad p part
     ok &= check(abs(reaction - s["exchange_pressure_gradient_impulse_x"]) <= 0.1 * abs(s["exchange_pressure_gradient_impulse_x"]),
                 f"gas-side reaction of the pressure force {reaction:.4e} vs the parcels' {s['exchange_pressure_gradient_impulse_x']:.4e} (10 %)")
-    # Energy: the parcels' heat gain is the deposited heat (the gas lost exactly that, above).
+    # Energy: the parcels' heat gain is the deposited heat (the gas lost exactly that, above), to
+    # the 10 digits of particles.csv while no parcel is lost.
     m, cp = 2460 * 4 / 3 * math.pi * 0.00045**3, 840.0
     n = particles["n"]
     thermal = NZ * m * cp * (n[-1] * (particles["T_mean"][-1] - 293.0))
-    ok &= check(abs(thermal - s["exchange_heat"]) <= tolerance * s["exchange_heat"],
-                f"parcel heat content gain {thermal:.4e} J/m vs heat exchanged {s['exchange_heat']:.4e} J/m "
-                f"(within {100 * tolerance:.1f} %)")
+    heat_tolerance = 1e-8 + 2.0 * lost
+    ok &= check(abs(thermal - s["exchange_heat"]) <= heat_tolerance * s["exchange_heat"],
+                f"parcel heat content gain {thermal:.6e} J/m vs heat exchanged {s['exchange_heat']:.6e} J/m "
+                f"(within {heat_tolerance:.1e} of it)")
     print(f"reduced scene: {s['wall_seconds']:.1f} s wall, {s['cfd_steps']} gas steps, {s['dem_steps']} DEM steps")
     return ok
 
