@@ -10,10 +10,10 @@
 
 namespace cfd {
 
-/// Runs `action` on every rank of `comm`; if it throws on any rank, throws std::runtime_error on
-/// every rank with the message of the lowest failing rank. So every rank takes the same error
-/// path, and none waits in a collective for a rank that has stopped.
-template <class Action>
+/// Runs `action` on every rank of `comm`; if it throws on any rank, throws Error (constructed from
+/// a message) on every rank with the message of the lowest failing rank. So every rank takes the
+/// same error path, and none waits in a collective for a rank that has stopped.
+template <class Error = std::runtime_error, class Action>
 void run_collectively(MPI_Comm comm, Action&& action) {
   std::string message;
   try {
@@ -31,7 +31,7 @@ void run_collectively(MPI_Comm comm, Action&& action) {
   MPI_Bcast(&length, 1, MPI_INT, failing, comm);
   message.resize(static_cast<size_t>(length));
   MPI_Bcast(message.data(), length, MPI_CHAR, failing, comm);
-  throw std::runtime_error(message);
+  throw Error(message);
 }
 
 }  // namespace cfd

@@ -71,8 +71,9 @@ Grid read_grid(const CaseFile& file) {
   if (ny < 1 || ny > kMaxCells)
     file.fail("grid.ny", "must be in [1, 2^31), got " + std::to_string(ny));
   if ((nx + 2 * kGhostLayers) > kMaxCells / (ny + 2 * kGhostLayers))
-    file.fail("grid.ny", "grid.nx x grid.ny = " + std::to_string(nx) + " x " + std::to_string(ny) +
-                             " cells is more than the solver can index (2^31 with ghost cells)");
+    file.fail(ny > 1 ? "grid.ny" : "grid.nx",
+              "grid.nx x grid.ny = " + std::to_string(nx) + " x " + std::to_string(ny) +
+                  " cells is more than the solver can index (2^31 with ghost cells)");
   Grid grid;
   grid.nx = static_cast<int>(nx);
   grid.ny = static_cast<int>(ny);

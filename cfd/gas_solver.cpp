@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cfd/collective.hpp"
 #include "cfd/flux/face_state.hpp"
 #include "cfd/flux/hllc.hpp"
 #include "cfd/flux/rusanov.hpp"
@@ -271,7 +272,10 @@ void GasSolver::update_primitives(double stage_time) {
       },
       config_.gas);
   timers_.primitives += wall_seconds() - t0;
-  throw_if_any_rank_failed(failure);
+  // Every rank stops at the same point with the same message, and none hangs.
+  run_collectively<UnphysicalState>(comm_, [&] {
+    if (!failure.empty()) throw std::runtime_error(failure);
+  });
   exchange_halos();
   fill_physical_boundaries();
 }
@@ -290,18 +294,6 @@ std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {
     return message.str();
   }
   return "unphysical gas state in row " + std::to_string(j);
-}
-
-void GasSolver::throw_if_any_rank_failed(const std::string& failure) const {
-  // Collective, so every rank stops at the same point with the same message and none hangs.
-  int first_failed = failure.empty() ? ranks_ : rank_;
-  MPI_Allreduce(MPI_IN_PLACE, &first_failed, 1, MPI_INT, MPI_MIN, comm_);
-  if (first_failed == ranks_) return;
-  int length = static_cast<int>(failure.size());
-  MPI_Bcast(&length, 1, MPI_INT, first_failed, comm_);
-  std::string message = rank_ == first_failed ? failure : std::string(length, ' ');
-  MPI_Bcast(message.data(), length, MPI_CHAR, first_failed, comm_);
-  throw UnphysicalState(message);
 }
 
 void GasSolver::exchange_halos() {

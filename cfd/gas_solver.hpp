@@ -156,7 +156,6 @@ class GasSolver {
   ResidualKernel select_kernel() const;
 
   void update_primitives(double stage_time);
-  void throw_if_any_rank_failed(const std::string& failure) const;
   // The message naming the first unphysical cell of local row j.
   std::string describe_unphysical_row(int j, double stage_time) const;
   void exchange_halos();

@@ -313,27 +313,29 @@ void DemCoupling::start() {
 void DemCoupling::stop_if_drag_unstable(int substeps) const {
   auto* drag = dynamic_cast<cfddem::FixGasDrag*>(drag_);
   if (drag == nullptr) return;
-  // gas/drag records the worst parcel beyond its stability limit at any refresh of the
-  // sub-cycle, also one that has since flown out of the box and been lost.
+  // gas/drag records, per rank, where a refresh of the sub-cycle first found a parcel beyond its
+  // stability limit (the worst of that block), also one that has since left the box. The report
+  // is of the rank where it happened first.
   const cfddem::FixGasDrag::Instability found = drag->instability();
   drag->clear_instability();
-  try {
-    cfd::run_collectively(solver_.comm(), [&] {
-      if (!found.found) return;
-      const auto first_step = static_cast<double>(lmp_->update->ntimestep - substeps);
-      const double t =
-          solver_.time() + (static_cast<double>(found.step) - first_step) * dem_time_step();
-      char message[320];
-      std::snprintf(message, sizeof message,
-                    "at t = %.6e s the drag on parcel %ld at (x, y) = (%.6g, %.6g) m is beyond the "
-                    "stability limit of its explicit integration: dt K/m_p = %.3g >= 2 (dt = "
-                    "%.3g s): reduce 'timestep' in the LIGGGHTS script",
-                    t, found.tag, found.x[0], found.x[1], found.stability_number, dem_time_step());
-      throw std::runtime_error(message);
-    });
-  } catch (const std::runtime_error& error) {
-    throw cfd::UnphysicalState(error.what());
-  }
+  struct {
+    double step;
+    int rank;
+  } first = {found.found ? static_cast<double>(found.step) : HUGE_VAL, solver_.rank()};
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_DOUBLE_INT, MPI_MINLOC, solver_.comm());
+  if (first.step == HUGE_VAL) return;
+  cfd::run_collectively<cfd::UnphysicalState>(solver_.comm(), [&] {
+    if (solver_.rank() != first.rank) return;
+    const auto first_step = static_cast<double>(lmp_->update->ntimestep - substeps);
+    const double t = solver_.time() + (first.step - first_step) * dem_time_step();
+    char message[320];
+    std::snprintf(message, sizeof message,
+                  "at t = %.6e s the drag on parcel %ld at (x, y) = (%.6g, %.6g) m is beyond the "
+                  "stability limit of its explicit integration: dt K/m_p = %.3g >= 2 (dt = %.3g "
+                  "s): reduce 'timestep' in the LIGGGHTS script",
+                  t, found.tag, found.x[0], found.x[1], found.stability_number, dem_time_step());
+    throw std::runtime_error(message);
+  });
 }
 
 void DemCoupling::advance_parcels_and_deposit(int substeps) {

@@ -1,6 +1,7 @@
 // cfddem: runs a case file, gas-only or coupled with LIGGGHTS when it has a [dem] section.
 // Usage: cfddem CASE.toml [--set key=value]... [--out DIR]
-// Exit codes: 0 done, 1 bad input (message names the file and key), 3 the run went unphysical
+// Exit codes: 0 done, 1 bad input (message names the file and key) or an error during the run
+// (e.g. a file that cannot be written; summary.json records it), 3 the run went unphysical
 // (message names time, cell and state; outputs written so far are kept and closed).
 
 #include <mpi.h>
@@ -17,7 +18,7 @@
 
 namespace {
 
-constexpr int kExitBadInput = 1;
+constexpr int kExitError = 1;
 constexpr int kExitUnphysical = 3;
 
 struct CommandLine {
@@ -84,9 +85,10 @@ int main(int argc, char** argv) {
       exit_code = kExitUnphysical;
     }
   } catch (const std::exception& error) {
-    // Input errors are found identically on every rank, so one message and a clean exit.
+    // Input errors are found identically on every rank, and errors found during the run are
+    // raised on every rank (cfd::run_collectively): one message and a clean exit.
     if (rank == 0) std::cerr << "cfddem: error: " << error.what() << "\n";
-    exit_code = kExitBadInput;
+    exit_code = kExitError;
   }
   MPI_Finalize();
   return exit_code;

@@ -97,20 +97,22 @@ class Run::Impl {
     try {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
+        // A CFL step too small to move the clock would loop for ever. (The output times below may
+        // clip dt to zero for one step, which is harmless: a coupled step is at least one DEM
+        // step.)
+        if (!(solver_.time() + dt_cfl > solver_.time())) {
+          char message[160];
+          std::snprintf(message, sizeof message,
+                        "at t = %.6e s the CFL time step %.3e s no longer advances the time",
+                        solver_.time(), dt_cfl);
+          throw std::runtime_error(message);
+        }
         double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
         if (next_field_time < settings_.field_times.size())
           dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
         if (settings_.t_impact > solver_.time())
           dt = std::min(dt, settings_.t_impact - solver_.time());
-        if (!(solver_.time() + dt > solver_.time())) {
-          char message[192];
-          std::snprintf(message, sizeof message,
-                        "at t = %.6e s the time step %.3e s no longer advances the time (is "
-                        "numerics.cfl far too small?)",
-                        solver_.time(), dt);
-          throw std::runtime_error(message);
-        }
         if (dem_) dt = advance_parcels(dt_cfl, dt);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);

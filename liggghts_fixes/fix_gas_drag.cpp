@@ -1,10 +1,12 @@
 #include "liggghts_fixes/fix_gas_drag.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 // clang-format off
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "update.h"
 // clang-format on
@@ -127,7 +129,12 @@ void FixGasDrag::record_instability(const int* index, int n, const double* K, co
                             std::to_string(atom->tag[i]) +
                             ": dt K/m_p = " + std::to_string(number) +
                             " >= 2, the explicit drag is unstable (reduce the timestep)";
-    error->warning(FLERR, msg.c_str());
+    // LIGGGHTS prints warnings on rank 0 only (its screen and log); the parcel may be elsewhere.
+    if (comm->me == 0) {
+      error->warning(FLERR, msg.c_str());
+    } else {
+      std::fprintf(stderr, "WARNING on proc %d: %s\n", comm->me, msg.c_str());
+    }
     warned_ = true;
   }
   instability_ = {true,

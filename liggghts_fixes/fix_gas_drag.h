@@ -36,8 +36,9 @@ class FixGasDrag : public FixGasExchange {
   double reynolds(int i) const;
 
   // The drag is integrated explicitly: each step multiplies the slip by 1 - dt K/m_p, so it is
-  // stable only for dt K/m_p < kStabilityLimit. The first refresh beyond it on this rank since
-  // the last clear (a LIGGGHTS warning, once, names it too), for the coupling to stop the run with.
+  // stable only for dt K/m_p < kStabilityLimit. Where a refresh on this rank first found a parcel
+  // beyond it since the last clear (the worst parcel of that block; a warning, once per rank,
+  // names it too), for the coupling to stop the run with.
   static constexpr double kStabilityLimit = 2.0;
   struct Instability {
     bool found = false;

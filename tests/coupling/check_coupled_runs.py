@@ -266,6 +266,24 @@ def drag_unstable(build, out):
     check(particles["n"][-1] == s["parcels_start"] and t_stop - particles["t"][-1] < 1e-5,
           f"stopped at t = {t_stop:.3e} s, the step after the last record with all "
           f"{s['parcels_start']} parcels (t = {particles['t'][-1]:.3e} s)")
+    # On 2 ranks the report is of the same onset (it was of the lowest rank's, a later step), and
+    # the rank that found it prints the warning (LIGGGHTS' own print only on rank 0).
+    two = run(build, os.path.join(out, "two_ranks"), "dem.variables.density=0.01", case=SMALL,
+              ranks=2, expect_exit=3)
+    onset = lambda text: text.split("stopped: ")[1].split(" is beyond")[0]
+    check(onset(two.stderr) == onset(result.stderr), "2 ranks report the same onset: "
+          + onset(two.stderr))
+    check("dt K/m_p" in two.stdout + two.stderr and "WARNING" in two.stdout + two.stderr,
+          "the warning is printed on 2 ranks")
+
+
+def output_interval_below_dem_step(build, out):
+    """Field snapshots more often than the DEM step: valid (each coupled step is one DEM step and
+    takes the snapshots it passes); the time-stall check once stopped this run."""
+    run(build, out, "time.t_end=4e-6", "output.field_interval=1e-7", case=SMALL)
+    snapshots = csv(os.path.join(out, "snapshots.csv"))
+    check(len(snapshots["t"]) >= 20 and abs(snapshots["t"][-1] - 4e-6) < 1e-7,
+          f"{len(snapshots['t'])} snapshots up to t = {snapshots['t'][-1]:.3e} s")
 
 
 def sample_on_update(build, out):
@@ -280,7 +298,8 @@ def sample_on_update(build, out):
 CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentum_exact,
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
-                                  bad_inputs, drag_unstable, sample_on_update)}
+                                  bad_inputs, drag_unstable, output_interval_below_dem_step,
+                                  sample_on_update)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
