@@ -551,16 +551,22 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
 
 INSTANTIATE_TEST_SUITE_P(Multiplicity, Exchange, ::testing::Values(false, true));
 
+namespace {
+// Parcel 1 at rest and parcel 2 at 10 m/s in the post-shock gas (n_z 1447), with `drag_fix`.
+void two_parcels_in_post_shock_gas(Dem& dem, const std::string& drag_fix) {
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
+  dem.cmds({std::string(kPostShock) + " nz 1447", drag_fix, "fix integr all nve/sphere"});
+}
+}  // namespace
+
 // A parcel created after others were deleted lands in a slot holding stale data: it must start
 // with no exchange and a fresh evaluation.
 TEST(Exchange, NewParcelStartsFromZero) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
-  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
-  dem.cmds({std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas every 5",
-            "fix integr all nve/sphere", "run 20", "group first id 1",
-            "delete_atoms group first compress no"});
+  two_parcels_in_post_shock_gas(dem, "fix drag all gas/drag gas every 5");
+  dem.cmds({"run 20", "group first id 1", "delete_atoms group first compress no"});
   for (const auto& l : parcel(3, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
   dem.cmd("run 3 pre no post no");
   auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
@@ -579,11 +585,8 @@ TEST(Exchange, NewParcelStartsFromZero) {
 // step and the step count alone, so `run 0` after a delete_atoms still printed the old sum.
 TEST(Exchange, GlobalSumsFollowDeletedParcels) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
-  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
-  dem.cmds({std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas",
-            "fix integr all nve/sphere", "run 10"});
+  two_parcels_in_post_shock_gas(dem, "fix drag all gas/drag gas");
+  dem.cmd("run 10");
   auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
   LAMMPS_NS::Atom* atom = dem.lmp()->atom;
   const double both = drag->compute_vector(0);
