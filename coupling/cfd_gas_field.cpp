@@ -1,6 +1,7 @@
 #include "coupling/cfd_gas_field.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,6 +24,12 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
                     << ") m is outside MPI rank " << solver_.rank()
                     << "'s gas slab and halo: the LIGGGHTS decomposition must"
                     << " match the gas slabs (use 'processors * 1 1' and the same x extent)";
+            // Found on this rank alone, inside a LIGGGHTS step: with other ranks waiting in
+            // LIGGGHTS' communication, an exception would leave them hanging, so stop them all.
+            if (solver_.ranks() > 1) {
+              std::fprintf(stderr, "cfddem: error: %s\n", message.str().c_str());
+              MPI_Abort(solver_.comm(), 1);
+            }
             throw std::runtime_error(message.str());
           }
           cfddem::GasAtPoint& g = out[k];
