@@ -37,8 +37,8 @@ inline double relaxation_exponent(double conductance /* π d² h [W/K] */,
                                   double heat_capacity /* m c [J/K] */, double dt) {
   return -dt * conductance / heat_capacity;
 }
-// |x| is tiny in DEM (~1e-6 to 1e-5): below kRelaxationSeriesLimit the Taylor series of exp(x) - 1 to x^5
-// is exact to round-off (relative remainder x^5/720 < 2e-18) and much cheaper than expm1.
+// |x| is tiny in DEM (~1e-6 to 1e-5): below kRelaxationSeriesLimit the Taylor series of exp(x) - 1
+// to x^5 is exact to round-off (relative remainder x^5/720 < 2e-18) and much cheaper than expm1.
 constexpr double kRelaxationSeriesLimit = 1e-3;
 inline double relaxation_decay_series(double x) {
   return x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0)))));
