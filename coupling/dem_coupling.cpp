@@ -36,8 +36,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // LIGGGHTS reports script errors by printing to its screen file and calling exit(). So that the
-// user still sees the message, an exit handler copies LIGGGHTS' ERROR lines to stderr.
-std::string g_liggghts_screen;
+// user still sees the message, an exit handler copies LIGGGHTS' ERROR lines to stderr, with the
+// line of its log (which echoes the commands) just before the first: many of LIGGGHTS' messages
+// do not name the command, e.g. "Label wasn't found" after `jump SELF heat_${heat}`.
+std::string g_liggghts_screen, g_liggghts_log;
 bool g_liggghts_active = false;
 
 void report_liggghts_errors_at_exit() {
@@ -50,7 +52,14 @@ void report_liggghts_errors_at_exit() {
       std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
       found = true;
     }
-  if (found) std::cerr << "cfddem: (LIGGGHTS output is in " << g_liggghts_screen << ")\n";
+  if (!found) return;
+  std::ifstream log(g_liggghts_log);
+  std::string previous;
+  while (std::getline(log, line) && line.find("ERROR") == std::string::npos)
+    if (!line.empty()) previous = line;
+  if (!previous.empty())
+    std::cerr << "cfddem: LIGGGHTS: its log's line before the error: " << previous << "\n";
+  std::cerr << "cfddem: (LIGGGHTS output is in " << g_liggghts_screen << ")\n";
 }
 
 double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
@@ -87,8 +96,9 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
                          const std::string& output_dir)
     : settings_(settings), solver_(solver), output_dir_(output_dir) {
   g_liggghts_screen = output_dir_ + "/liggghts.screen";
-  std::vector<std::string> args = {"liggghts", "-log", output_dir_ + "/liggghts.log", "-screen",
-                                   g_liggghts_screen};
+  g_liggghts_log = output_dir_ + "/liggghts.log";
+  std::vector<std::string> args = {"liggghts",        "-log",  g_liggghts_log, "-screen",
+                                   g_liggghts_screen, "-echo", "log"};
   for (const auto& [name, value] : settings_.variables)
     args.insert(args.end(), {"-var", name, value});
   std::vector<char*> argv;
@@ -155,6 +165,15 @@ void DemCoupling::find_fixes() {
   if (field_fixes_.empty())
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' has no gas/field/external fix: the parcels cannot see the gas");
+  // With alpha_g in the gas equations the gas already feels -alpha_g grad p, the rest of -grad p
+  // being the parcels' -V_p grad p: without the fix that share is lost (docs/coupling.md).
+  if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback &&
+      solver_.rank() == 0)
+    std::cerr << "cfddem: warning: LIGGGHTS script '" << settings_.script
+              << "' has no gas/pressure_gradient fix while dem.alpha_g_feedback = true: the gas "
+                 "feels alpha_g grad p, the parcels not their share V_p grad p, so gas + parcel "
+                 "momentum is not conserved (dem.alpha_g_feedback = false is the consistent model "
+                 "without it)\n";
 }
 
 void DemCoupling::check_resolution() const {

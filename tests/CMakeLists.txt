@@ -28,8 +28,11 @@ endif()
 add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
 add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
 
-# The reduced shock / particle-curtain scene and the physics it must show (about 40 s).
+# The reduced shock / particle-curtain scene and the physics it must show (a few seconds), and
+# what each of in.curtain's physics switches changes (ten runs of it, about 30 s).
 if(TARGET coupling)
   add_test(NAME validation.reduced_shock_curtain
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_reduced_scene.py ${CMAKE_BINARY_DIR})
+  add_test(NAME validation.physics_switches
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_physics_switches.py ${CMAKE_BINARY_DIR})
 endif()

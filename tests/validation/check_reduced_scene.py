@@ -1,24 +1,18 @@
 #!/usr/bin/python3
-"""A reduced shock / particle-curtain scene (cases/shock_curtain with a 0.8 m tube, 1000 parcels
-carrying the same particle volume, 2 ms after impact) and the physics it must show.
+"""The reduced shock / particle-curtain scene (tests/support/reduced_scene.py), 2 ms after
+impact, and the physics it must show.
 
 usage: check_reduced_scene.py BUILD_DIR"""
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "support"))
-from cfddem_outputs import read_csv as csv, read_summary  # noqa: E402
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CASE = os.path.join(ROOT, "cases", "shock_curtain", "shock_curtain.toml")
-PARCELS = 1000
-NZ = 1447.0 * 2950.5 / PARCELS   # the particle volume of the profile (docs/curtain_profiles.md)
-P_AMBIENT = 101325.0
+import reduced_scene  # noqa: E402
+from reduced_scene import NZ, P_AMBIENT, T_PARTICLES  # noqa: E402
 
 
 def check(condition, message):
@@ -33,25 +27,8 @@ def arrival(t, p, threshold, after=-math.inf):
 
 def main(build):
     with tempfile.TemporaryDirectory() as out:
-        data = os.path.join(out, "curtain.data")
-        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make_curtain.py"), "--parcels",
-                        str(PARCELS), "--nz", str(NZ), "--box", "-0.4", "0.4", "0", "0.2", "-0.0005", "0.0005",
-                        "--out", data], check=True, capture_output=True)
-        settings = ["grid.nx=200", "grid.x_min=-0.4", "grid.x_max=0.4", "initial.x_shock=-0.35",
-                    f"dem.variables.data_file={data}", f"dem.variables.nz={NZ}", "time.t_end_after_impact=2e-3",
-                    "probes.P1=[-0.3, 0.2]", "probes.P2=[0.3, 0.2]", "probes.bottom=[0.1, 0.0]",
-                    "probes.top=[0.1, 0.2]", "output.field_times_after_impact=[]", "output.progress_interval=1000.0",
-                    # particles.csv at every gas step, so that its last line is the end of the run
-                    "dem.particle_interval=0"]
-        command = [os.path.join(build, "cfddem"), CASE, "--out", out]
-        for setting in settings:
-            command += ["--set", setting]
-        result = subprocess.run(command, capture_output=True, text=True)
-        if result.returncode != 0:
-            sys.exit("FAIL: " + result.stdout + result.stderr)
-        s = read_summary(out)
-        probes = csv(os.path.join(out, "probes.csv"))
-        particles = csv(os.path.join(out, "particles.csv"))
+        data = reduced_scene.make_curtain(out)
+        s, probes, particles = reduced_scene.run(build, data, out, 2e-3)
 
     # Rankine-Hugoniot for thermally perfect air (cfd/shock_relations.hpp, docs/gas_models.md).
     p_incident_rh, p_rigid_wall = 309264.0, 799018.5
@@ -105,7 +82,7 @@ def main(build):
     # the 10 digits of particles.csv while no parcel is lost.
     m, cp = 2460 * 4 / 3 * math.pi * 0.00045**3, 840.0
     n = particles["n"]
-    thermal = NZ * m * cp * (n[-1] * (particles["T_mean"][-1] - 293.0))
+    thermal = NZ * m * cp * (n[-1] * (particles["T_mean"][-1] - T_PARTICLES))
     heat_tolerance = 1e-8 + 2.0 * lost
     ok &= check(abs(thermal - s["exchange_heat"]) <= heat_tolerance * s["exchange_heat"],
                 f"parcel heat content gain {thermal:.6e} J/m vs heat exchanged {s['exchange_heat']:.6e} J/m "

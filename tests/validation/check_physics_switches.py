@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""The physics switches of cases/shock_curtain/in.curtain on the reduced scene
+(tests/support/reduced_scene.py), 2 ms after impact: each switch must change what it names, in
+the direction its physics says, and leave the budgets closed.
+
+usage: check_physics_switches.py BUILD_DIR"""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "support"))
+import reduced_scene  # noqa: E402
+
+T_END = 2e-3
+# Walls' friction on the parcels sliding along the floor and ceiling is an x-force no exchange
+# counts (tests/validation/check_reduced_scene.py); no parcel leaves the 0.8 m tube in 2 ms.
+FRICTION_TOLERANCE = 0.005
+
+
+def check(condition, message):
+    print(("ok: " if condition else "FAIL: ") + message)
+    return condition
+
+
+def gas_budget_residual(s, quantity):
+    """Gas end - start - inflow through the sides - volume terms, over the x_min inflow."""
+    inflow = sum(s[f"inflow_{side}_{quantity}"] for side in ("x_min", "x_max", "y_min", "y_max"))
+    residual = s[f"gas_{quantity}_end"] - s[f"gas_{quantity}_start"] - inflow - s.get(f"gas_source_{quantity}", 0.0)
+    return residual / abs(s[f"inflow_x_min_{quantity}"])
+
+
+def parcel_momentum_gain(s):
+    return s["particle_momentum_x_end"] - s["particle_momentum_x_start"] + s["particle_pending_drag_impulse_x_end"]
+
+
+def main(build):
+    ok = True
+    with tempfile.TemporaryDirectory() as root:
+        data = reduced_scene.make_curtain(root)
+
+        def run(name, *switches):
+            out = os.path.join(root, name)
+            return reduced_scene.run(build, data, out, T_END, switches), out
+
+        (base, base_probes, base_particles), _ = run("base")
+        (no_heat, _, no_heat_particles), _ = run("heat_off", "dem.variables.heat=off")
+        (no_pgrad, _, _), _ = run("pressure_gradient_off", "dem.variables.pressure_gradient=off")
+        (no_pgrad_alpha, _, _), _ = run("pressure_gradient_off_alpha_g_feedback_off",
+                                        "dem.variables.pressure_gradient=off", "dem.alpha_g_feedback=false")
+        (no_psi, _, _), _ = run("volume_fraction_off", "dem.variables.volume_fraction=off")
+        (clift_gauvin, _, _), _ = run("clift_gauvin", "dem.variables.drag_law=clift_gauvin")
+        (schiller_naumann, _, _), _ = run("schiller_naumann", "dem.variables.drag_law=schiller_naumann")
+        contact_runs = {model: run(model, f"dem.variables.contact={model}")[0] for model in ("hertz", "hooke")}
+
+        warning_on = subprocess.run(reduced_scene.command(build, data, os.path.join(root, "w1"), 1e-5,
+                                                          ["dem.variables.pressure_gradient=off"]),
+                                    capture_output=True, text=True)
+        bad = subprocess.run(reduced_scene.command(build, data, os.path.join(root, "bad"), T_END,
+                                                   ["dem.variables.heat=maybe"]), capture_output=True, text=True)
+
+    drag = base["exchange_drag_impulse_x"]
+    # heat off: no heat exchanged, no temperature, the gas energy still closes.
+    ok &= check(base["exchange_heat"] > 0 and no_heat["exchange_heat"] == 0.0,
+                f"heat off: exchanged heat {no_heat['exchange_heat']} J/m (on: {base['exchange_heat']:.4e})")
+    ok &= check(bool(np.all(np.isnan(no_heat_particles["T_mean"]))) and
+                bool(np.all(np.isfinite(base_particles["T_mean"]))),
+                "heat off: particles.csv T_mean is nan (no particle temperature), finite with the heat")
+    residual = gas_budget_residual(no_heat, "energy")
+    ok &= check(abs(residual) < 1e-10, f"heat off: gas energy budget closes, residual {residual:.1e} of the inflow")
+
+    # pressure gradient off: no such force; the parcels gain exactly the drag's impulse.
+    ok &= check(no_pgrad["exchange_pressure_gradient_impulse_x"] == 0.0 and
+                no_pgrad["exchange_pressure_gradient_work"] == 0.0 and
+                base["exchange_pressure_gradient_impulse_x"] > 0.1 * drag,
+                f"pressure gradient off: impulse {no_pgrad['exchange_pressure_gradient_impulse_x']} "
+                f"(on: {base['exchange_pressure_gradient_impulse_x']:.4e} N s/m)")
+    gain, paid = parcel_momentum_gain(no_pgrad), no_pgrad["exchange_drag_impulse_x"]
+    ok &= check(abs(gain - paid) <= FRICTION_TOLERANCE * paid,
+                f"pressure gradient off: parcel momentum gain {gain:.5e} = drag impulse {paid:.5e} N s/m "
+                f"(within {100 * FRICTION_TOLERANCE} %)")
+    ok &= check("no gas/pressure_gradient fix while dem.alpha_g_feedback = true" in warning_on.stderr,
+                "pressure gradient off with alpha_g feedback: warned that momentum is not conserved")
+    # ... and without alpha_g in the gas equations the gas pays that impulse: momentum closes.
+    gain, source = parcel_momentum_gain(no_pgrad_alpha), no_pgrad_alpha["gas_source_momentum_x"]
+    ok &= check(abs(gain + source) <= FRICTION_TOLERANCE * gain,
+                f"pressure gradient and alpha_g feedback off: parcels gain {gain:.5e}, gas source {source:.5e} N s/m")
+    residual = gas_budget_residual(no_pgrad_alpha, "momentum_x")
+    ok &= check(abs(residual) < 1e-10, f"... gas x-momentum budget closes, residual {residual:.1e} of the inflow")
+
+    # Drag laws and the volume-fraction factor: Psi >= 1, Parmar's compressibility correction
+    # raises Phi above its M -> 0 limit at these Re (1e4) and M (< 0.8), and Schiller-Naumann
+    # lacks the rise of C_D above Re ~ 1e3 (C_D 0.20 against 0.41 at Re = 1e4).
+    for name, s, low, high in (("volume_fraction off", no_psi, 0.5, 0.9),
+                               ("clift_gauvin", clift_gauvin, 0.98, 0.9999),
+                               ("schiller_naumann", schiller_naumann, 0.6, 0.9)):
+        ratio = s["exchange_drag_impulse_x"] / drag
+        ok &= check(low < ratio < high, f"{name}: drag impulse {ratio:.4f} x that of ling with Psi "
+                                        f"(expected in ({low}, {high}))")
+
+    # Contact models: in 2 ms of this dilute curtain the contacts hardly touch the gas or the drag,
+    # but they are LIGGGHTS' other models (the runs differ).
+    late = (base_probes["t"] - base["t_impact"]) > 1.5e-3
+    p2 = np.median(base_probes["P2_p"][late])
+    for model, (s, probes, particles) in contact_runs.items():
+        p2_model = np.median(probes["P2_p"][late])
+        ratio = s["exchange_drag_impulse_x"] / drag
+        ok &= check(abs(p2_model / p2 - 1) < 1e-3 and abs(ratio - 1) < 5e-3,
+                    f"contact {model}: P2 pressure {p2_model / p2 - 1:+.1e}, drag impulse {ratio - 1:+.1e} "
+                    f"relative to hooke/stiffness (within 1e-3, 5e-3)")
+        ok &= check(not np.array_equal(particles["dpf"], base_particles["dpf"]) or
+                    not np.array_equal(particles["u_mean"], base_particles["u_mean"]),
+                    f"contact {model}: the parcels moved otherwise than with hooke/stiffness")
+
+    message = bad.stderr.strip().splitlines()
+    ok &= check(bad.returncode == 1 and "heat_maybe" in bad.stderr,
+                f"heat = maybe: exit {bad.returncode}, {' | '.join(message[:2])}")
+    return ok
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    sys.exit(0 if main(sys.argv[1]) else 1)
