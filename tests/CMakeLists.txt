@@ -27,6 +27,7 @@ endif()
 # Python tools of the validation scene (Debian's python3 with numpy, matplotlib, h5py).
 add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
 add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
+add_test(NAME scripts.model_sensitivity COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_model_sensitivity.py)
 
 # The reduced shock / particle-curtain scene and the physics it must show (a few seconds), and
 # what each of in.curtain's physics switches changes (ten runs of it, about 30 s).

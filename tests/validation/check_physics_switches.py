@@ -92,7 +92,7 @@ def main(build):
 
     # Drag laws and the volume-fraction factor: Psi >= 1, Parmar's compressibility correction
     # raises Phi above its M -> 0 limit at these Re (1e4) and M (< 0.8), and Schiller-Naumann
-    # lacks the rise of C_D above Re ~ 1e3 (C_D 0.20 against 0.41 at Re = 1e4).
+    # lacks the rise of C_D above Re ~ 1e3 (C_D 0.20 against 0.42 at Re = 1e4).
     for name, s, low, high in (("volume_fraction off", no_psi, 0.5, 0.9),
                                ("clift_gauvin", clift_gauvin, 0.98, 0.9999),
                                ("schiller_naumann", schiller_naumann, 0.6, 0.9)):

@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""What each model of the validation scene does: the 4 mm shock / particle-curtain run
+(scripts/run_shock_curtain.sh) once per variant of in.curtain's physics switches, each against
+the paper's numbers and against its own cost.
+
+usage: model_sensitivity.py [--out DIR] [--np N] [--only NAME ...] [--report-only]
+
+Writes into DIR (default results/model_sensitivity): one run directory per variant (with its
+figures and validation_numbers.json), and
+  model_sensitivity.csv   one row per variant: the measures below and the wall/DEM times
+  model_sensitivity.md    the same as a Markdown table, differences to the paper in %
+  model_sensitivity.png   particle fronts against time, and error against the DEM's time
+--report-only rebuilds the three from run directories already there.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# (name, what it changes, cfddem --set settings). The first is the reference, the scene as committed.
+VARIANTS = [
+    ("reference", "the scene's models: Ling drag with Psi (cap 0.3), pressure gradient, Gunn heat, Table 1 "
+     "hooke/stiffness, coefficients refreshed every DEM step", []),
+    ("psi_off", "volume-fraction factor off (Psi = 1)", ["dem.variables.volume_fraction=off"]),
+    ("psi_cap_0.5", "Psi with phi capped at 0.5 instead of 0.3", ["dem.variables.phi_cap=0.5"]),
+    ("clift_gauvin", "drag without the compressibility correction (Phi at M = 0)",
+     ["dem.variables.drag_law=clift_gauvin"]),
+    ("schiller_naumann", "Schiller-Naumann standard drag", ["dem.variables.drag_law=schiller_naumann"]),
+    ("pgrad_off", "no pressure-gradient force on the parcels (the gas keeps alpha_g grad p)",
+     ["dem.variables.pressure_gradient=off"]),
+    ("alpha_g_off", "parcel volume not in the gas equations (alpha_g = 1; pressure-gradient force deposited)",
+     ["dem.alpha_g_feedback=false"]),
+    ("heat_off", "no heat transfer", ["dem.variables.heat=off"]),
+    ("hertz", "LIGGGHTS hertz contacts (E = 1 GPa, e = 0.73)", ["dem.variables.contact=hertz"]),
+    ("hooke", "LIGGGHTS hooke contacts (E = 1 GPa, e = 0.73)", ["dem.variables.contact=hooke"]),
+    ("refresh_per_gas_step", "drag, pressure-gradient and heat coefficients refreshed once per gas step",
+     ["dem.variables.every=1000", "dem.variables.on_update=yes"]),
+]
+
+# (column, heading, paper value or None, scale to the table's unit, unit)
+MEASURES = [
+    ("p_P1_reflected_plateau_Pa", "reflected at P1", 650e3, 1e-3, "kPa"),
+    ("p_P2_transmitted_xt_2ms_Pa", "transmitted (x-t, 2 ms)", 200e3, 1e-3, "kPa"),
+    ("t_particles_at_P2_s", "particles reach P2", 8.5e-3, 1e3, "ms"),
+    ("upf_4ms_m", "UPF at 4 ms", None, 1e3, "mm"),
+    ("dpf_4ms_m", "DPF at 4 ms", None, 1e3, "mm"),
+    ("upf_8ms_m", "UPF at 8 ms", None, 1e3, "mm"),
+    ("dpf_8ms_m", "DPF at 8 ms", None, 1e3, "mm"),
+    ("drag_x_N_mean", "drag per particle", 0.01, 1e3, "mN"),
+    ("heat_W_mean", "heat per particle", 2.0, 1.0, "W"),
+    ("re_mean", "Re_p", 5e4, 1.0, ""),
+    ("heat_to_particles_J_per_m", "heat into particles, 10 ms", None, 1e-3, "kJ/m"),
+    ("wall_s", "wall", None, 1.0, "s"),
+    ("dem_s", "DEM", None, 1.0, "s"),
+]
+
+
+def run_variant(out, name, settings, ranks):
+    command = ["bash", str(ROOT / "scripts" / "run_shock_curtain.sh"), "4mm", "--np", str(ranks), "--out", str(out)]
+    for setting in settings:
+        command += ["--set", setting]
+    print(f"model_sensitivity: {name}: {' '.join(settings) or '(the defaults)'}", flush=True)
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
+    (out / "run.log").write_text(result.stdout + result.stderr)
+    if result.returncode != 0:
+        sys.exit(f"model_sensitivity: variant {name} failed (exit {result.returncode}); see {out / 'run.log'}\n"
+                 + result.stderr[-2000:])
+
+
+def measures(out):
+    numbers = json.loads((out / "validation_numbers.json").read_text())
+    summary = json.loads((out / "summary.json").read_text())
+    means = numbers["means_per_particle"]
+    row = {key: numbers[key] for key in ("p_P1_reflected_plateau_Pa", "p_P2_transmitted_xt_2ms_Pa",
+                                         "t_particles_at_P2_s")}
+    for when in ("4ms", "8ms"):
+        for front in ("upf", "dpf"):
+            row[f"{front}_{when}_m"] = numbers["fronts_m"][when][front]
+    row["drag_x_N_mean"] = means["drag_x_N_mean_0_10ms"]
+    row["heat_W_mean"] = means["heat_W_mean_0_10ms"]
+    row["re_mean"] = means["re_mean_0_10ms"]
+    row["heat_to_particles_J_per_m"] = summary["exchange_heat_after_impact"]
+    row["wall_s"] = summary["wall_seconds"]
+    row["dem_s"] = summary["wall_seconds_by_phase"]["dem"]
+    return row
+
+
+def number(value, scale):
+    if value is None or not np.isfinite(value):
+        return "—"
+    v = value * scale
+    return f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}"
+
+
+def write_table(out, rows):
+    with open(out / "model_sensitivity.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["variant"] + [m[0] for m in MEASURES])
+        for name, row in rows.items():
+            writer.writerow([name] + [row[m[0]] for m in MEASURES])
+    lines = ["| variant | " + " | ".join(f"{m[1]} [{m[4]}]" if m[4] else m[1] for m in MEASURES) + " |",
+             "| --- " * (len(MEASURES) + 1) + "|",
+             "| paper | " + " | ".join(number(m[2], m[3]) if m[2] else "" for m in MEASURES) + " |"]
+    reference = rows.get("reference")
+    for name, row in rows.items():
+        cells = []
+        for key, _, paper, scale, _ in MEASURES:
+            cell = number(row[key], scale)
+            if paper and row[key] is not None and np.isfinite(row[key]):
+                cell += f" ({100 * (row[key] / paper - 1):+.0f} %)"
+            elif reference is not None and name != "reference" and key not in ("wall_s", "dem_s") and \
+                    row[key] is not None and np.isfinite(row[key]) and reference[key]:
+                cell += f" ({100 * (row[key] / reference[key] - 1):+.0f} %)"
+            cells.append(cell)
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    text = ("Differences: to the paper where it gives a number, otherwise to the `reference` variant.\n\n"
+            + "\n".join(lines) + "\n\n" + "\n".join(f"- `{n}`: {d}" for n, d, _ in VARIANTS if n in rows) + "\n")
+    (out / "model_sensitivity.md").write_text(text)
+
+
+def read_fronts(out):
+    with open(out / "particles.csv") as f:
+        table = list(csv.DictReader(f))
+    t_impact = json.loads((out / "summary.json").read_text())["t_impact"]
+    t = np.array([float(r["t"]) for r in table]) - t_impact
+    return t, np.array([float(r["upf"]) for r in table]), np.array([float(r["dpf"]) for r in table])
+
+
+def write_figure(out, rows):
+    fig, (fronts, cost) = plt.subplots(1, 2, figsize=(13, 5))
+    colours = plt.cm.tab20(np.linspace(0, 1, max(len(rows), 2)))
+    for colour, name in zip(colours, rows):
+        t, upf, dpf = read_fronts(out / name)
+        late = t >= 0
+        width = 2.5 if name == "reference" else 1.2
+        fronts.plot(1e3 * t[late], 1e3 * dpf[late], color=colour, lw=width, label=name)
+        fronts.plot(1e3 * t[late], 1e3 * upf[late], color=colour, lw=width, ls="--")
+        row = rows[name]
+        for key, paper, marker in (("p_P2_transmitted_xt_2ms_Pa", 200e3, "o"), ("t_particles_at_P2_s", 8.5e-3, "s")):
+            if row[key] is not None:  # without alpha_g feedback no probe sees the particles
+                cost.plot(row["dem_s"], 100 * (row[key] / paper - 1), marker, color=colour, ms=8)
+        cost.annotate(name, (row["dem_s"], 100 * (row["p_P2_transmitted_xt_2ms_Pa"] / 200e3 - 1)), fontsize=7,
+                      xytext=(4, 4), textcoords="offset points")
+    fronts.axhline(608, color="k", lw=0.6, ls=":")
+    fronts.text(0.2, 615, "P2", fontsize=8)
+    fronts.set(xlabel="t − t_impact [ms]", ylabel="front x [mm]", title="DPF (solid) and UPF (dashed)")
+    fronts.legend(fontsize=7)
+    cost.axhline(0, color="k", lw=0.6)
+    cost.plot([], [], "o", color="grey", label="transmitted pressure, x-t at 2 ms (paper 200 kPa)")
+    cost.plot([], [], "s", color="grey", label="particles reach P2 (paper 8.5 ms)")
+    cost.set(xlabel="DEM time of the run (LIGGGHTS with the gas fixes) [s]", ylabel="difference to the paper [%]", title="accuracy against cost")
+    cost.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "model_sensitivity.png", dpi=110)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default=str(ROOT / "results" / "model_sensitivity"))
+    parser.add_argument("--np", type=int, default=1, dest="ranks")
+    parser.add_argument("--only", nargs="+", metavar="NAME")
+    parser.add_argument("--report-only", action="store_true")
+    args = parser.parse_args()
+    names = [v[0] for v in VARIANTS]
+    unknown = sorted(set(args.only or []) - set(names))
+    if unknown:
+        sys.exit(f"model_sensitivity: --only: unknown variant(s) {', '.join(unknown)} (known: {', '.join(names)})")
+    out = Path(args.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    chosen = [v for v in VARIANTS if not args.only or v[0] in args.only]
+    if not args.report_only:
+        for name, _, settings in chosen:
+            run_variant(out / name, name, settings, args.ranks)
+    rows = {}
+    for name, _, _ in VARIANTS:
+        if (out / name / "validation_numbers.json").exists() and (not args.only or name in args.only):
+            rows[name] = measures(out / name)
+    if not rows:
+        sys.exit(f"model_sensitivity: no finished variant in {out}")
+    write_table(out, rows)
+    write_figure(out, rows)
+    print(f"model_sensitivity: {len(rows)} variants; table and figure in {out}/")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Tests of scripts/model_sensitivity.py's report (--report-only) on two synthetic runs of
+tests/scripts/test_plot_shock_curtain.py, measured by scripts/plot_shock_curtain.py as the real
+runs are (plain unittest; exit status 0 = all passed).
+
+run: /usr/bin/python3 tests/scripts/test_model_sensitivity.py
+"""
+import csv
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from test_plot_shock_curtain import ROOT, write_run  # noqa: E402
+
+SCRIPT = ROOT / "scripts" / "model_sensitivity.py"
+PLOT = ROOT / "scripts" / "plot_shock_curtain.py"
+UPF_FACTOR = 1.25  # the variant's upstream front runs this much ahead of the reference's
+
+
+def synthetic_run(directory, dem_seconds, upf_factor=1.0):
+    d = write_run(directory)
+    summary = json.loads((d / "summary.json").read_text())
+    summary.update(exchange_heat_after_impact=5.0e4, wall_seconds_by_phase={"dem": dem_seconds})
+    (d / "summary.json").write_text(json.dumps(summary))
+    with open(d / "particles.csv") as f:
+        header = f.readline().strip()
+    table = np.loadtxt(d / "particles.csv", delimiter=",", skiprows=1)
+    table[:, header.split(",").index("upf")] *= upf_factor
+    np.savetxt(d / "particles.csv", table, delimiter=",", header=header, comments="", fmt="%.10e")
+    subprocess.run([sys.executable, str(PLOT), str(d)], check=True, capture_output=True)
+    return d
+
+
+class Report(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = Path(tempfile.mkdtemp(prefix="test_model_sensitivity_"))
+        synthetic_run(cls.tmp / "reference", 2.0)
+        synthetic_run(cls.tmp / "heat_off", 1.5, UPF_FACTOR)
+        cls.proc = subprocess.run([sys.executable, str(SCRIPT), "--out", str(cls.tmp), "--report-only"],
+                                  capture_output=True, text=True)
+        with open(cls.tmp / "model_sensitivity.csv") as f:
+            cls.rows = {r["variant"]: r for r in csv.DictReader(f)}
+        cls.table = (cls.tmp / "model_sensitivity.md").read_text()
+        cls.numbers = json.loads((cls.tmp / "reference" / "validation_numbers.json").read_text())
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def cells(self, variant):
+        line = next(line for line in self.table.splitlines() if line.startswith(f"| {variant} |"))
+        return [c.strip() for c in line.strip("|").split("|")][1:]
+
+    def test_runs_and_writes_the_figure(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
+        self.assertTrue((self.tmp / "model_sensitivity.png").stat().st_size > 10000)
+
+    def test_csv_holds_the_measured_numbers(self):
+        self.assertEqual(set(self.rows), {"reference", "heat_off"})
+        ref = self.rows["reference"]
+        self.assertEqual(float(ref["p_P2_transmitted_xt_2ms_Pa"]), self.numbers["p_P2_transmitted_xt_2ms_Pa"])
+        self.assertEqual(float(ref["t_particles_at_P2_s"]), self.numbers["t_particles_at_P2_s"])
+        self.assertEqual(float(ref["dpf_8ms_m"]), self.numbers["fronts_m"]["8ms"]["dpf"])
+        self.assertEqual(float(self.rows["heat_off"]["dem_s"]), 1.5)
+
+    def test_differences_to_the_paper(self):
+        # Column 2 is the transmitted pressure, paper 200 kPa.
+        expected = 100 * (self.numbers["p_P2_transmitted_xt_2ms_Pa"] / 200e3 - 1)
+        self.assertIn(f"({expected:+.0f} %)", self.cells("reference")[1])
+
+    def test_differences_to_the_reference_where_the_paper_gives_none(self):
+        # Column 4 is the UPF at 4 ms, which the paper gives only as a figure.
+        self.assertIn(f"({100 * (UPF_FACTOR - 1):+.0f} %)", self.cells("heat_off")[3])
+        self.assertNotIn("%", self.cells("reference")[3])
+
+    def test_unknown_variant_is_refused(self):
+        proc = subprocess.run([sys.executable, str(SCRIPT), "--out", str(self.tmp), "--only", "no_such"],
+                              capture_output=True, text=True)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("unknown variant(s) no_such", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
