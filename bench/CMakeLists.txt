@@ -6,3 +6,9 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE cfd benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+
+# The scheme map (accuracy, stability and cost of every gas scheme; a plain program, not a
+# Google Benchmark): it shares its runs with tests/cfd/test_stability_limits.cpp.
+add_executable(scheme_map ${CMAKE_CURRENT_SOURCE_DIR}/scheme_map.cpp)
+target_include_directories(scheme_map PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(scheme_map PRIVATE cfd)

@@ -15,6 +15,7 @@
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
+#include "support/smooth_problems.hpp"
 
 namespace {
 
@@ -23,50 +24,11 @@ using cfd::FluxScheme;
 using cfd::GasPrimitive;
 using cfd::Reconstruction;
 using cfd::TimeIntegrator;
+using cfd_test::density_wave;
+using cfd_test::isentropic_vortex;
+using cfd_test::SmoothProblem;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kGamma = 1.4;
-
-struct SmoothProblem {
-  std::string name;
-  double x_min, x_max, y_min, y_max, t_end;
-  std::function<GasPrimitive(double x, double y)> initial;
-  std::function<GasPrimitive(double x, double y)> exact;  // at t_end
-};
-
-/// rho = 1 + 0.2 sin(2 pi (x + y)), u = v = 1, p = 1 on the unit square: after t = 0.25 the wave
-/// has moved by (0.25, 0.25), half a wavelength along the diagonal, so the exact solution is
-/// rho = 1 - 0.2 sin(2 pi (x + y)) with the same uniform u, v and p.
-SmoothProblem density_wave() {
-  SmoothProblem problem{"density wave", 0.0, 1.0, 0.0, 1.0, 0.25, {}, {}};
-  problem.initial = [](double x, double y) {
-    return GasPrimitive{1.0 + 0.2 * std::sin(2.0 * kPi * (x + y)), 1.0, 1.0, 1.0};
-  };
-  problem.exact = [](double x, double y) {
-    return GasPrimitive{1.0 - 0.2 * std::sin(2.0 * kPi * (x + y)), 1.0, 1.0, 1.0};
-  };
-  return problem;
-}
-
-/// Isentropic vortex (Yee, Sandham & Djomehri 1999; Shu 1998) of strength 5 centred in the
-/// periodic box [-5, 5]^2, carried by a mean flow (1, 1) for t = 10: one crossing of the box,
-/// so the exact solution equals the initial field. R = 1, so T = p / rho.
-SmoothProblem isentropic_vortex() {
-  SmoothProblem problem{"isentropic vortex", -5.0, 5.0, -5.0, 5.0, 10.0, {}, {}};
-  problem.initial = [](double x, double y) {
-    constexpr double kStrength = 5.0;
-    const double r2 = x * x + y * y;
-    const double bump = std::exp(0.5 * (1.0 - r2));
-    const double du = kStrength / (2.0 * kPi) * bump;
-    const double dT =
-        -(kGamma - 1.0) * kStrength * kStrength / (8.0 * kGamma * kPi * kPi) * std::exp(1.0 - r2);
-    const double T = 1.0 + dT;
-    const double rho = std::pow(T, 1.0 / (kGamma - 1.0));
-    return GasPrimitive{rho, 1.0 - y * du, 1.0 + x * du, rho * T};
-  };
-  problem.exact = problem.initial;
-  return problem;
-}
+constexpr double kGamma = cfd_test::kSmoothGamma;
 
 struct Scheme {
   FluxScheme flux;

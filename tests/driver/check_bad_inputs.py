@@ -206,6 +206,20 @@ BAD_INPUTS = [
 ]
 
 
+# Inputs that run (exit 0) but must warn, or must not: (name, edit, arguments, substrings that
+# must be in the output, substrings that must not).
+WARNED_INPUTS = [
+    ("kappa with first-order reconstruction", replace('reconstruction = "muscl"', 'reconstruction = "first_order"'),
+     [CASE], ["key 'numerics.kappa': ignored"], []),
+    # docs/schemes.md: forward Euler with MUSCL is stable only up to CFL 0.2-0.6.
+    ("euler with MUSCL at CFL 0.5", replace("cfl = 0.5", 'cfl = 0.5\ntime_integrator = "euler"'), [CASE],
+     ["key 'numerics.cfl': 0.5 with time_integrator = euler and MUSCL"], []),
+    ("euler with MUSCL at CFL 0.2", replace("cfl = 0.5", 'cfl = 0.2\ntime_integrator = "euler"'), [CASE],
+     [], ["warning"]),
+    ("rk3 with MUSCL at CFL 1", replace("cfl = 0.5", "cfl = 1.0"), [CASE], [], ["warning"]),
+]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--cfddem", required=True)
@@ -265,6 +279,15 @@ def main():
             failures.append(f"{name}: {'; '.join(problems)}\n    output: {output.strip()}")
 
     print(f"{len(BAD_INPUTS)} bad inputs checked")
+    for number, (name, edit, arguments, present, absent) in enumerate(WARNED_INPUTS, start=len(BAD_INPUTS) + 1):
+        code, output = run(number, name, edit(BASE_CASE), arguments, 1)
+        problems = [f"exit code {code}, expected 0"] if code != 0 else []
+        problems += [f"output lacks {s!r}" for s in present if s not in output]
+        problems += [f"output has {s!r}" for s in absent if s in output]
+        print(f"{name:42} {str(code):>4}  {'ok' if not problems else '; '.join(problems)}")
+        if problems:
+            failures.append(f"{name}: {'; '.join(problems)}\n    output: {output.strip()}")
+    print(f"{len(WARNED_INPUTS)} warned inputs checked")
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1

@@ -1,0 +1,110 @@
+// The scheme map: every gas scheme (flux x reconstruction x time integrator) at CFL numbers from
+// 0.1 to 1.6 on three problems with exact solutions — Sod's shock tube, a Mach 1.66 moving shock
+// (1-D, 400 cells) and the isentropic vortex carried once through a periodic box (40 x 40) —
+// recording whether each run finishes, its L1 density error, its oscillation (1-D: total
+// variation above the exact solution's) and its cost. One CSV row per run; serial.
+// bench/scheme_map.py charts it and marks where each scheme stops being stable.
+//   build/bench/scheme_map [--out FILE.csv] [--problem sod|moving_shock|isentropic_vortex]
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "support/scheme_trial.hpp"
+
+namespace {
+
+struct Named {
+  const char* name;
+  int value;
+};
+constexpr Named kFluxes[] = {{"slau2", static_cast<int>(cfd::FluxScheme::slau2)},
+                             {"hllc", static_cast<int>(cfd::FluxScheme::hllc)},
+                             {"rusanov", static_cast<int>(cfd::FluxScheme::rusanov)}};
+constexpr Named kReconstructions[] = {
+    {"first_order", static_cast<int>(cfd::Reconstruction::first_order)},
+    {"muscl_minmod", static_cast<int>(cfd::Reconstruction::muscl_minmod)},
+    {"muscl_van_leer", static_cast<int>(cfd::Reconstruction::muscl_van_leer)}};
+constexpr Named kIntegrators[] = {{"rk3", static_cast<int>(cfd::TimeIntegrator::rk3)},
+                                  {"euler", static_cast<int>(cfd::TimeIntegrator::euler)}};
+const std::vector<double> kCfl = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7,
+                                  0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6};
+
+// The failure message without commas and newlines, for one CSV field.
+std::string csv_field(std::string text) {
+  for (char& c : text)
+    if (c == ',' || c == '\n' || c == '"') c = ';';
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  std::string out_path, only;
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if ((arg == "--out" || arg == "--problem") && k + 1 < argc) {
+      (arg == "--out" ? out_path : only) = argv[++k];
+    } else {
+      std::fprintf(stderr,
+                   "scheme_map: unknown argument '%s'\nusage: %s [--out FILE.csv] "
+                   "[--problem sod|moving_shock|isentropic_vortex]\n",
+                   arg.c_str(), argv[0]);
+      MPI_Finalize();
+      return 1;
+    }
+  }
+  if (ranks != 1) {
+    std::fprintf(stderr, "scheme_map: runs serially (got %d MPI ranks)\n", ranks);
+    MPI_Finalize();
+    return 1;
+  }
+  if (!only.empty() && only != "sod" && only != "moving_shock" && only != "isentropic_vortex") {
+    std::fprintf(stderr, "scheme_map: --problem: unknown problem '%s'\n", only.c_str());
+    MPI_Finalize();
+    return 1;
+  }
+  FILE* out = out_path.empty() ? stdout : std::fopen(out_path.c_str(), "w");
+  if (out == nullptr) {
+    std::fprintf(stderr, "scheme_map: cannot open '%s' for writing\n", out_path.c_str());
+    MPI_Finalize();
+    return 1;
+  }
+  std::fprintf(out,
+               "problem,flux,reconstruction,integrator,cfl,completed,l1_rho,tv_excess,steps,"
+               "cell_stage_updates,seconds,failure\n");
+  const auto trial_of = [](const std::string& problem, const cfd::Numerics& numerics) {
+    if (problem == "sod") return cfd_test::run_trial(cfd_test::sod(), numerics, 400);
+    if (problem == "moving_shock")
+      return cfd_test::run_trial(cfd_test::moving_shock(), numerics, 400);
+    return cfd_test::run_trial(cfd_test::isentropic_vortex(), numerics, 40);
+  };
+  for (const char* problem : {"sod", "moving_shock", "isentropic_vortex"}) {
+    if (!only.empty() && only != problem) continue;
+    for (const Named& flux : kFluxes)
+      for (const Named& reconstruction : kReconstructions)
+        for (const Named& integrator : kIntegrators)
+          for (const double cfl : kCfl) {
+            cfd::Numerics numerics;
+            numerics.flux = static_cast<cfd::FluxScheme>(flux.value);
+            numerics.reconstruction = static_cast<cfd::Reconstruction>(reconstruction.value);
+            numerics.time_integrator = static_cast<cfd::TimeIntegrator>(integrator.value);
+            numerics.cfl = cfl;
+            const cfd_test::SchemeTrial t = trial_of(problem, numerics);
+            std::fprintf(out, "%s,%s,%s,%s,%.2f,%d,%.6e,%.6e,%ld,%.6e,%.6e,%s\n", problem,
+                         flux.name, reconstruction.name, integrator.name, cfl, t.completed ? 1 : 0,
+                         t.l1_rho, t.tv_excess, t.steps, t.cell_stage_updates, t.seconds,
+                         csv_field(t.failure).c_str());
+            std::fflush(out);
+          }
+  }
+  if (out != stdout) std::fclose(out);
+  MPI_Finalize();
+  return 0;
+}
