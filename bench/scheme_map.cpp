@@ -17,23 +17,10 @@
 
 namespace {
 
-struct Named {
-  const char* name;
-  int value;
-};
-constexpr Named kFluxes[] = {{"slau2", static_cast<int>(cfd::FluxScheme::slau2)},
-                             {"hllc", static_cast<int>(cfd::FluxScheme::hllc)},
-                             {"rusanov", static_cast<int>(cfd::FluxScheme::rusanov)}};
-constexpr Named kReconstructions[] = {
-    {"first_order", static_cast<int>(cfd::Reconstruction::first_order)},
-    {"muscl_minmod", static_cast<int>(cfd::Reconstruction::muscl_minmod)},
-    {"muscl_van_leer", static_cast<int>(cfd::Reconstruction::muscl_van_leer)}};
-constexpr Named kIntegrators[] = {{"rk3", static_cast<int>(cfd::TimeIntegrator::rk3)},
-                                  {"euler", static_cast<int>(cfd::TimeIntegrator::euler)}};
 const std::vector<double> kCfl = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7,
                                   0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6};
 
-// The failure message without commas and newlines, for one CSV field.
+// The failure message without commas, quotes and newlines, for one CSV field.
 std::string csv_field(std::string text) {
   for (char& c : text)
     if (c == ',' || c == '\n' || c == '"') c = ';';
@@ -79,24 +66,18 @@ int main(int argc, char** argv) {
   std::fprintf(out,
                "problem,flux,reconstruction,integrator,cfl,completed,l1_rho,tv_excess,steps,"
                "cell_stage_updates,seconds,failure\n");
-  const auto trial_of = [](const std::string& problem, const cfd::Numerics& numerics) {
-    if (problem == "sod") return cfd_test::run_trial(cfd_test::sod(), numerics, 400);
-    if (problem == "moving_shock")
-      return cfd_test::run_trial(cfd_test::moving_shock(), numerics, 400);
-    return cfd_test::run_trial(cfd_test::isentropic_vortex(), numerics, 40);
-  };
   for (const char* problem : {"sod", "moving_shock", "isentropic_vortex"}) {
     if (!only.empty() && only != problem) continue;
-    for (const Named& flux : kFluxes)
-      for (const Named& reconstruction : kReconstructions)
-        for (const Named& integrator : kIntegrators)
+    for (const auto& flux : cfd_test::kFluxes)
+      for (const auto& reconstruction : cfd_test::kReconstructions)
+        for (const auto& integrator : cfd_test::kIntegrators)
           for (const double cfl : kCfl) {
             cfd::Numerics numerics;
-            numerics.flux = static_cast<cfd::FluxScheme>(flux.value);
-            numerics.reconstruction = static_cast<cfd::Reconstruction>(reconstruction.value);
-            numerics.time_integrator = static_cast<cfd::TimeIntegrator>(integrator.value);
+            numerics.flux = flux.value;
+            numerics.reconstruction = reconstruction.value;
+            numerics.time_integrator = integrator.value;
             numerics.cfl = cfl;
-            const cfd_test::SchemeTrial t = trial_of(problem, numerics);
+            const cfd_test::SchemeTrial t = cfd_test::run_map_trial(problem, numerics);
             std::fprintf(out, "%s,%s,%s,%s,%.2f,%d,%.6e,%.6e,%ld,%.6e,%.6e,%s\n", problem,
                          flux.name, reconstruction.name, integrator.name, cfl, t.completed ? 1 : 0,
                          t.l1_rho, t.tv_excess, t.steps, t.cell_stage_updates, t.seconds,

@@ -42,10 +42,9 @@ def scheme_name(row):
 
 def classify(rows):
     """Adds 'status' to every row."""
-    reference = {}
-    for r in rows:
-        if float(r["cfl"]) == min(float(q["cfl"]) for q in rows) and r["completed"] == "1":
-            reference[(r["problem"], scheme_name(r))] = float(r["l1_rho"])
+    smallest = min(float(r["cfl"]) for r in rows)
+    reference = {(r["problem"], scheme_name(r)): float(r["l1_rho"]) for r in rows
+                 if float(r["cfl"]) == smallest and r["completed"] == "1"}
     for r in rows:
         if r["completed"] != "1":
             r["status"] = "failed"
@@ -84,7 +83,8 @@ def write_stability_figure(rows, schemes, cfls, path):
         ax.imshow(grid, cmap=cmap, vmin=0, vmax=2, aspect="auto")
         ax.set_xticks(range(len(cfls)), [f"{c:g}" for c in cfls], fontsize=7)
         ax.set_yticks(range(len(schemes)), schemes, fontsize=7)
-        ax.axvline(cfls.index(1.0) + 0.5, color="k", lw=1)
+        if 1.0 in cfls:
+            ax.axvline(cfls.index(1.0) + 0.5, color="k", lw=1)
         ax.set(title=problem, xlabel="CFL")
     handles = [matplotlib.patches.Patch(color=c, label=s) for s, c in STATUS_COLOUR.items()]
     fig.legend(handles=handles, loc="lower center", ncol=3)

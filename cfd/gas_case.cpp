@@ -124,15 +124,15 @@ Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings)
   if (!(numerics.cfl >= 1e-4 && numerics.cfl <= 1.0))
     file.fail("numerics.cfl",
               "must be in [1e-4, 1], got " + (std::ostringstream() << numerics.cfl).str());
-  // The scheme map (docs/schemes.md): forward Euler with MUSCL oscillates or fails beyond CFL
-  // 0.2-0.6 depending on flux and problem, 0.2 for the worst; RK3 runs them all up to 1.
+  // On the scheme map's problems (docs/schemes.md) forward Euler with MUSCL oscillates or fails
+  // beyond CFL 0.2-0.6 depending on flux and problem, 0.2 for the worst; RK3 runs them all to 1.
   constexpr double kEulerMusclCfl = 0.2;
   if (numerics.time_integrator == TimeIntegrator::euler &&
       numerics.reconstruction != Reconstruction::first_order && numerics.cfl > kEulerMusclCfl)
     warnings.push_back(file.name() +
                        ": key 'numerics.cfl': " + (std::ostringstream() << numerics.cfl).str() +
-                       " with time_integrator = euler and MUSCL reconstruction, which is stable "
-                       "only up to CFL 0.2-0.6 (docs/schemes.md); rk3 is stable up to 1");
+                       " with time_integrator = euler and MUSCL reconstruction, which the scheme "
+                       "map found stable only up to CFL 0.2-0.6 (docs/schemes.md); rk3 up to 1");
   return numerics;
 }
 

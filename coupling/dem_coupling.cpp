@@ -47,18 +47,23 @@ void report_liggghts_errors_at_exit() {
   std::ifstream screen(g_liggghts_screen);
   std::string line;
   bool found = false;
+  const auto is_error = [](const std::string& text) { return text.rfind("ERROR", 0) == 0; };
   while (std::getline(screen, line))
-    if (line.find("ERROR") != std::string::npos) {
+    if (is_error(line)) {
       std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
       found = true;
     }
   if (!found) return;
+  // An error raised on another rank only ("ERROR on proc N") is not in rank 0's log.
   std::ifstream log(g_liggghts_log);
   std::string previous;
-  while (std::getline(log, line) && line.find("ERROR") == std::string::npos)
+  bool logged = false;
+  while (std::getline(log, line) && !(logged = is_error(line)))
     if (!line.empty()) previous = line;
   if (!previous.empty())
-    std::cerr << "cfddem: LIGGGHTS: its log's line before the error: " << previous << "\n";
+    std::cerr << "cfddem: LIGGGHTS: "
+              << (logged ? "its log's line before the error: " : "the last line of its log: ")
+              << previous << "\n";
   std::cerr << "cfddem: (LIGGGHTS output is in " << g_liggghts_screen << ")\n";
 }
 

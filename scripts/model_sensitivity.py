@@ -66,6 +66,11 @@ MEASURES = [
 ]
 
 
+PAPER = {m[0]: m[2] for m in MEASURES if m[2] is not None}
+CHARTED = [("p_P2_transmitted_xt_2ms_Pa", "o"), ("t_particles_at_P2_s", "s")]  # (measure, marker)
+P2_X = 0.608  # m, the top-wall probe (shock_curtain.toml)
+
+
 def run_variant(out, name, settings, ranks):
     command = ["bash", str(ROOT / "scripts" / "run_shock_curtain.sh"), "4mm", "--np", str(ranks), "--out", str(out)]
     for setting in settings:
@@ -100,7 +105,7 @@ def number(value, scale):
     if value is None or not np.isfinite(value):
         return "—"
     v = value * scale
-    return f"{v:.3g}" if abs(v) < 100 else f"{v:.0f}"
+    return f"{v:.0f}" if abs(v) >= 100 else f"{v:.1f}" if abs(v) >= 10 else f"{v:.3g}"
 
 
 def write_table(out, rows):
@@ -147,18 +152,22 @@ def write_figure(out, rows):
         fronts.plot(1e3 * t[late], 1e3 * dpf[late], color=colour, lw=width, label=name)
         fronts.plot(1e3 * t[late], 1e3 * upf[late], color=colour, lw=width, ls="--")
         row = rows[name]
-        for key, paper, marker in (("p_P2_transmitted_xt_2ms_Pa", 200e3, "o"), ("t_particles_at_P2_s", 8.5e-3, "s")):
+        for key, marker in CHARTED:
             if row[key] is not None:  # without alpha_g feedback no probe sees the particles
-                cost.plot(row["dem_s"], 100 * (row[key] / paper - 1), marker, color=colour, ms=8)
-        cost.annotate(name, (row["dem_s"], 100 * (row["p_P2_transmitted_xt_2ms_Pa"] / 200e3 - 1)), fontsize=7,
-                      xytext=(4, 4), textcoords="offset points")
-    fronts.axhline(608, color="k", lw=0.6, ls=":")
-    fronts.text(0.2, 615, "P2", fontsize=8)
+                cost.plot(row["dem_s"], 100 * (row[key] / PAPER[key] - 1), marker, color=colour, ms=8)
+        labelled = next((key for key, _ in CHARTED if row[key] is not None), None)
+        if labelled:
+            cost.annotate(name, (row["dem_s"], 100 * (row[labelled] / PAPER[labelled] - 1)), fontsize=7,
+                          xytext=(4, 4), textcoords="offset points")
+    fronts.axhline(1e3 * P2_X, color="k", lw=0.6, ls=":")
+    fronts.text(0.2, 1e3 * P2_X + 7, "P2", fontsize=8)
     fronts.set(xlabel="t − t_impact [ms]", ylabel="front x [mm]", title="DPF (solid) and UPF (dashed)")
     fronts.legend(fontsize=7)
     cost.axhline(0, color="k", lw=0.6)
-    cost.plot([], [], "o", color="grey", label="transmitted pressure, x-t at 2 ms (paper 200 kPa)")
-    cost.plot([], [], "s", color="grey", label="particles reach P2 (paper 8.5 ms)")
+    headings = {m[0]: (m[1], m[3], m[4]) for m in MEASURES}
+    for key, marker in CHARTED:
+        heading, scale, unit = headings[key]
+        cost.plot([], [], marker, color="grey", label=f"{heading} (paper {PAPER[key] * scale:g} {unit})")
     cost.set(xlabel="DEM time of the run (LIGGGHTS with the gas fixes) [s]", ylabel="difference to the paper [%]", title="accuracy against cost")
     cost.legend(fontsize=7)
     fig.tight_layout()

@@ -8,13 +8,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
-#include "cfd/shock_relations.hpp"
 #include "support/exact_riemann.hpp"
 #include "support/riemann_problems.hpp"
 

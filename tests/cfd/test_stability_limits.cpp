@@ -1,15 +1,19 @@
-// Stability limits of the gas schemes against what the theory of each says, on the problems of
-// the scheme map (tests/support/scheme_trial.hpp; the map itself is bench/scheme_map.cpp and
-// docs/schemes.md):
-// - first-order Rusanov/HLLC with forward Euler is monotone up to CFL 1 and Rusanov loses
-//   stability just above it (von Neumann limit of a first-order upwind scheme);
-// - MUSCL with forward Euler is not stable at CFL 0.5 (its upwind-biased second-order operator has
-//   eigenvalues along the imaginary axis, outside the forward-Euler disc), where SSP-RK3 is;
-// - SSP-RK3 runs every flux and reconstruction up to the CFL 1 that the case file allows, with the
-//   accuracy of small steps.
+// Stability limits of the gas schemes against what the theory of each leads one to expect, on
+// the problems of the scheme map (tests/support/scheme_trial.hpp; the map itself is
+// bench/scheme_map.cpp and docs/schemes.md). "Stable" here means one run to the problem's end
+// time without failure, growing error or new oscillations: a finite-time, empirical check.
+// - first-order Rusanov (local Lax-Friedrichs, monotone for a scalar law up to CFL 1) and HLLC
+//   with forward Euler add no oscillations up to CFL 1, and Rusanov fails just above it (the von
+//   Neumann limit of a first-order upwind scheme);
+// - MUSCL with forward Euler: its upwind-biased second-order operator has eigenvalues near the
+//   imaginary axis, outside the forward-Euler disc, so only the limiter holds it, at small steps:
+//   stable at CFL 0.2 (the case file's warning threshold), not at 0.5 where RK3 is;
+// - RK3 (whose linear stability region reaches further along the imaginary axis) runs every flux
+//   and reconstruction up to the CFL 1 the case file allows, with the accuracy of small steps.
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
@@ -32,11 +36,22 @@ cfd::Numerics numerics(FluxScheme flux, Reconstruction reconstruction, TimeInteg
   return n;
 }
 
-// The map's problems and grids.
 SchemeTrial trial(const std::string& problem, const cfd::Numerics& n) {
-  if (problem == "sod") return cfd_test::run_trial(cfd_test::sod(), n, 400);
-  if (problem == "moving_shock") return cfd_test::run_trial(cfd_test::moving_shock(), n, 400);
-  return cfd_test::run_trial(cfd_test::isentropic_vortex(), n, 40);
+  return cfd_test::run_map_trial(problem, n);
+}
+
+template <typename Enum, std::size_t N>
+std::string name_of(const cfd_test::Named<Enum> (&names)[N], Enum value) {
+  for (const auto& named : names)
+    if (named.value == value) return named.name;
+  return "?";
+}
+
+std::string label(const std::string& problem, const cfd::Numerics& n) {
+  return problem + " " + name_of(cfd_test::kFluxes, n.flux) + " " +
+         name_of(cfd_test::kReconstructions, n.reconstruction) + " " +
+         name_of(cfd_test::kIntegrators, n.time_integrator) + " CFL " +
+         std::to_string(n.cfl).substr(0, 4);
 }
 
 void print(const std::string& label, const SchemeTrial& t) {
@@ -47,40 +62,70 @@ void print(const std::string& label, const SchemeTrial& t) {
 const char* const kProblems[] = {"sod", "moving_shock", "isentropic_vortex"};
 const char* const k1dProblems[] = {"sod", "moving_shock"};
 
-TEST(FirstOrderForwardEuler, MonotoneFluxesAreStableUpToCflOne) {
+// Sod's exact profile is monotone in each wave: a TV above it is a new oscillation. The moving
+// shock's TV excess has a floor from the start-up of the initial jump (3-5 % at CFL 0.1), which
+// CFL 1 must not raise.
+TEST(FirstOrderForwardEuler, NoSpuriousOscillationsUpToCflOne) {
   for (const FluxScheme flux : {FluxScheme::rusanov, FluxScheme::hllc})
     for (const char* problem : k1dProblems) {
-      const SchemeTrial t =
-          trial(problem, numerics(flux, Reconstruction::first_order, TimeIntegrator::euler, 1.0));
-      const SchemeTrial small =
-          trial(problem, numerics(flux, Reconstruction::first_order, TimeIntegrator::euler, 0.1));
-      print(std::string(problem) + (flux == FluxScheme::hllc ? " hllc" : " rusanov") + " CFL 1", t);
+      const auto n = [flux](double cfl) {
+        return numerics(flux, Reconstruction::first_order, TimeIntegrator::euler, cfl);
+      };
+      const SchemeTrial t = trial(problem, n(1.0)), small = trial(problem, n(0.1));
+      print(label(problem, n(1.0)), t);
       ASSERT_TRUE(t.completed) << problem;
-      EXPECT_LT(t.tv_excess, 0.05) << problem;  // no new extrema beyond round-off-level wiggles
+      if (std::string(problem) == "sod") {
+        EXPECT_LT(t.tv_excess, 0.01);  // HLLC at CFL 1.1: 0.024
+      } else {
+        EXPECT_LE(t.tv_excess, small.tv_excess) << problem;
+      }
       // Less numerical diffusion at larger steps: the error falls towards CFL 1.
       EXPECT_LT(t.l1_rho, small.l1_rho) << problem;
     }
 }
 
-TEST(FirstOrderForwardEuler, RusanovLosesStabilityJustAboveCflOne) {
+TEST(FirstOrderForwardEuler, RusanovFailsJustAboveCflOne) {
   for (const char* problem : kProblems) {
-    const SchemeTrial t = trial(problem, numerics(FluxScheme::rusanov, Reconstruction::first_order,
-                                                  TimeIntegrator::euler, 1.1));
-    print(std::string(problem) + " rusanov first order euler CFL 1.1", t);
-    EXPECT_FALSE(t.completed) << problem;
+    const auto n = [](double cfl) {
+      return numerics(FluxScheme::rusanov, Reconstruction::first_order, TimeIntegrator::euler, cfl);
+    };
+    const SchemeTrial at_one = trial(problem, n(1.0)), above = trial(problem, n(1.1));
+    print(label(problem, n(1.0)), at_one);
+    print(label(problem, n(1.1)), above);
+    EXPECT_TRUE(at_one.completed) << problem;
+    EXPECT_TRUE(above.unphysical) << problem;  // stopped by the solver's own check, not a crash
   }
+}
+
+// The case file warns about euler + MUSCL above CFL 0.2: every flux and limiter holds there.
+TEST(MusclForwardEuler, StableAtCflPointTwoWithEveryFluxAndLimiter) {
+  for (const FluxScheme flux : {FluxScheme::slau2, FluxScheme::hllc, FluxScheme::rusanov})
+    for (const Reconstruction limiter :
+         {Reconstruction::muscl_minmod, Reconstruction::muscl_van_leer})
+      for (const char* problem : kProblems) {
+        const auto n = [&](double cfl) {
+          return numerics(flux, limiter, TimeIntegrator::euler, cfl);
+        };
+        const SchemeTrial t = trial(problem, n(0.2)), small = trial(problem, n(0.1));
+        print(label(problem, n(0.2)), t);
+        ASSERT_TRUE(t.completed) << label(problem, n(0.2));
+        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << label(problem, n(0.2));
+        if (std::string(problem) != "isentropic_vortex") {
+          EXPECT_LT(t.tv_excess, 0.1) << label(problem, n(0.2));  // measured <= 0.052
+        }
+      }
 }
 
 TEST(MusclForwardEuler, IsNotStableAtCflHalfWhereRk3Is) {
   for (const char* problem : kProblems) {
-    const auto run = [problem](TimeIntegrator integrator) {
-      return trial(problem,
-                   numerics(FluxScheme::slau2, Reconstruction::muscl_minmod, integrator, 0.5));
+    const auto n = [](TimeIntegrator integrator) {
+      return numerics(FluxScheme::slau2, Reconstruction::muscl_minmod, integrator, 0.5);
     };
-    const SchemeTrial euler = run(TimeIntegrator::euler), rk3 = run(TimeIntegrator::rk3);
-    print(std::string(problem) + " slau2 muscl_minmod euler CFL 0.5", euler);
-    print(std::string(problem) + " slau2 muscl_minmod rk3 CFL 0.5", rk3);
-    ASSERT_TRUE(rk3.completed);
+    const SchemeTrial euler = trial(problem, n(TimeIntegrator::euler));
+    const SchemeTrial rk3 = trial(problem, n(TimeIntegrator::rk3));
+    print(label(problem, n(TimeIntegrator::euler)), euler);
+    print(label(problem, n(TimeIntegrator::rk3)), rk3);
+    ASSERT_TRUE(rk3.completed) << problem;
     if (!euler.completed) continue;  // failed outright: unstable
     EXPECT_GT(euler.l1_rho, 3.0 * rk3.l1_rho) << problem;
     if (std::string(problem) != "isentropic_vortex") {
@@ -90,23 +135,22 @@ TEST(MusclForwardEuler, IsNotStableAtCflHalfWhereRk3Is) {
   }
 }
 
-TEST(SspRk3, EveryFluxAndReconstructionRunsUpToCflOne) {
+TEST(Rk3, EveryFluxAndReconstructionRunsUpToCflOne) {
   for (const FluxScheme flux : {FluxScheme::slau2, FluxScheme::hllc, FluxScheme::rusanov})
     for (const Reconstruction reconstruction :
          {Reconstruction::first_order, Reconstruction::muscl_minmod,
           Reconstruction::muscl_van_leer})
       for (const char* problem : kProblems) {
-        const SchemeTrial t =
-            trial(problem, numerics(flux, reconstruction, TimeIntegrator::rk3, 1.0));
-        const SchemeTrial small =
-            trial(problem, numerics(flux, reconstruction, TimeIntegrator::rk3, 0.1));
-        print(std::string(problem) + " rk3 CFL 1 (flux " + std::to_string(static_cast<int>(flux)) +
-                  ", reconstruction " + std::to_string(static_cast<int>(reconstruction)) + ")",
-              t);
-        ASSERT_TRUE(t.completed) << problem;
-        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << problem;
+        const auto n = [&](double cfl) {
+          return numerics(flux, reconstruction, TimeIntegrator::rk3, cfl);
+        };
+        const SchemeTrial t = trial(problem, n(1.0)), small = trial(problem, n(0.1));
+        print(label(problem, n(1.0)), t);
+        ASSERT_TRUE(t.completed) << label(problem, n(1.0));
+        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << label(problem, n(1.0));
         if (std::string(problem) != "isentropic_vortex") {
-          EXPECT_LT(t.tv_excess, 0.15) << problem;
+          // At most 0.128 (SLAU2 + MUSCL-minmod on the moving shock; 0.33 at CFL 1.1).
+          EXPECT_LT(t.tv_excess, 0.15) << label(problem, n(1.0));
         }
       }
 }

@@ -24,16 +24,24 @@ PLOT = ROOT / "scripts" / "plot_shock_curtain.py"
 UPF_FACTOR = 1.25  # the variant's upstream front runs this much ahead of the reference's
 
 
-def synthetic_run(directory, dem_seconds, upf_factor=1.0):
+def edit_column(path, column, edit):
+    """Replaces a column of a CSV written by write_run with edit(column values)."""
+    with open(path) as f:
+        header = f.readline().strip()
+    table = np.loadtxt(path, delimiter=",", skiprows=1)
+    k = header.split(",").index(column)
+    table[:, k] = edit(table[:, k])
+    np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.10e")
+
+
+def synthetic_run(directory, dem_seconds, upf_factor=1.0, particles_reach_p2=True):
     d = write_run(directory)
     summary = json.loads((d / "summary.json").read_text())
     summary.update(exchange_heat_after_impact=5.0e4, wall_seconds_by_phase={"dem": dem_seconds})
     (d / "summary.json").write_text(json.dumps(summary))
-    with open(d / "particles.csv") as f:
-        header = f.readline().strip()
-    table = np.loadtxt(d / "particles.csv", delimiter=",", skiprows=1)
-    table[:, header.split(",").index("upf")] *= upf_factor
-    np.savetxt(d / "particles.csv", table, delimiter=",", header=header, comments="", fmt="%.10e")
+    edit_column(d / "particles.csv", "upf", lambda upf: upf_factor * upf)
+    if not particles_reach_p2:  # as without alpha_g feedback: alpha_g at P2 stays 1
+        edit_column(d / "probes.csv", "P2_alpha_g", np.ones_like)
     subprocess.run([sys.executable, str(PLOT), str(d)], check=True, capture_output=True)
     return d
 
@@ -44,6 +52,7 @@ class Report(unittest.TestCase):
         cls.tmp = Path(tempfile.mkdtemp(prefix="test_model_sensitivity_"))
         synthetic_run(cls.tmp / "reference", 2.0)
         synthetic_run(cls.tmp / "heat_off", 1.5, UPF_FACTOR)
+        synthetic_run(cls.tmp / "alpha_g_off", 1.8, particles_reach_p2=False)
         cls.proc = subprocess.run([sys.executable, str(SCRIPT), "--out", str(cls.tmp), "--report-only"],
                                   capture_output=True, text=True)
         with open(cls.tmp / "model_sensitivity.csv") as f:
@@ -64,7 +73,7 @@ class Report(unittest.TestCase):
         self.assertTrue((self.tmp / "model_sensitivity.png").stat().st_size > 10000)
 
     def test_csv_holds_the_measured_numbers(self):
-        self.assertEqual(set(self.rows), {"reference", "heat_off"})
+        self.assertEqual(set(self.rows), {"reference", "heat_off", "alpha_g_off"})
         ref = self.rows["reference"]
         self.assertEqual(float(ref["p_P2_transmitted_xt_2ms_Pa"]), self.numbers["p_P2_transmitted_xt_2ms_Pa"])
         self.assertEqual(float(ref["t_particles_at_P2_s"]), self.numbers["t_particles_at_P2_s"])
@@ -80,6 +89,11 @@ class Report(unittest.TestCase):
         # Column 4 is the UPF at 4 ms, which the paper gives only as a figure.
         self.assertIn(f"({100 * (UPF_FACTOR - 1):+.0f} %)", self.cells("heat_off")[3])
         self.assertNotIn("%", self.cells("reference")[3])
+
+    def test_a_run_whose_particles_never_reach_p2(self):
+        # Column 3 is the particles' arrival at P2: no number, no difference.
+        self.assertEqual(self.rows["alpha_g_off"]["t_particles_at_P2_s"], "")  # an empty CSV field
+        self.assertEqual(self.cells("alpha_g_off")[2], "—")
 
     def test_unknown_variant_is_refused(self):
         proc = subprocess.run([sys.executable, str(SCRIPT), "--out", str(self.tmp), "--only", "no_such"],

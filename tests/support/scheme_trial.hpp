@@ -2,7 +2,8 @@
 // One run of a gas scheme at one CFL number on a problem with an exact solution: did it finish,
 // how far it ends from the exact solution, how much it oscillates, what it cost. Shared by the
 // scheme map (bench/scheme_map.cpp) and the test of its stability limits
-// (tests/cfd/test_stability_limits.cpp). Serial (one MPI rank).
+// (tests/cfd/test_stability_limits.cpp). Serial: the runs index the whole grid, so they refuse
+// more than one MPI rank.
 
 #include <mpi.h>
 
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "cfd/gas_model.hpp"
@@ -19,9 +21,26 @@
 
 namespace cfd_test {
 
+// The schemes of the map, with the names the case file gives them.
+template <typename Enum>
+struct Named {
+  const char* name;
+  Enum value;
+};
+constexpr Named<cfd::FluxScheme> kFluxes[] = {{"slau2", cfd::FluxScheme::slau2},
+                                              {"hllc", cfd::FluxScheme::hllc},
+                                              {"rusanov", cfd::FluxScheme::rusanov}};
+constexpr Named<cfd::Reconstruction> kReconstructions[] = {
+    {"first_order", cfd::Reconstruction::first_order},
+    {"muscl_minmod", cfd::Reconstruction::muscl_minmod},
+    {"muscl_van_leer", cfd::Reconstruction::muscl_van_leer}};
+constexpr Named<cfd::TimeIntegrator> kIntegrators[] = {{"rk3", cfd::TimeIntegrator::rk3},
+                                                       {"euler", cfd::TimeIntegrator::euler}};
+
 struct SchemeTrial {
   bool completed = false;
-  std::string failure;  // why not (the solver's message), empty if completed
+  bool unphysical = false;  // stopped by the solver's unphysical-state check
+  std::string failure;      // why not completed (the solver's message), empty if completed
   double l1_rho = std::numeric_limits<double>::quiet_NaN();  // L1(rho - rho_exact) per unit size
   // 1-D only: TV(rho) / TV(rho_exact at the cell centres) - 1; > 0 means spurious oscillations.
   double tv_excess = std::numeric_limits<double>::quiet_NaN();
@@ -32,23 +51,28 @@ struct SchemeTrial {
 
 namespace detail {
 
-// Advances to t_end; a run whose step count grows beyond 20x that of its first time step (the
-// sound speed blowing up) is stopped as failed rather than left to crawl.
+// Advances to t_end. A run whose stable time step falls below 1/20 of its first (the wave
+// speeds blowing up) is stopped as failed rather than left to crawl.
 inline void advance_to(cfd::GasSolver& solver, double t_end, SchemeTrial& trial) {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks != 1) throw std::runtime_error("scheme trials run on one MPI rank");
   const auto start = std::chrono::steady_clock::now();
   const double first_dt = solver.stable_time_step();
-  const long step_limit = 20 * static_cast<long>(std::ceil(t_end / first_dt)) + 100;
   try {
     while (solver.time() < t_end * (1.0 - 1e-14)) {
-      const double dt = std::min(solver.stable_time_step(), t_end - solver.time());
-      if (!(dt > 0.0) || ++trial.steps > step_limit) {
-        trial.failure = "time step collapsed at t = " + std::to_string(solver.time());
+      const double stable_dt = solver.stable_time_step();
+      if (!(stable_dt > first_dt / 20.0)) {
+        trial.failure =
+            "time step fell below 1/20 of the first at t = " + std::to_string(solver.time());
         break;
       }
-      solver.advance(dt);
+      solver.advance(std::min(stable_dt, t_end - solver.time()));
+      ++trial.steps;
     }
     trial.completed = trial.failure.empty();
   } catch (const cfd::UnphysicalState& error) {
+    trial.unphysical = true;
     trial.failure = error.what();
   }
   trial.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -89,7 +113,7 @@ inline SchemeTrial run_trial(const RiemannProblem& problem, const cfd::Numerics&
     if (i > 0) tv += std::abs(rho - previous), tv_exact += std::abs(exact - previous_exact);
     previous = rho, previous_exact = exact;
   }
-  trial.l1_rho = l1;
+  trial.l1_rho = l1 / (problem.x_max - problem.x_min);
   trial.tv_excess = tv / tv_exact - 1.0;
   if (!std::isfinite(l1)) trial.completed = false, trial.failure = "non-finite density";
   return trial;
@@ -117,6 +141,15 @@ inline SchemeTrial run_trial(const SmoothProblem& problem, const cfd::Numerics& 
   trial.l1_rho = l1;
   if (!std::isfinite(l1)) trial.completed = false, trial.failure = "non-finite density";
   return trial;
+}
+
+/// The scheme map's problems on its grids: "sod" and "moving_shock" on 400 cells,
+/// "isentropic_vortex" on 40 x 40.
+inline SchemeTrial run_map_trial(const std::string& problem, const cfd::Numerics& numerics) {
+  if (problem == "sod") return run_trial(sod(), numerics, 400);
+  if (problem == "moving_shock") return run_trial(moving_shock(), numerics, 400);
+  if (problem == "isentropic_vortex") return run_trial(isentropic_vortex(), numerics, 40);
+  throw std::invalid_argument("scheme map: unknown problem '" + problem + "'");
 }
 
 }  // namespace cfd_test

@@ -42,26 +42,33 @@ def main(build):
         data = reduced_scene.make_curtain(root)
 
         def run(name, *switches):
-            out = os.path.join(root, name)
-            return reduced_scene.run(build, data, out, T_END, switches), out
+            return reduced_scene.run(build, data, os.path.join(root, name), T_END, switches)
 
-        (base, base_probes, base_particles), _ = run("base")
-        (no_heat, _, no_heat_particles), _ = run("heat_off", "dem.variables.heat=off")
-        (no_pgrad, _, _), _ = run("pressure_gradient_off", "dem.variables.pressure_gradient=off")
-        (no_pgrad_alpha, _, _), _ = run("pressure_gradient_off_alpha_g_feedback_off",
-                                        "dem.variables.pressure_gradient=off", "dem.alpha_g_feedback=false")
-        (no_psi, _, _), _ = run("volume_fraction_off", "dem.variables.volume_fraction=off")
-        (clift_gauvin, _, _), _ = run("clift_gauvin", "dem.variables.drag_law=clift_gauvin")
-        (schiller_naumann, _, _), _ = run("schiller_naumann", "dem.variables.drag_law=schiller_naumann")
-        contact_runs = {model: run(model, f"dem.variables.contact={model}")[0] for model in ("hertz", "hooke")}
+        def stderr_of(name, *switches):
+            return subprocess.run(reduced_scene.command(build, data, os.path.join(root, name), 1e-5, switches),
+                                  capture_output=True, text=True).stderr
 
-        warning_on = subprocess.run(reduced_scene.command(build, data, os.path.join(root, "w1"), 1e-5,
-                                                          ["dem.variables.pressure_gradient=off"]),
-                                    capture_output=True, text=True)
+        base, base_probes, base_particles = run("base")
+        no_heat, _, no_heat_particles = run("heat_off", "dem.variables.heat=off")
+        no_pgrad, _, _ = run("pressure_gradient_off", "dem.variables.pressure_gradient=off")
+        no_pgrad_alpha, _, _ = run("pressure_gradient_off_alpha_g_feedback_off",
+                                   "dem.variables.pressure_gradient=off", "dem.alpha_g_feedback=false")
+        no_psi, _, _ = run("volume_fraction_off", "dem.variables.volume_fraction=off")
+        cap_half, _, _ = run("phi_cap_0.5", "dem.variables.phi_cap=0.5")
+        clift_gauvin, _, _ = run("clift_gauvin", "dem.variables.drag_law=clift_gauvin")
+        schiller_naumann, _, _ = run("schiller_naumann", "dem.variables.drag_law=schiller_naumann")
+        contact_runs = {model: run(model, f"dem.variables.contact={model}") for model in ("hertz", "hooke")}
+
+        warnings = {"pgrad off": stderr_of("w1", "dem.variables.pressure_gradient=off"),
+                    "base": stderr_of("w2"),
+                    "pgrad and alpha_g feedback off": stderr_of("w3", "dem.variables.pressure_gradient=off",
+                                                                "dem.alpha_g_feedback=false")}
         bad = subprocess.run(reduced_scene.command(build, data, os.path.join(root, "bad"), T_END,
                                                    ["dem.variables.heat=maybe"]), capture_output=True, text=True)
 
     drag = base["exchange_drag_impulse_x"]
+    ok &= check(bool(np.all(base_particles["n"] == base_particles["n"][0])),
+                f"no parcel leaves the tube in {T_END * 1e3:g} ms ({base_particles['n'][0]:.0f} parcels)")
     # heat off: no heat exchanged, no temperature, the gas energy still closes.
     ok &= check(base["exchange_heat"] > 0 and no_heat["exchange_heat"] == 0.0,
                 f"heat off: exchanged heat {no_heat['exchange_heat']} J/m (on: {base['exchange_heat']:.4e})")
@@ -81,8 +88,9 @@ def main(build):
     ok &= check(abs(gain - paid) <= FRICTION_TOLERANCE * paid,
                 f"pressure gradient off: parcel momentum gain {gain:.5e} = drag impulse {paid:.5e} N s/m "
                 f"(within {100 * FRICTION_TOLERANCE} %)")
-    ok &= check("no gas/pressure_gradient fix while dem.alpha_g_feedback = true" in warning_on.stderr,
-                "pressure gradient off with alpha_g feedback: warned that momentum is not conserved")
+    warned = {name: "no gas/pressure_gradient fix" in text for name, text in warnings.items()}
+    ok &= check(warned == {"pgrad off": True, "base": False, "pgrad and alpha_g feedback off": False},
+                f"warned that momentum is not conserved only without the fix and with alpha_g feedback: {warned}")
     # ... and without alpha_g in the gas equations the gas pays that impulse: momentum closes.
     gain, source = parcel_momentum_gain(no_pgrad_alpha), no_pgrad_alpha["gas_source_momentum_x"]
     ok &= check(abs(gain + source) <= FRICTION_TOLERANCE * gain,
@@ -90,29 +98,34 @@ def main(build):
     residual = gas_budget_residual(no_pgrad_alpha, "momentum_x")
     ok &= check(abs(residual) < 1e-10, f"... gas x-momentum budget closes, residual {residual:.1e} of the inflow")
 
-    # Drag laws and the volume-fraction factor: Psi >= 1, Parmar's compressibility correction
-    # raises Phi above its M -> 0 limit at these Re (1e4) and M (< 0.8), and Schiller-Naumann
-    # lacks the rise of C_D above Re ~ 1e3 (C_D 0.20 against 0.42 at Re = 1e4).
+    # Drag laws and the volume-fraction factor: Psi >= 1 and grows with the cap where the curtain
+    # is denser than the cap; Parmar's compressibility correction raises Phi above its M -> 0
+    # limit at these Re (1e4) and M (< 0.8); Schiller-Naumann, taken beyond its range (Re < 1e3),
+    # keeps falling where Clift-Gauvin's C_D rises again (0.20 against 0.42 at Re = 1e4). The
+    # bounds leave the contact-order spread (below 4e-4, the contact models below) far behind.
     for name, s, low, high in (("volume_fraction off", no_psi, 0.5, 0.9),
-                               ("clift_gauvin", clift_gauvin, 0.98, 0.9999),
+                               ("phi_cap 0.5", cap_half, 1.001, 1.5),
+                               ("clift_gauvin", clift_gauvin, 0.98, 0.998),
                                ("schiller_naumann", schiller_naumann, 0.6, 0.9)):
         ratio = s["exchange_drag_impulse_x"] / drag
         ok &= check(low < ratio < high, f"{name}: drag impulse {ratio:.4f} x that of ling with Psi "
                                         f"(expected in ({low}, {high}))")
 
     # Contact models: in 2 ms of this dilute curtain the contacts hardly touch the gas or the drag,
-    # but they are LIGGGHTS' other models (the runs differ).
-    late = (base_probes["t"] - base["t_impact"]) > 1.5e-3
-    p2 = np.median(base_probes["P2_p"][late])
+    # but they are LIGGGHTS' other models (the runs differ, from each other too).
+    def late_p2(s, probes):
+        return np.median(probes["P2_p"][probes["t"] - s["t_impact"] > 1.5e-3])
+
+    p2 = late_p2(base, base_probes)
     for model, (s, probes, particles) in contact_runs.items():
-        p2_model = np.median(probes["P2_p"][late])
+        p2_model = late_p2(s, probes)
         ratio = s["exchange_drag_impulse_x"] / drag
-        ok &= check(abs(p2_model / p2 - 1) < 1e-3 and abs(ratio - 1) < 5e-3,
+        ok &= check(abs(p2_model / p2 - 1) < 1e-3 and abs(ratio - 1) < 2e-3,
                     f"contact {model}: P2 pressure {p2_model / p2 - 1:+.1e}, drag impulse {ratio - 1:+.1e} "
-                    f"relative to hooke/stiffness (within 1e-3, 5e-3)")
-        ok &= check(not np.array_equal(particles["dpf"], base_particles["dpf"]) or
-                    not np.array_equal(particles["u_mean"], base_particles["u_mean"]),
-                    f"contact {model}: the parcels moved otherwise than with hooke/stiffness")
+                    f"relative to hooke/stiffness (within 1e-3, 2e-3)")
+    u_mean = [base_particles["u_mean"]] + [particles["u_mean"] for _, _, particles in contact_runs.values()]
+    distinct = all(not np.array_equal(u, w) for i, u in enumerate(u_mean) for w in u_mean[i + 1:])
+    ok &= check(distinct, "hooke/stiffness, hertz and hooke move the parcels differently (mean velocity)")
 
     message = bad.stderr.strip().splitlines()
     ok &= check(bad.returncode == 1 and "heat_maybe" in bad.stderr,
