@@ -9,7 +9,7 @@
 #include <mpi.h>
 
 #include <cstdio>
-#include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -27,10 +27,8 @@ std::string csv_field(std::string text) {
   return text;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+// The map; returns the exit code.
+int run_map(int argc, char** argv) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   std::string out_path, only;
@@ -43,24 +41,20 @@ int main(int argc, char** argv) {
                    "scheme_map: unknown argument '%s'\nusage: %s [--out FILE.csv] "
                    "[--problem sod|moving_shock|isentropic_vortex]\n",
                    arg.c_str(), argv[0]);
-      MPI_Finalize();
       return 1;
     }
   }
   if (ranks != 1) {
     std::fprintf(stderr, "scheme_map: runs serially (got %d MPI ranks)\n", ranks);
-    MPI_Finalize();
     return 1;
   }
   if (!only.empty() && only != "sod" && only != "moving_shock" && only != "isentropic_vortex") {
     std::fprintf(stderr, "scheme_map: --problem: unknown problem '%s'\n", only.c_str());
-    MPI_Finalize();
     return 1;
   }
   FILE* out = out_path.empty() ? stdout : std::fopen(out_path.c_str(), "w");
   if (out == nullptr) {
     std::fprintf(stderr, "scheme_map: cannot open '%s' for writing\n", out_path.c_str());
-    MPI_Finalize();
     return 1;
   }
   std::fprintf(out,
@@ -86,6 +80,19 @@ int main(int argc, char** argv) {
           }
   }
   if (out != stdout) std::fclose(out);
-  MPI_Finalize();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int code = 1;
+  try {
+    code = run_map(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "scheme_map: %s\n", error.what());
+  }
+  MPI_Finalize();
+  return code;
 }
