@@ -46,6 +46,8 @@ VARIANTS = [
     ("hooke", "LIGGGHTS hooke contacts (E = 1 GPa, e = 0.73)", ["dem.variables.contact=hooke"]),
     ("refresh_per_gas_step", "drag, pressure-gradient and heat coefficients refreshed once per gas step",
      ["dem.variables.every=1000", "dem.variables.on_update=yes"]),
+    ("dem_dt_0.2us", "DEM step 0.2 us instead of 0.4 (34 steps per Table 1 contact)", ["dem.variables.dt=2e-7"]),
+    ("dem_dt_0.8us", "DEM step 0.8 us instead of 0.4 (8.6 steps per Table 1 contact)", ["dem.variables.dt=8e-7"]),
 ]
 
 # (column, heading, paper value or None, scale to the table's unit, unit)

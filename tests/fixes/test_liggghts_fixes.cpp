@@ -429,13 +429,14 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, PressureGradient, ::testing::Values(2, 3));
 // as given (not multiplied by m*), i.e. m* δ'' + η_n δ' + k_n δ = 0 during contact, m* = m/2:
 // ω0 = sqrt(k_n/m*), ζ = η_n/(2 sqrt(k_n m*)), t_c = π/(ω0 sqrt(1-ζ²)),
 // e = exp(-ζπ/sqrt(1-ζ²)) (limitForce off, so contact ends exactly at δ = 0).
-TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
-  const double m_eff = kSphereMass / 2.0;
-  const double w0 = std::sqrt(kKn / m_eff), zeta = kEtaN / (2.0 * std::sqrt(kKn * m_eff));
-  const double t_contact = kPi / (w0 * std::sqrt(1.0 - zeta * zeta));
-  const double e_expected = std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta));
-  const double dt = t_contact / 2000.0, v0 = 1.0, gap = 2e-6;
+struct Collision {
+  double restitution, contact_time;
+};
 
+// Two parcels meeting head-on at +-v0 with time step dt: the restitution coefficient and the
+// contact time (the crossings of zero overlap, interpolated within the step).
+Collision head_on_collision(double dt, double v0) {
+  const double gap = 2e-6;
   Dem dem(MPI_COMM_WORLD);
   dem.cmds(preamble(3, 0.005, dt));
   for (const auto& l : parcel(1, -kRadius - gap, 0.0, 0.0, v0, 0.0)) dem.cmd(l);
@@ -451,20 +452,44 @@ TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
     dem.cmd("run 1 pre no post no");
     t += dt;
     const double now = overlap();
-    // Linear interpolation of the crossing of δ = 0 inside the step.
     if (t_start < 0.0 && previous < 0.0 && now >= 0.0) t_start = t - dt * now / (now - previous);
     if (t_start >= 0.0 && previous > 0.0 && now <= 0.0) t_end = t - dt * now / (now - previous);
     previous = now;
   }
-  ASSERT_GT(t_start, 0.0);
-  ASSERT_GT(t_end, t_start);
+  EXPECT_GT(t_start, 0.0);
+  EXPECT_GT(t_end, t_start);
   dem.cmd("run 10 pre no post no");
   const auto v = dem.velocities();
-  const double e = (v[3] - v[0]) / (2.0 * v0);
-  EXPECT_NEAR(e, e_expected, 2e-3 * e_expected) << "analytic e = " << e_expected;
-  EXPECT_NEAR(t_end - t_start, t_contact, 2e-3 * t_contact) << "analytic t_c = " << t_contact;
-  EXPECT_NEAR(e_expected, 0.729, 0.001);  // Table 1's constants give e ≈ 0.73, t_c ≈ 6.8 µs
-  EXPECT_NEAR(t_contact, 6.84e-6, 0.02e-6);
+  return {(v[3] - v[0]) / (2.0 * v0), t_end - t_start};
+}
+
+// The analytic linear spring-dashpot of Table 1's constants.
+Collision linear_spring_dashpot() {
+  const double m_eff = kSphereMass / 2.0;
+  const double w0 = std::sqrt(kKn / m_eff), zeta = kEtaN / (2.0 * std::sqrt(kKn * m_eff));
+  return {std::exp(-zeta * kPi / std::sqrt(1.0 - zeta * zeta)),
+          kPi / (w0 * std::sqrt(1.0 - zeta * zeta))};
+}
+
+TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
+  const Collision exact = linear_spring_dashpot();
+  const Collision c = head_on_collision(exact.contact_time / 2000.0, 1.0);
+  EXPECT_NEAR(c.restitution, exact.restitution, 2e-3 * exact.restitution)
+      << "analytic e = " << exact.restitution;
+  EXPECT_NEAR(c.contact_time, exact.contact_time, 2e-3 * exact.contact_time)
+      << "analytic t_c = " << exact.contact_time;
+  EXPECT_NEAR(exact.restitution, 0.729, 0.001);  // Table 1's constants: e = 0.73, t_c = 6.8 us
+  EXPECT_NEAR(exact.contact_time, 6.84e-6, 0.02e-6);
+}
+
+// The validation scene's DEM step, 0.4 us (cases/shock_curtain/in.curtain), resolves the contact:
+// 17 steps per contact. Measured: e = 0.7258 against 0.7289, t_c 1.1 % short (13 Dec 2026); with
+// 4 steps per contact (1.6 us) e = 0.7271 and t_c 6.3 % short.
+TEST(HeadOnCollision, TheSceneTimeStepResolvesTheContact) {
+  const Collision exact = linear_spring_dashpot();
+  const Collision scene = head_on_collision(4e-7, 1.0);
+  EXPECT_NEAR(scene.restitution, exact.restitution, 0.01 * exact.restitution);
+  EXPECT_NEAR(scene.contact_time, exact.contact_time, 0.02 * exact.contact_time);
 }
 
 // ---- accumulated exchange ---------------------------------------------------------------------
