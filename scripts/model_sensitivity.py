@@ -33,6 +33,8 @@ VARIANTS = [
     ("reference", "the scene's models: Ling drag with Psi (cap 0.3), pressure gradient, Gunn heat, Table 1 "
      "hooke/stiffness, coefficients refreshed every DEM step", []),
     ("psi_off", "volume-fraction factor off (Psi = 1)", ["dem.variables.volume_fraction=off"]),
+    ("psi_cap_0.1", "Psi with phi capped at 0.1 instead of 0.3", ["dem.variables.phi_cap=0.1"]),
+    ("psi_cap_0.2", "Psi with phi capped at 0.2 instead of 0.3", ["dem.variables.phi_cap=0.2"]),
     ("psi_cap_0.5", "Psi with phi capped at 0.5 instead of 0.3", ["dem.variables.phi_cap=0.5"]),
     ("clift_gauvin", "drag without the compressibility correction (Phi at M = 0)",
      ["dem.variables.drag_law=clift_gauvin"]),
