@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -172,13 +173,16 @@ void DemCoupling::find_fixes() {
                              "' has no gas/field/external fix: the parcels cannot see the gas");
   // With alpha_g in the gas equations the gas already feels -alpha_g grad p, the rest of -grad p
   // being the parcels' -V_p grad p: without the fix that share is lost (docs/coupling.md).
-  if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback &&
-      solver_.rank() == 0)
-    std::cerr << "cfddem: warning: LIGGGHTS script '" << settings_.script
-              << "' has no gas/pressure_gradient fix while dem.alpha_g_feedback = true: the gas "
-                 "feels alpha_g grad p, the parcels not their share V_p grad p, so gas + parcel "
-                 "momentum is not conserved (dem.alpha_g_feedback = false is the consistent model "
-                 "without it)\n";
+  if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback)
+    warn("LIGGGHTS script '" + settings_.script +
+         "' has no gas/pressure_gradient fix while dem.alpha_g_feedback = true: the gas feels "
+         "alpha_g grad p, the parcels not their share V_p grad p, so gas + parcel momentum is not "
+         "conserved (dem.alpha_g_feedback = false is the consistent model without it)");
+}
+
+void DemCoupling::warn(const std::string& text) {
+  warnings_.push_back(text);
+  if (solver_.rank() == 0) std::cerr << "cfddem: warning: " << text << "\n";
 }
 
 void DemCoupling::check_resolution() const {
@@ -318,12 +322,15 @@ void DemCoupling::alpha_g_from_parcel_volume() {
       alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
     }
   MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
-  if (clamped > 0 && clamped_cell_steps_ == 0 && solver_.rank() == 0)
-    std::fprintf(stderr,
-                 "cfddem: warning: t = %.6e s: alpha_g below the close-packing limit %.3f in %ld "
-                 "cells, held at the limit (warned once; summary.json counts "
-                 "alpha_g_clamped_cell_steps)\n",
-                 solver_.time(), settings_.alpha_g_min, clamped);
+  if (clamped > 0 && clamped_cell_steps_ == 0) {
+    std::ostringstream text;
+    text << "t = " << std::scientific << std::setprecision(6) << solver_.time()
+         << " s: alpha_g below the close-packing limit " << std::fixed << std::setprecision(3)
+         << settings_.alpha_g_min << " in " << clamped
+         << " cells, held at the limit (warned once; summary.json counts "
+            "alpha_g_clamped_cell_steps)";
+    warn(text.str());
+  }
   clamped_cell_steps_ += clamped;
 }
 

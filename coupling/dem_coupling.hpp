@@ -96,6 +96,8 @@ class DemCoupling {
   long dem_steps() const { return dem_steps_; }
   /// Cells x coupled steps in which alpha_g was held at alpha_g_min.
   long alpha_g_clamped_cell_steps() const { return clamped_cell_steps_; }
+  // The warnings printed so far (on rank 0, each once), for summary.json.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   CouplingTimers timers() const;
   /// Parcel dumps through LIGGGHTS' own dump command.
   void write_dump_every(long dem_steps);
@@ -104,6 +106,8 @@ class DemCoupling {
   void write_parcel_snapshot(const std::string& path) const;
 
  private:
+  // Records `text` and prints it as a warning on rank 0.
+  void warn(const std::string& text);
   void find_fixes();
   void check_resolution() const;
   void align_decomposition();
@@ -135,6 +139,7 @@ class DemCoupling {
   ExchangeTotals totals_;
   CouplingTimers timers_;
   long dem_steps_ = 0, clamped_cell_steps_ = 0;
+  std::vector<std::string> warnings_;
   std::vector<double> initial_y_by_id_;
 };
 

@@ -44,7 +44,9 @@ class Run::Impl {
  public:
   Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
        MPI_Comm comm)
-      : settings_(std::move(settings)), solver_(gas_case.solver, comm) {
+      : settings_(std::move(settings)),
+        solver_(gas_case.solver, comm),
+        warnings_(gas_case.warnings) {
     cfd::run_collectively(comm, [&] {
       if (solver_.rank() == 0) prepare_output_directory(settings_.output_dir);
     });
@@ -266,6 +268,9 @@ class Run::Impl {
     const cfd::GasTimers& timers = solver_.timers();
     JsonSummary summary;
     summary.add("status", status);
+    std::vector<std::string> warnings = warnings_;
+    if (dem_) warnings.insert(warnings.end(), dem_->warnings().begin(), dem_->warnings().end());
+    summary.add_strings("warnings", warnings);
     summary.add("wall_seconds", wall_seconds_);
     summary.add("cfd_steps", solver_.steps());
     summary.add("cells", static_cast<long>(cells));
@@ -369,6 +374,7 @@ class Run::Impl {
 
   RunSettings settings_;
   cfd::GasSolver solver_;
+  std::vector<std::string> warnings_;  // the case file's (printed by main)
   std::unique_ptr<coupling::DemCoupling> dem_;
   std::unique_ptr<cfd::ProbeRecorder> probes_;
   std::unique_ptr<cfd::FieldWriter> fields_;

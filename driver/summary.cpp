@@ -48,6 +48,12 @@ void JsonSummary::add(const std::string& key,
   entries_.emplace_back(key, text + "}");
 }
 
+void JsonSummary::add_strings(const std::string& key, const std::vector<std::string>& strings) {
+  std::string text = "[";
+  for (size_t k = 0; k < strings.size(); ++k) text += (k ? ", " : "") + json_string(strings[k]);
+  entries_.emplace_back(key, text + "]");
+}
+
 void JsonSummary::write(const std::string& path) const {
   std::ofstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot open for writing");

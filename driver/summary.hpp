@@ -14,6 +14,8 @@ class JsonSummary {
   void add(const std::string& key, const std::string& value);
   /// A nested object of numbers, e.g. the wall-time split.
   void add(const std::string& key, const std::vector<std::pair<std::string, double>>& object);
+  /// An array of strings, e.g. the warnings.
+  void add_strings(const std::string& key, const std::vector<std::string>& strings);
   void write(const std::string& path) const;
 
  private:

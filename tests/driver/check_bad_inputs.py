@@ -8,6 +8,7 @@ usage: check_bad_inputs.py --cfddem EXE --mpiexec MPIEXEC --workdir DIR
 
 import argparse
 import concurrent.futures
+import json
 import os
 import re
 import shutil
@@ -229,9 +230,11 @@ def main():
     shutil.rmtree(args.workdir, ignore_errors=True)
     os.makedirs(args.workdir)
 
+    def directory_of(number, name):
+        return os.path.join(args.workdir, f"{number:02d}_" + re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_"))
+
     def run(number, name, text, arguments, ranks):
-        label = re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_")
-        directory = os.path.join(args.workdir, f"{number:02d}_{label}")
+        directory = directory_of(number, name)
         os.makedirs(directory)
         case_path = os.path.join(directory, "case.toml")
         with open(case_path, "w") as f:
@@ -284,6 +287,11 @@ def main():
         problems = [f"exit code {code}, expected 0"] if code != 0 else []
         problems += [f"output lacks {s!r}" for s in present if s not in output]
         problems += [f"output has {s!r}" for s in absent if s in output]
+        with open(os.path.join(directory_of(number, name), "out", "summary.json")) as f:
+            recorded = " | ".join(json.load(f)["warnings"])
+        problems += [f"summary.json warnings lack {s!r}" for s in present if s not in recorded]
+        if not present and recorded:
+            problems.append(f"summary.json records warnings: {recorded}")
         print(f"{name:42} {str(code):>4}  {'ok' if not problems else '; '.join(problems)}")
         if problems:
             failures.append(f"{name}: {'; '.join(problems)}\n    output: {output.strip()}")

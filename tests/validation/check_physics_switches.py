@@ -91,6 +91,8 @@ def main(build):
     warned = {name: "no gas/pressure_gradient fix" in text for name, text in warnings.items()}
     ok &= check(warned == {"pgrad off": True, "base": False, "pgrad and alpha_g feedback off": False},
                 f"warned that momentum is not conserved only without the fix and with alpha_g feedback: {warned}")
+    recorded = [any("no gas/pressure_gradient fix" in w for w in s["warnings"]) for s in (no_pgrad, base)]
+    ok &= check(recorded == [True, False], f"... and summary.json records it (pgrad off, base): {recorded}")
     # ... and without alpha_g in the gas equations the gas pays that impulse: momentum closes.
     gain, source = parcel_momentum_gain(no_pgrad_alpha), no_pgrad_alpha["gas_source_momentum_x"]
     ok &= check(abs(gain + source) <= FRICTION_TOLERANCE * gain,
