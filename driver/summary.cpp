@@ -18,13 +18,32 @@ std::string json_number(double value) {
 
 std::string json_string(const std::string& value) {
   std::string quoted = "\"";
-  for (char ch : value) {
-    if (ch == '"' || ch == '\\') quoted += '\\';
-    if (ch == '\n') {
-      quoted += "\\n";
-      continue;
+  for (const char ch : value) {
+    switch (ch) {
+      case '"':
+        quoted += "\\\"";
+        break;
+      case '\\':
+        quoted += "\\\\";
+        break;
+      case '\n':
+        quoted += "\\n";
+        break;
+      case '\t':
+        quoted += "\\t";
+        break;
+      case '\r':
+        quoted += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) {  // JSON forbids raw control characters
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(ch));
+          quoted += escaped;
+        } else {
+          quoted += ch;
+        }
     }
-    quoted += ch;
   }
   return quoted + "\"";
 }

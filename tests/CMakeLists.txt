@@ -30,7 +30,7 @@ add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE
 add_test(NAME scripts.model_sensitivity COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_model_sensitivity.py)
 
 # The reduced shock / particle-curtain scene and the physics it must show (a few seconds), and
-# what each of in.curtain's physics switches changes (thirteen runs of it, about 35 s).
+# what each of in.curtain's physics switches changes (fourteen runs of it, about 35 s).
 if(TARGET coupling)
   add_test(NAME validation.reduced_shock_curtain
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_reduced_scene.py ${CMAKE_BINARY_DIR})

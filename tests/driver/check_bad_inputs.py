@@ -287,8 +287,12 @@ def main():
         problems = [f"exit code {code}, expected 0"] if code != 0 else []
         problems += [f"output lacks {s!r}" for s in present if s not in output]
         problems += [f"output has {s!r}" for s in absent if s in output]
-        with open(os.path.join(directory_of(number, name), "out", "summary.json")) as f:
-            recorded = " | ".join(json.load(f)["warnings"])
+        try:
+            with open(os.path.join(directory_of(number, name), "out", "summary.json")) as f:
+                recorded = " | ".join(json.load(f)["warnings"])
+        except (OSError, ValueError, KeyError) as error:
+            recorded = ""
+            problems.append(f"no readable summary.json warnings: {error}")
         problems += [f"summary.json warnings lack {s!r}" for s in present if s not in recorded]
         if not present and recorded:
             problems.append(f"summary.json records warnings: {recorded}")
@@ -296,6 +300,25 @@ def main():
         if problems:
             failures.append(f"{name}: {'; '.join(problems)}\n    output: {output.strip()}")
     print(f"{len(WARNED_INPUTS)} warned inputs checked")
+    # A warning quotes the case file's path, which may hold any character: summary.json must still
+    # be valid JSON and give the path back.
+    odd = os.path.join(args.workdir, 'tab\tquote"back\\slash\x01')
+    os.makedirs(odd)
+    odd_case = os.path.join(odd, "case.toml")
+    with open(odd_case, "w") as f:
+        f.write(BASE_CASE.replace("cfl = 0.5", 'cfl = 0.5\ntime_integrator = "euler"'))
+    result = subprocess.run([args.cfddem, odd_case, "--out", os.path.join(odd, "out")], capture_output=True,
+                            text=True, timeout=TIMEOUT_SECONDS)
+    try:
+        with open(os.path.join(odd, "out", "summary.json")) as f:
+            round_trip = any(odd_case in w for w in json.load(f)["warnings"])
+    except (OSError, ValueError, KeyError) as error:
+        round_trip = False
+        print(f"summary.json unreadable: {error}")
+    print(f"{'path with control characters in a warning':42} {result.returncode:>4}  "
+          f"{'ok' if round_trip else 'summary.json does not give the path back'}")
+    if result.returncode != 0 or not round_trip:
+        failures.append("summary.json of a case whose path holds a tab, a quote, a backslash and \\x01")
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1

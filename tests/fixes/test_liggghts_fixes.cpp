@@ -429,6 +429,8 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, PressureGradient, ::testing::Values(2, 3));
 // as given (not multiplied by m*), i.e. m* δ'' + η_n δ' + k_n δ = 0 during contact, m* = m/2:
 // ω0 = sqrt(k_n/m*), ζ = η_n/(2 sqrt(k_n m*)), t_c = π/(ω0 sqrt(1-ζ²)),
 // e = exp(-ζπ/sqrt(1-ζ²)) (limitForce off, so contact ends exactly at δ = 0).
+namespace {
+
 struct Collision {
   double restitution, contact_time;
 };
@@ -471,6 +473,8 @@ Collision linear_spring_dashpot() {
           kPi / (w0 * std::sqrt(1.0 - zeta * zeta))};
 }
 
+}  // namespace
+
 TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
   const Collision exact = linear_spring_dashpot();
   const Collision c = head_on_collision(exact.contact_time / 2000.0, 1.0);
@@ -482,14 +486,20 @@ TEST(HeadOnCollision, RestitutionAndContactTimeMatchLinearSpringDashpot) {
   EXPECT_NEAR(exact.contact_time, 6.84e-6, 0.02e-6);
 }
 
-// The validation scene's DEM step, 0.4 us (cases/shock_curtain/in.curtain), resolves the contact:
-// 17 steps per contact. Measured: e = 0.7258 against 0.7289, t_c 1.1 % short (13 Dec 2026); with
-// 4 steps per contact (1.6 us) e = 0.7271 and t_c 6.3 % short.
+// The validation scene's DEM step, 0.4 us (in.curtain's `dt`), resolves the contact: 17 steps per
+// contact, restitution within 1 % and contact time within 2 % of the analytic values. Printed
+// also with 4 steps per contact (1.6 us), for docs/validation/model_sensitivity.md.
 TEST(HeadOnCollision, TheSceneTimeStepResolvesTheContact) {
   const Collision exact = linear_spring_dashpot();
-  const Collision scene = head_on_collision(4e-7, 1.0);
-  EXPECT_NEAR(scene.restitution, exact.restitution, 0.01 * exact.restitution);
-  EXPECT_NEAR(scene.contact_time, exact.contact_time, 0.02 * exact.contact_time);
+  for (const double dt : {1.6e-6, 4e-7}) {
+    const Collision c = head_on_collision(dt, 1.0);
+    std::printf("dt = %.1e s, %.1f steps per contact: e = %.4f (analytic %.4f), t_c %+.2f %%\n", dt,
+                exact.contact_time / dt, c.restitution, exact.restitution,
+                100.0 * (c.contact_time / exact.contact_time - 1.0));
+    if (dt != 4e-7) continue;
+    EXPECT_NEAR(c.restitution, exact.restitution, 0.01 * exact.restitution);
+    EXPECT_NEAR(c.contact_time, exact.contact_time, 0.02 * exact.contact_time);
+  }
 }
 
 // ---- accumulated exchange ---------------------------------------------------------------------

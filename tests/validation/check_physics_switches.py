@@ -91,8 +91,13 @@ def main(build):
     warned = {name: "no gas/pressure_gradient fix" in text for name, text in warnings.items()}
     ok &= check(warned == {"pgrad off": True, "base": False, "pgrad and alpha_g feedback off": False},
                 f"warned that momentum is not conserved only without the fix and with alpha_g feedback: {warned}")
-    recorded = [any("no gas/pressure_gradient fix" in w for w in s["warnings"]) for s in (no_pgrad, base)]
-    ok &= check(recorded == [True, False], f"... and summary.json records it (pgrad off, base): {recorded}")
+    recorded = [any("no gas/pressure_gradient fix" in w for w in s["warnings"]) for s in (no_pgrad, base, no_pgrad_alpha)]
+    ok &= check(recorded == [True, False, False],
+                f"... and summary.json records it (pgrad off, base, pgrad and alpha_g feedback off): {recorded}")
+    # The seeded curtain is denser than close packing in a few cells at the start.
+    floor = [w for w in base["warnings"] if "alpha_g below the close-packing limit" in w]
+    ok &= check(len(floor) == 1 and base["alpha_g_clamped_cell_steps"] > 0,
+                f"alpha_g floor warned once and recorded: {floor} ({base['alpha_g_clamped_cell_steps']} cell-steps)")
     # ... and without alpha_g in the gas equations the gas pays that impulse: momentum closes.
     gain, source = parcel_momentum_gain(no_pgrad_alpha), no_pgrad_alpha["gas_source_momentum_x"]
     ok &= check(abs(gain + source) <= FRICTION_TOLERANCE * gain,
