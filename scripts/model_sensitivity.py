@@ -26,6 +26,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+# The scene's probes and the paper's published numbers, where the validation plots keep them.
+from plot_shock_curtain import PAPER as PUBLISHED, PROBE_X  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 
 # (name, what it changes, cfddem --set settings). The first is the reference, the scene as committed.
@@ -54,16 +57,16 @@ VARIANTS = [
 
 # (column, heading, paper value or None, scale to the table's unit, unit)
 MEASURES = [
-    ("p_P1_reflected_plateau_Pa", "reflected at P1", 650e3, 1e-3, "kPa"),
-    ("p_P2_transmitted_xt_2ms_Pa", "transmitted (x-t, 2 ms)", 200e3, 1e-3, "kPa"),
-    ("t_particles_at_P2_s", "particles reach P2", 8.5e-3, 1e3, "ms"),
+    ("p_P1_reflected_plateau_Pa", "reflected at P1", PUBLISHED["p_reflected_P1_Pa"], 1e-3, "kPa"),
+    ("p_P2_transmitted_xt_2ms_Pa", "transmitted (x-t, 2 ms)", PUBLISHED["p_transmitted_P2_Pa"], 1e-3, "kPa"),
+    ("t_particles_at_P2_s", "particles reach P2", PUBLISHED["t_dpf_reaches_P2_s"], 1e3, "ms"),
     ("upf_4ms_m", "UPF at 4 ms", None, 1e3, "mm"),
     ("dpf_4ms_m", "DPF at 4 ms", None, 1e3, "mm"),
     ("upf_8ms_m", "UPF at 8 ms", None, 1e3, "mm"),
     ("dpf_8ms_m", "DPF at 8 ms", None, 1e3, "mm"),
-    ("drag_x_N_mean", "drag per particle", 0.01, 1e3, "mN"),
-    ("heat_W_mean", "heat per particle", 2.0, 1.0, "W"),
-    ("re_mean", "Re_p", 5e4, 1.0, ""),
+    ("drag_x_N_mean", "drag per particle", PUBLISHED["drag_x_per_particle_N"], 1e3, "mN"),
+    ("heat_W_mean", "heat per particle", PUBLISHED["heat_per_particle_W"], 1.0, "W"),
+    ("re_mean", "Re_p", PUBLISHED["re_p"], 1.0, ""),
     ("heat_to_particles_J_per_m", "heat into particles, 10 ms", None, 1e-3, "kJ/m"),
     ("wall_s", "wall", None, 1.0, "s"),
     ("dem_s", "DEM", None, 1.0, "s"),
@@ -72,7 +75,6 @@ MEASURES = [
 
 PAPER = {m[0]: m[2] for m in MEASURES if m[2] is not None}
 CHARTED = [("p_P2_transmitted_xt_2ms_Pa", "o"), ("t_particles_at_P2_s", "s")]  # (measure, marker)
-P2_X = 0.608  # m, the top-wall probe (shock_curtain.toml)
 
 
 def run_variant(out, name, settings, ranks):
@@ -163,8 +165,8 @@ def write_figure(out, rows):
         if labelled:
             cost.annotate(name, (row["dem_s"], 100 * (row[labelled] / PAPER[labelled] - 1)), fontsize=7,
                           xytext=(4, 4), textcoords="offset points")
-    fronts.axhline(1e3 * P2_X, color="k", lw=0.6, ls=":")
-    fronts.text(0.2, 1e3 * P2_X + 7, "P2", fontsize=8)
+    fronts.axhline(1e3 * PROBE_X["P2"], color="k", lw=0.6, ls=":")
+    fronts.text(0.2, 1e3 * PROBE_X["P2"] + 7, "P2", fontsize=8)
     fronts.set(xlabel="t − t_impact [ms]", ylabel="front x [mm]", title="DPF (solid) and UPF (dashed)")
     fronts.legend(fontsize=7)
     cost.axhline(0, color="k", lw=0.6)
