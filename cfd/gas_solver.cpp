@@ -145,7 +145,7 @@ void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& sta
           }
       },
       config_.gas);
-  exchange_halos();
+  exchange_halos({&rho_, &u_, &v_, &p_, &alpha_g_});
   fill_physical_boundaries();
 }
 
@@ -276,7 +276,7 @@ void GasSolver::update_primitives(double stage_time) {
   run_collectively<UnphysicalState>(comm_, [&] {
     if (!failure.empty()) throw std::runtime_error(failure);
   });
-  exchange_halos();
+  exchange_halos({&rho_, &u_, &v_, &p_, &alpha_g_});
   fill_physical_boundaries();
 }
 
@@ -296,12 +296,11 @@ std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {
   return "unphysical gas state in row " + std::to_string(j);
 }
 
-void GasSolver::exchange_halos() {
+void GasSolver::exchange_halos(std::initializer_list<std::vector<double>*> fields) {
   if (left_rank_ == MPI_PROC_NULL && right_rank_ == MPI_PROC_NULL) return;
   const double t0 = wall_seconds();
   const int rows = config_.grid.ny + 2 * G, nxl = slab_.nx_local;
-  std::array<std::vector<double>*, 5> fields = {&rho_, &u_, &v_, &p_, &alpha_g_};
-  const int count = static_cast<int>(halo_send_.size());
+  const int count = static_cast<int>(fields.size()) * rows * G;
   // Two shifts: owned columns next to each edge go to the neighbour's ghost columns.
   for (int direction = 0; direction < 2; ++direction) {
     const bool to_right = direction == 0;
@@ -324,13 +323,49 @@ void GasSolver::exchange_halos() {
   timers_.halo += wall_seconds() - t0;
 }
 
-void GasSolver::fill_physical_boundaries() {
+template <class Fill>
+void GasSolver::for_each_boundary_ghost(Fill&& fill) const {
+  // fill(bc, g, mirror, edge, normal_velocity) for ghost cell g: `mirror` is its image across the
+  // boundary (or, for periodic sides, the wrapped cell), `edge` the interior cell next to it.
   const int nxl = slab_.nx_local, ny = config_.grid.ny;
-  std::array<std::vector<double>*, 5> fields = {&rho_, &u_, &v_, &p_, &alpha_g_};
-  // Ghost cell g takes its value from the interior: `mirror` is its image across the boundary
-  // (or, for periodic sides, the wrapped cell), `edge` the interior cell next to the boundary.
-  auto fill = [&](const BoundaryCondition& bc, int g, int mirror, int edge,
-                  std::vector<double>& normal_velocity) {
+  const auto& bc = config_.boundary;
+  // x sides: only on the outer slabs; periodic x is done by the halo exchange (also on one rank).
+  if (left_rank_ == MPI_PROC_NULL)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < G; ++k)
+        fill(bc[kXMin], index(-1 - k, j), index(k, j), index(0, j), Component::u);
+  if (right_rank_ == MPI_PROC_NULL)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < G; ++k)
+        fill(bc[kXMax], index(nxl + k, j), index(nxl - 1 - k, j), index(nxl - 1, j), Component::u);
+  // y sides on every slab, across the x ghost columns too so that corners are defined.
+  const bool periodic_y = bc[kYMin].type == BoundaryType::periodic;
+  auto wrap = [ny](int j) { return ((j % ny) + ny) % ny; };
+  for (int i = -G; i < nxl + G; ++i)
+    for (int k = 0; k < G; ++k) {
+      const int inside = std::min(k, ny - 1);  // a 1-D run has a single row to mirror
+      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0),
+           Component::v);
+      fill(bc[kYMax], index(i, ny + k), index(i, periodic_y ? wrap(ny + k) : ny - 1 - inside),
+           index(i, ny - 1), Component::v);
+    }
+}
+
+namespace {
+// The ghost value of a cell field that follows the interior (alpha_g): its image at walls and
+// periodic sides, the edge cell at inflow and outflow.
+double follow_interior(const BoundaryCondition& bc, const std::vector<double>& field, int mirror,
+                       int edge) {
+  const bool mirrored = bc.type == BoundaryType::wall || bc.type == BoundaryType::periodic;
+  return field[mirrored ? mirror : edge];
+}
+}  // namespace
+
+void GasSolver::fill_physical_boundaries() {
+  std::array<std::vector<double>*, 4> fields = {&rho_, &u_, &v_, &p_};
+  for_each_boundary_ghost([&](const BoundaryCondition& bc, int g, int mirror, int edge,
+                              Component normal) {
+    std::vector<double>& normal_velocity = normal == Component::u ? u_ : v_;
     switch (bc.type) {
       case BoundaryType::wall:
         for (auto* f : fields) (*f)[g] = (*f)[mirror];
@@ -341,33 +376,21 @@ void GasSolver::fill_physical_boundaries() {
         break;
       case BoundaryType::inflow:
         rho_[g] = bc.state.rho, u_[g] = bc.state.u, v_[g] = bc.state.v, p_[g] = bc.state.p;
-        alpha_g_[g] = alpha_g_[edge];
         break;
       case BoundaryType::periodic:
         for (auto* f : fields) (*f)[g] = (*f)[mirror];
         break;
     }
-  };
-  const auto& bc = config_.boundary;
-  // x sides: only on the outer slabs; periodic x is done by the halo exchange (also on one rank).
-  if (left_rank_ == MPI_PROC_NULL)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < G; ++k) fill(bc[kXMin], index(-1 - k, j), index(k, j), index(0, j), u_);
-  if (right_rank_ == MPI_PROC_NULL)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < G; ++k)
-        fill(bc[kXMax], index(nxl + k, j), index(nxl - 1 - k, j), index(nxl - 1, j), u_);
-  // y sides on every slab, across the x ghost columns too so that corners are defined.
-  const bool periodic_y = bc[kYMin].type == BoundaryType::periodic;
-  auto wrap = [ny](int j) { return ((j % ny) + ny) % ny; };
-  for (int i = -G; i < nxl + G; ++i)
-    for (int k = 0; k < G; ++k) {
-      const int inside = std::min(k, ny - 1);  // a 1-D run has a single row to mirror
-      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0),
-           v_);
-      fill(bc[kYMax], index(i, ny + k), index(i, periodic_y ? wrap(ny + k) : ny - 1 - inside),
-           index(i, ny - 1), v_);
-    }
+    alpha_g_[g] = follow_interior(bc, alpha_g_, mirror, edge);
+  });
+}
+
+void GasSolver::fill_ghosts(std::vector<double>& field) {
+  exchange_halos({&field});
+  for_each_boundary_ghost([&](const BoundaryCondition& bc, int g, int mirror, int edge,
+                              Component /*normal*/) {
+    field[g] = follow_interior(bc, field, mirror, edge);
+  });
 }
 
 void GasSolver::residual() {

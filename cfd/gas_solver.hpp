@@ -12,6 +12,7 @@
 
 #include <array>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <variant>
 #include <vector>
@@ -136,6 +137,10 @@ class GasSolver {
   /// boundaries, to the nearest interior cell; then zeroes the ghosts. The sum over owned cells
   /// of all ranks equals the sum deposited, exactly up to round-off.
   void fold_ghost_deposits(std::vector<double>& field) const;
+  /// Fills the ghost cells of a cell field indexed like the solver's the way alpha_g's are: from
+  /// the neighbour ranks, then its image at walls and periodic sides, the edge cell at inflow and
+  /// outflow. Collective.
+  void fill_ghosts(std::vector<double>& field);
 
   ConservedTotals conserved_totals() const;
   /// Time integral since the start of mass, momentum and energy that entered through each side
@@ -158,7 +163,11 @@ class GasSolver {
   void update_primitives(double stage_time);
   // The message naming the first unphysical cell of local row j.
   std::string describe_unphysical_row(int j, double stage_time) const;
-  void exchange_halos();
+  // Sends the owned columns next to each slab edge of `fields` to the neighbours' ghost columns.
+  void exchange_halos(std::initializer_list<std::vector<double>*> fields);
+  enum class Component { u, v };  // the velocity component normal to a boundary
+  template <class Fill>
+  void for_each_boundary_ghost(Fill&& fill) const;
   void fill_physical_boundaries();
   void residual();
 

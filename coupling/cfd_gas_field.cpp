@@ -40,7 +40,7 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
           g.p = stencil.value(solver_.p().data());
           stencil.gradient(solver_.p().data(), g.grad_p[0], g.grad_p[1]);
           g.grad_p[2] = 0.0;
-          g.alpha_g = stencil.value(solver_.alpha_g().data());
+          g.alpha_g = stencil.value(alpha_g_.data());
           // T from the interpolated rho and p keeps the gas equation of state exact at the parcel.
           g.T = g.p / (g.rho * gas.gas_constant());
           const cfd::AirTransport transport = transport_(g.T);

@@ -12,8 +12,11 @@ namespace coupling {
 
 class CfdGasField : public cfddem::GasField {
  public:
-  CfdGasField(const cfd::GasSolver& solver, Interpolation method)
-      : solver_(solver), stencils_(solver, method) {}
+  /// alpha_g: the cell field (indexed like the solver's, ghosts filled) the parcels see as
+  /// alpha_g; it must outlive this object.
+  CfdGasField(const cfd::GasSolver& solver, Interpolation method,
+              const std::vector<double>& alpha_g)
+      : solver_(solver), stencils_(solver, method), alpha_g_(alpha_g) {}
   /// Points outside the domain are clamped onto it (a parcel that has just left still sees the
   /// gas at the edge); a point beyond this rank's slab and halo is an error (std::runtime_error).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
@@ -24,6 +27,7 @@ class CfdGasField : public cfddem::GasField {
  private:
   const cfd::GasSolver& solver_;
   StencilBuilder stencils_;
+  const std::vector<double>& alpha_g_;
   cfd::AirTransportTable transport_;
   mutable double seconds_ = 0.0;
 };

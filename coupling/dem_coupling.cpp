@@ -127,10 +127,14 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   find_fixes();
   check_resolution();
   check_decomposition();
-  field_ = std::make_unique<CfdGasField>(solver_, settings_.interpolation);
+  // With alpha_g feedback the parcels see the gas's own alpha_g (it moves to alpha_g_ over each
+  // gas step); without it, the volume fraction of the parcels that the gas does not hold.
+  field_ = std::make_unique<CfdGasField>(solver_, settings_.interpolation,
+                                         gas_feels_alpha_g() ? solver_.alpha_g() : alpha_g_);
   for (auto* fix : field_fixes_) fix->attach(field_.get());
   deposits_.resize(solver_.rho().size());
   compute_alpha_g();
+  if (gas_feels_alpha_g()) solver_.set_alpha_g(alpha_g_);
   record_initial_heights();
   if (settings_.dump_interval > 0.0)
     write_dump_every(std::max(1L, std::lround(settings_.dump_interval / dem_time_step())));
@@ -280,8 +284,6 @@ void DemCoupling::check_decomposition() const {
   }
 }
 
-const std::vector<double>& DemCoupling::parcel_alpha_g() { return alpha_g_; }
-
 void DemCoupling::compute_alpha_g() {
   // At the start: a deposit of the parcels' volume alone.
   const double t0 = MPI_Wtime();
@@ -290,18 +292,16 @@ void DemCoupling::compute_alpha_g() {
   LAMMPS_NS::Atom* atom = lmp_->atom;
   CellStencil stencil;
   long unreachable = 0;
-  if (settings_.two_way && settings_.alpha_g_feedback)
-    for (int i = 0; i < atom->nlocal; ++i) {
-      const double* x = atom->x[i];
-      if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
-        continue;
-      if (!field_->stencils().build(x[0], x[1], stencil)) {
-        ++unreachable;
-        continue;
-      }
-      deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0,
-                    0.0);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double* x = atom->x[i];
+    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
+      continue;
+    if (!field_->stencils().build(x[0], x[1], stencil)) {
+      ++unreachable;
+      continue;
     }
+    deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
+  }
   stop_if_unreachable(unreachable);
   solver_.fold_ghost_deposits(deposits_.particle_volume);
   alpha_g_from_parcel_volume();
@@ -321,6 +321,7 @@ void DemCoupling::alpha_g_from_parcel_volume() {
       if (alpha < settings_.alpha_g_min) ++clamped;
       alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
     }
+  solver_.fill_ghosts(alpha_g_);
   MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
   if (clamped > 0 && clamped_cell_steps_ == 0) {
     std::ostringstream text;
@@ -416,17 +417,14 @@ void DemCoupling::deposit(double dt_cfd) {
       step_totals.heat += q * dt_dem;
     }
     const double* x = atom->x[i];
-    if (!settings_.two_way || x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min ||
-        x[1] > grid.y_max)
-      continue;
+    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
     if (!field_->stencils().build(x[0], x[1], stencil)) {
       ++unreachable;
       continue;
     }
-    // The gas loses what the parcels gained.
-    const double volume =
-        settings_.alpha_g_feedback ? field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]) : 0.0;
-    deposits_.add(stencil, volume, -fx / steps, -fy / steps, -power / steps);
+    // The gas loses what the parcels gained (in one-way coupling the sources are not applied).
+    deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), -fx / steps,
+                  -fy / steps, -power / steps);
   }
   stop_if_unreachable(unreachable);
   stop_if_drag_unstable(static_cast<int>(steps));
@@ -439,9 +437,9 @@ void DemCoupling::deposit(double dt_cfd) {
   totals_.pressure_gradient_impulse_x += step_totals.pressure_gradient_impulse_x;
   totals_.pressure_gradient_impulse_y += step_totals.pressure_gradient_impulse_y;
   totals_.pressure_gradient_work += step_totals.pressure_gradient_work;
+  deposits_.fold(solver_);
+  alpha_g_from_parcel_volume();
   if (settings_.two_way) {
-    deposits_.fold(solver_);
-    alpha_g_from_parcel_volume();
     const double inv_volume = 1.0 / grid.cell_volume();
     const std::vector<double>& alpha_now = solver_.alpha_g();
     std::vector<double>& mx = solver_.momentum_source_x();
@@ -454,7 +452,7 @@ void DemCoupling::deposit(double dt_cfd) {
         mx[c] = deposits_.force_x[c] * inv_volume;
         my[c] = deposits_.force_y[c] * inv_volume;
         energy[c] = deposits_.power[c] * inv_volume;
-        alpha_rate[c] = (alpha_g_[c] - alpha_now[c]) / dt_cfd;
+        alpha_rate[c] = gas_feels_alpha_g() ? (alpha_g_[c] - alpha_now[c]) / dt_cfd : 0.0;
       }
   }
   timers_.coupling += MPI_Wtime() - t0;

@@ -37,8 +37,9 @@ struct DemSettings {
   std::string script;  // LIGGGHTS input, path resolved from the case file
   Interpolation interpolation = Interpolation::triangle;
   bool two_way = true;                           // false: gas -> parcels only
-  bool alpha_g_feedback = true;                  // false: parcels exchange momentum/energy only
-                                                 // (alpha_g = 1, for dilute scenes and tests)
+  bool alpha_g_feedback = true;                  // false: the gas keeps alpha_g = 1 (parcels
+                                                 // exchange momentum/energy only; their models
+                                                 // still see their volume fraction)
   double alpha_g_min = 0.36;                     // close-packing floor of alpha_g (alpha_p <= 0.64)
   double particle_interval = 0.0;                // s between particles.csv lines; 0 = every step
   double dump_interval = 0.0;                    // s between LIGGGHTS parcel dumps; 0 = none
@@ -84,9 +85,6 @@ class DemCoupling {
   DemCoupling& operator=(const DemCoupling&) = delete;
 
   double dem_time_step() const;
-  /// alpha_g from the parcels as they are now, per cell (indexed like the solver's fields); 1
-  /// everywhere in one-way coupling.
-  const std::vector<double>& parcel_alpha_g();
   /// Sets LIGGGHTS up (`run 0`): forces of the initial state, with the gas state already set.
   void start();
   /// Steps 1 and 2 above; the caller then advances the gas by substeps * dem_time_step().
@@ -118,6 +116,8 @@ class DemCoupling {
   void check_decomposition() const;
   void check_box_within_gas_domain() const;
   void deposit(double dt_cfd);
+  // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).
+  bool gas_feels_alpha_g() const { return settings_.two_way && settings_.alpha_g_feedback; }
   void compute_alpha_g();
   void alpha_g_from_parcel_volume();
   void record_initial_heights();
@@ -135,6 +135,8 @@ class DemCoupling {
   std::vector<cfddem::FixGasField*> field_fixes_;
   cfddem::FixGasExchange *drag_ = nullptr, *pressure_gradient_ = nullptr, *heat_ = nullptr;
   CellDeposits deposits_;  // parcel volume (for alpha_g) and exchange sources of one gas step
+  // 1 - the parcels' volume fraction per cell, with ghosts: what the gas holds with alpha_g
+  // feedback, and what the parcels' models (drag Psi, Gunn Nu) see whether or not it is fed back.
   std::vector<double> alpha_g_;
   ExchangeTotals totals_;
   CouplingTimers timers_;

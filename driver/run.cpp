@@ -56,8 +56,8 @@ class Run::Impl {
         throw cfd::CaseError(
             "[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the "
             "parcels");
+      // Sets the gas's alpha_g from the parcels (with dem.alpha_g_feedback).
       dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
-      solver_.set_alpha_g(dem_->parcel_alpha_g());
       particle_interval_ = dem->particle_interval;
       cfd::run_collectively(comm, [&] {
         if (solver_.rank() != 0) return;

@@ -54,6 +54,9 @@ def main(build):
         no_pgrad_alpha, _, _ = run("pressure_gradient_off_alpha_g_feedback_off",
                                    "dem.variables.pressure_gradient=off", "dem.alpha_g_feedback=false")
         no_psi, _, _ = run("volume_fraction_off", "dem.variables.volume_fraction=off")
+        no_feedback, _, _ = run("alpha_g_feedback_off", "dem.alpha_g_feedback=false")
+        no_feedback_psi, _, _ = run("alpha_g_feedback_off_volume_fraction_off", "dem.alpha_g_feedback=false",
+                                    "dem.variables.volume_fraction=off")
         cap_half, _, _ = run("phi_cap_0.5", "dem.variables.phi_cap=0.5")
         clift_gauvin, _, _ = run("clift_gauvin", "dem.variables.drag_law=clift_gauvin")
         schiller_naumann, _, _ = run("schiller_naumann", "dem.variables.drag_law=schiller_naumann")
@@ -117,6 +120,11 @@ def main(build):
         ratio = s["exchange_drag_impulse_x"] / drag
         ok &= check(low < ratio < high, f"{name}: drag impulse {ratio:.4f} x that of ling with Psi "
                                         f"(expected in ({low}, {high}))")
+    # Without alpha_g in the gas the parcels' models still see their volume fraction (it once fell
+    # back to alpha_g = 1 with the gas's, and Psi = 1 made volume_fraction on and off identical).
+    ratio = no_feedback_psi["exchange_drag_impulse_x"] / no_feedback["exchange_drag_impulse_x"]
+    ok &= check(0.5 < ratio < 0.9, f"alpha_g feedback off: volume_fraction off gives {ratio:.4f} x the drag "
+                                   f"impulse of Psi on (expected in (0.5, 0.9), as with feedback)")
 
     # Contact models: in 2 ms of this dilute curtain the contacts hardly touch the gas or the drag,
     # but they are LIGGGHTS' other models (the runs differ, from each other too).
