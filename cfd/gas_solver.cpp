@@ -363,34 +363,34 @@ double follow_interior(const BoundaryCondition& bc, const std::vector<double>& f
 
 void GasSolver::fill_physical_boundaries() {
   std::array<std::vector<double>*, 4> fields = {&rho_, &u_, &v_, &p_};
-  for_each_boundary_ghost([&](const BoundaryCondition& bc, int g, int mirror, int edge,
-                              Component normal) {
-    std::vector<double>& normal_velocity = normal == Component::u ? u_ : v_;
-    switch (bc.type) {
-      case BoundaryType::wall:
-        for (auto* f : fields) (*f)[g] = (*f)[mirror];
-        normal_velocity[g] = -normal_velocity[mirror];
-        break;
-      case BoundaryType::outflow:
-        for (auto* f : fields) (*f)[g] = (*f)[edge];
-        break;
-      case BoundaryType::inflow:
-        rho_[g] = bc.state.rho, u_[g] = bc.state.u, v_[g] = bc.state.v, p_[g] = bc.state.p;
-        break;
-      case BoundaryType::periodic:
-        for (auto* f : fields) (*f)[g] = (*f)[mirror];
-        break;
-    }
-    alpha_g_[g] = follow_interior(bc, alpha_g_, mirror, edge);
-  });
+  for_each_boundary_ghost(
+      [&](const BoundaryCondition& bc, int g, int mirror, int edge, Component normal) {
+        std::vector<double>& normal_velocity = normal == Component::u ? u_ : v_;
+        switch (bc.type) {
+          case BoundaryType::wall:
+            for (auto* f : fields) (*f)[g] = (*f)[mirror];
+            normal_velocity[g] = -normal_velocity[mirror];
+            break;
+          case BoundaryType::outflow:
+            for (auto* f : fields) (*f)[g] = (*f)[edge];
+            break;
+          case BoundaryType::inflow:
+            rho_[g] = bc.state.rho, u_[g] = bc.state.u, v_[g] = bc.state.v, p_[g] = bc.state.p;
+            break;
+          case BoundaryType::periodic:
+            for (auto* f : fields) (*f)[g] = (*f)[mirror];
+            break;
+        }
+        alpha_g_[g] = follow_interior(bc, alpha_g_, mirror, edge);
+      });
 }
 
 void GasSolver::fill_ghosts(std::vector<double>& field) {
   exchange_halos({&field});
-  for_each_boundary_ghost([&](const BoundaryCondition& bc, int g, int mirror, int edge,
-                              Component /*normal*/) {
-    field[g] = follow_interior(bc, field, mirror, edge);
-  });
+  for_each_boundary_ghost(
+      [&](const BoundaryCondition& bc, int g, int mirror, int edge, Component /*normal*/) {
+        field[g] = follow_interior(bc, field, mirror, edge);
+      });
 }
 
 void GasSolver::residual() {

@@ -1,6 +1,7 @@
 #include "coupling/dem_coupling.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +26,7 @@
 // clang-format on
 
 #include "cfd/collective.hpp"
+#include "coupling/liggghts_screen.hpp"
 #include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/fix_gas_field.h"
@@ -36,39 +38,39 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// LIGGGHTS reports script errors by printing to its screen file and calling exit(). So that the
-// user still sees the message, an exit handler copies LIGGGHTS' ERROR lines to stderr, with the
-// line of its log (which echoes the commands) just before the first: many of LIGGGHTS' messages
-// do not name the command, e.g. "Label wasn't found" after `jump SELF heat_${heat}`.
-std::string g_liggghts_screen, g_liggghts_log;
-bool g_liggghts_active = false;
-
-void report_liggghts_errors_at_exit() {
-  if (!g_liggghts_active) return;
-  std::ifstream screen(g_liggghts_screen);
-  std::string line;
-  bool found = false;
-  const auto is_error = [](const std::string& text) { return text.rfind("ERROR", 0) == 0; };
-  while (std::getline(screen, line))
-    if (is_error(line)) {
-      std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
-      found = true;
-    }
-  if (!found) return;
-  // An error raised on another rank only ("ERROR on proc N") is not in rank 0's log.
-  std::ifstream log(g_liggghts_log);
-  std::string previous;
-  bool logged = false;
-  while (std::getline(log, line) && !(logged = is_error(line)))
-    if (!line.empty()) previous = line;
-  if (!previous.empty())
-    std::cerr << "cfddem: LIGGGHTS: "
-              << (logged ? "its log's line before the error: " : "the last line of its log: ")
-              << previous << "\n";
-  std::cerr << "cfddem: (LIGGGHTS output is in " << g_liggghts_screen << ")\n";
-}
-
 double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
+
+// Whether a LIGGGHTS script (or a file it includes) refers to variable `name` (${name}, v_name,
+// or $n for a one-letter name); true also when an include cannot be followed, so as not to guess.
+bool script_refers_to(const std::string& script, const std::string& name) {
+  std::ifstream file(script);
+  std::ostringstream text;
+  text << file.rdbuf();
+  const std::string body = text.str();
+  const auto is_name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  };
+  // `form` followed by a character that cannot continue a name (${name} ends by itself).
+  const auto refers = [&](const std::string& form) {
+    for (size_t at = body.find(form); at != std::string::npos; at = body.find(form, at + 1)) {
+      const size_t end = at + form.size();
+      if (form.back() == '}' || end == body.size() || !is_name_char(body[end])) return true;
+    }
+    return false;
+  };
+  if (refers("${" + name + "}") || refers("v_" + name) || (name.size() == 1 && refers("$" + name)))
+    return true;
+  std::istringstream lines(body);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string command, included;
+    if (!(words >> command >> included) || command != "include") continue;
+    if (included.find('$') != std::string::npos || !std::ifstream(included)) return true;
+    if (script_refers_to(included, name)) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -93,28 +95,33 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   if (settings.particle_interval < 0.0) file.fail("dem.particle_interval", "must be >= 0");
   if (settings.dump_interval < 0.0) file.fail("dem.dump_interval", "must be >= 0");
   // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
-  for (const auto& name : file.table_keys("dem.variables"))
+  for (const auto& name : file.table_keys("dem.variables")) {
     settings.variables[name] = file.get_scalar_text("dem.variables." + name);
+    // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
+    if (!script_refers_to(settings.script, name))
+      file.fail("dem.variables." + name, "the LIGGGHTS script '" + settings.script +
+                                             "' never uses variable '" + name + "' (no ${" + name +
+                                             "} or v_" + name + " in it)");
+  }
   return true;
 }
 
 DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
-                         const std::string& output_dir)
+                         const std::string& output_dir,
+                         std::function<void(const std::string&)> on_liggghts_error)
     : settings_(settings), solver_(solver), output_dir_(output_dir) {
-  g_liggghts_screen = output_dir_ + "/liggghts.screen";
-  g_liggghts_log = output_dir_ + "/liggghts.log";
-  std::vector<std::string> args = {"liggghts",        "-log",  g_liggghts_log, "-screen",
-                                   g_liggghts_screen, "-echo", "log"};
+  const std::string screen = output_dir_ + "/liggghts.screen", log = output_dir_ + "/liggghts.log";
+  std::vector<std::string> args = {"liggghts", "-log", log, "-screen", screen, "-echo", "log"};
   for (const auto& [name, value] : settings_.variables)
     args.insert(args.end(), {"-var", name, value});
   std::vector<char*> argv;
   argv.reserve(args.size());
   for (auto& arg : args) argv.push_back(arg.data());
-  static bool handler_installed = false;
-  if (!handler_installed) std::atexit(report_liggghts_errors_at_exit), handler_installed = true;
-  g_liggghts_active = true;
-
   lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), solver_.comm());
+  const bool logs = solver_.rank() == 0;
+  lmp_->screen =
+      open_liggghts_screen({lmp_->screen, screen, logs ? log : std::string(),
+                            logs ? &lmp_->logfile : nullptr, std::move(on_liggghts_error)});
   register_cfddem_fix_styles(lmp_);
   // Slabs in x, like the gas solver's, so that coupling stays rank-local plus halo.
   if (solver_.ranks() > 1) lmp_->input->one("processors * 1 1");
@@ -122,6 +129,13 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' did not create a simulation box");
+  const double dt = lmp_->update->dt;
+  if (!(dt > 0.0 && std::isfinite(dt))) {
+    std::ostringstream message;
+    message << "LIGGGHTS script '" << settings_.script << "': timestep " << dt
+            << " s: must be positive";
+    throw std::runtime_error(message.str());
+  }
   check_box_within_gas_domain();
   align_decomposition();
   find_fixes();
@@ -140,10 +154,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
     write_dump_every(std::max(1L, std::lround(settings_.dump_interval / dem_time_step())));
 }
 
-DemCoupling::~DemCoupling() {
-  delete lmp_;
-  g_liggghts_active = false;
-}
+DemCoupling::~DemCoupling() { delete lmp_; }
 
 double DemCoupling::dem_time_step() const { return lmp_->update->dt; }
 
@@ -175,6 +186,10 @@ void DemCoupling::find_fixes() {
   if (field_fixes_.empty())
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' has no gas/field/external fix: the parcels cannot see the gas");
+  // The parcels' n_z (their volume in the gas, the budgets) is the field fix's.
+  if (field_fixes_.size() > 1)
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "': more than one gas/field/external fix (the coupling has one gas)");
   // With alpha_g in the gas equations the gas already feels -alpha_g grad p, the rest of -grad p
   // being the parcels' -V_p grad p: without the fix that share is lost (docs/coupling.md).
   if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback)
@@ -294,8 +309,7 @@ void DemCoupling::compute_alpha_g() {
   long unreachable = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     const double* x = atom->x[i];
-    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max)
-      continue;
+    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
     if (!field_->stencils().build(x[0], x[1], stencil)) {
       ++unreachable;
       continue;

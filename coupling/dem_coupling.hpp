@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -79,7 +80,10 @@ struct CouplingTimers {
 
 class DemCoupling {
  public:
-  DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir);
+  /// on_liggghts_error: called with LIGGGHTS' ERROR line when a script error is about to stop
+  /// the process from inside LIGGGHTS (it exits or aborts the MPI job; see liggghts_screen.hpp).
+  DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir,
+              std::function<void(const std::string& error)> on_liggghts_error = {});
   ~DemCoupling();
   DemCoupling(const DemCoupling&) = delete;
   DemCoupling& operator=(const DemCoupling&) = delete;

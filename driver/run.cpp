@@ -22,6 +22,8 @@ void prepare_output_directory(const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw std::runtime_error("output directory " + dir + ": " + error.message());
+  // An earlier run's summary must not stand for this one if this one is stopped on the way.
+  std::filesystem::remove(std::filesystem::path(dir) / "summary.json", error);
   const std::filesystem::path probe = std::filesystem::path(dir) / ".cfddem_write_test";
   std::FILE* file = std::fopen(probe.c_str(), "w");
   if (file == nullptr) throw std::runtime_error("output directory " + dir + ": cannot write in it");
@@ -57,7 +59,9 @@ class Run::Impl {
             "[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the "
             "parcels");
       // Sets the gas's alpha_g from the parcels (with dem.alpha_g_feedback).
-      dem_ = std::make_unique<coupling::DemCoupling>(*dem, solver_, settings_.output_dir);
+      dem_ = std::make_unique<coupling::DemCoupling>(
+          *dem, solver_, settings_.output_dir,
+          [this](const std::string& error) { write_stopped_summary("error: LIGGGHTS: " + error); });
       particle_interval_ = dem->particle_interval;
       cfd::run_collectively(comm, [&] {
         if (solver_.rank() != 0) return;
@@ -203,6 +207,16 @@ class Run::Impl {
                     solver_.time(), dt_dem, dt_cfl);
       throw std::runtime_error(message);
     }
+    // A DEM step far below the gas step would make the run crawl (and N overflow an int).
+    constexpr double kMaxSubsteps = 1e6;
+    if (dt_target / dt_dem > kMaxSubsteps) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "at t = %.6e s the LIGGGHTS timestep %.3e s is more than %.0e times smaller "
+                    "than the gas step %.3e s: raise 'timestep' in the script",
+                    solver_.time(), dt_dem, kMaxSubsteps, dt_target);
+      throw std::runtime_error(message);
+    }
     const int substeps =
         std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
     dem_->advance_parcels_and_deposit(substeps);
@@ -248,6 +262,24 @@ class Run::Impl {
     std::fflush(stdout);
   }
 
+  // The case file's warnings, then the coupling's.
+  std::vector<std::string> all_warnings() const {
+    std::vector<std::string> warnings = warnings_;
+    if (dem_) warnings.insert(warnings.end(), dem_->warnings().begin(), dem_->warnings().end());
+    return warnings;
+  }
+
+  // What can still be said, without the other ranks, when LIGGGHTS stops the process from inside
+  // a DEM sub-cycle (exit or MPI_Abort; the gas is then at the start of that gas step).
+  void write_stopped_summary(const std::string& status) const {
+    JsonSummary summary;
+    summary.add("status", status);
+    summary.add_strings("warnings", all_warnings());
+    summary.add("cfd_steps", solver_.steps());
+    summary.add("t_end", solver_.time());
+    summary.write(path("summary.json"));
+  }
+
   // `status`: completed, unphysical: <message> or error: <message>.
   void write_summary(const std::string& status) {
     const cfd::ConservedTotals end = solver_.conserved_totals();
@@ -268,9 +300,7 @@ class Run::Impl {
     const cfd::GasTimers& timers = solver_.timers();
     JsonSummary summary;
     summary.add("status", status);
-    std::vector<std::string> warnings = warnings_;
-    if (dem_) warnings.insert(warnings.end(), dem_->warnings().begin(), dem_->warnings().end());
-    summary.add_strings("warnings", warnings);
+    summary.add_strings("warnings", all_warnings());
     summary.add("wall_seconds", wall_seconds_);
     summary.add("cfd_steps", solver_.steps());
     summary.add("cells", static_cast<long>(cells));

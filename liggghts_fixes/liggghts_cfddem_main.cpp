@@ -5,6 +5,8 @@
 
 #include <mpi.h>
 
+#include <cstdio>
+
 // clang-format off
 #include "input.h"
 #include "lammps.h"
@@ -13,6 +15,8 @@
 #include "liggghts_fixes/register_fixes.h"
 
 int main(int argc, char** argv) {
+  // LIGGGHTS' screen is stdout: an error it stops with MPI_Abort must not stay in the buffer.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   MPI_Init(&argc, &argv);
   auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   register_cfddem_fix_styles(lmp);

@@ -18,6 +18,7 @@ from cfddem_outputs import read_csv as csv, read_summary  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 BOX = os.path.join(HERE, "cases", "box.toml")
 SMALL = os.path.abspath(os.path.join(HERE, "..", "..", "cases", "coupled_small", "coupled_small.toml"))
+SCENE = os.path.abspath(os.path.join(HERE, "..", "..", "cases", "shock_curtain", "shock_curtain.toml"))
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"]
 
 
@@ -241,11 +242,40 @@ def bad_inputs(build, out):
         (["dem.variables.x_hi=0.06"], "extends beyond the gas domain"),
         # So light that dt K/m_p = 38 in the still gas: the drag would blow up at the first step.
         (["dem.variables.density=1e-5"], "beyond the stability limit"),
+        # A zero or negative step ran until the gas went unphysical (or backwards in time); a
+        # tiny one crawled at one DEM step per gas step (N overflowed).
+        (["dem.variables.dt=0"], "timestep 0 s: must be positive"),
+        (["dem.variables.dt=-2e-7"], "timestep -2e-07 s: must be positive"),
+        (["dem.variables.dt=1e-30"], "more than 1e+06 times smaller than the gas step"),
+        # Only the first field's n_z entered the gas.
+        (["dem.variables.second_field=1"], "more than one gas/field/external fix"),
+        # LIGGGHTS takes any -var: a misspelt name left the script's default in force.
+        (["dem.variables.densty=10"], "key 'dem.variables.densty': the LIGGGHTS script"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
                      case=SMALL if settings[0].startswith("dem.variables.density") else BOX)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
+    # LIGGGHTS' own errors: one it stops with MPI_Abort (an error of one rank, here on every
+    # rank) printed nothing but Open MPI's banner, and one raised during a run left an earlier
+    # run's "completed" summary.json in place. Now the ERROR line and the command before it are
+    # printed, and summary.json says what stopped the run.
+    for ranks in (1, 2):
+        where = os.path.join(out, f"liggghts_abort_{ranks}")
+        result = run(build, where, "dem.variables.data_file=/nonexistent/curtain.data", ranks=ranks,
+                     case=SCENE, expect_exit=1)
+        check("cfddem: LIGGGHTS: ERROR on proc 0: Cannot open file /nonexistent/curtain.data" in result.stderr
+              and "its log's line before the error: read_data" in result.stderr
+              and summary(where)["status"].startswith("error: LIGGGHTS: ERROR on proc 0"),
+              f"{ranks} rank(s): an error LIGGGHTS aborts on is reported: {result.stderr.strip()[:160]}")
+    where = os.path.join(out, "liggghts_error_in_run")
+    run(build, where, "time.t_end=1e-5")
+    result = run(build, where, "time.t_end=1e-4", "dem.variables.x_boundary=f", "dem.variables.lost=error",
+                 "dem.variables.vx0=500.0", expect_exit=1)
+    status = summary(where)["status"]
+    check("cfddem: LIGGGHTS: ERROR: Lost atoms" in result.stderr and status.startswith("error: LIGGGHTS: ERROR: Lost atoms")
+          and summary(where)["t_end"] > 0.0,
+          f"an error inside a run is reported and recorded (status: {status[:60]}, t = {summary(where)['t_end']:.2e} s)")
     # Uneven slabs must be cut where the gas has cell faces, and leave every rank some columns.
     result = run(build, os.path.join(out, "cuts"), "parallel.x_cuts=[0.0399]", ranks=2, expect_exit=1)
     check("fewer than 2 columns" in result.stderr, "bad parallel.x_cuts refused: " + result.stderr.strip()[:120])
