@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -79,7 +79,7 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   const std::string script = file.get_string("dem.script");
   settings.script =
       (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
-  if (!std::ifstream(settings.script))
+  if (!std::filesystem::is_regular_file(settings.script) || !std::ifstream(settings.script))
     file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
   settings.interpolation =
       file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell"
@@ -150,8 +150,17 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   compute_alpha_g();
   if (gas_feels_alpha_g()) solver_.set_alpha_g(alpha_g_);
   record_initial_heights();
-  if (settings_.dump_interval > 0.0)
-    write_dump_every(std::max(1L, std::lround(settings_.dump_interval / dem_time_step())));
+  if (settings_.dump_interval > 0.0) {
+    // LIGGGHTS reads the dump command's words itself: the path must be one plain word.
+    if (output_dir_.find_first_of(" \t\n#$\"'") != std::string::npos)
+      throw std::runtime_error("output directory '" + output_dir_ +
+                               "' contains a space, tab, #, $ or quote, which LIGGGHTS' dump "
+                               "command cannot take: choose another --out / output.dir, or "
+                               "dem.dump_interval = 0");
+    // An interval longer than any run dumps at its start only (LIGGGHTS' N is an int).
+    const double steps = std::round(settings_.dump_interval / dem_time_step());
+    write_dump_every(static_cast<long>(std::clamp(steps, 1.0, 2147483647.0)));
+  }
 }
 
 DemCoupling::~DemCoupling() { delete lmp_; }

@@ -251,6 +251,7 @@ def bad_inputs(build, out):
         (["dem.variables.second_field=1"], "more than one gas/field/external fix"),
         # LIGGGHTS takes any -var: a misspelt name left the script's default in force.
         (["dem.variables.densty=10"], "key 'dem.variables.densty': the LIGGGHTS script"),
+        (["dem.script=."], "cannot open LIGGGHTS script"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
@@ -276,6 +277,13 @@ def bad_inputs(build, out):
     check("cfddem: LIGGGHTS: ERROR: Lost atoms" in result.stderr and status.startswith("error: LIGGGHTS: ERROR: Lost atoms")
           and summary(where)["t_end"] > 0.0,
           f"an error inside a run is reported and recorded (status: {status[:60]}, t = {summary(where)['t_end']:.2e} s)")
+    # LIGGGHTS' dump command took a path with a space for two words.
+    result = run(build, os.path.join(out, "with space"), "dem.dump_interval=1e-6", expect_exit=1)
+    check("contains a space, tab, #, $ or quote" in result.stderr, "dump into a path with a space refused: "
+          + result.stderr.strip()[-120:])
+    run(build, os.path.join(out, "long_dump_interval"), "dem.dump_interval=1e20", "time.t_end=1e-5")
+    dumps = [f for f in os.listdir(os.path.join(out, "long_dump_interval")) if f.endswith(".dump")]
+    check(len(dumps) == 1, f"a dump interval longer than the run dumps once, at the start ({dumps})")
     # Uneven slabs must be cut where the gas has cell faces, and leave every rank some columns.
     result = run(build, os.path.join(out, "cuts"), "parallel.x_cuts=[0.0399]", ranks=2, expect_exit=1)
     check("fewer than 2 columns" in result.stderr, "bad parallel.x_cuts refused: " + result.stderr.strip()[:120])
