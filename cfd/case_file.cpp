@@ -102,17 +102,30 @@ void CaseFile::set_override(const std::string& assignment) {
   table->insert_or_assign(parts.back(), *parsed.get("v"));
 }
 
+void CaseFile::reject_plain_value_parents(const std::string& key) const {
+  const auto parts = split_key(key);
+  std::string prefix;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    prefix = prefix.empty() ? parts[k] : prefix + "." + parts[k];
+    const toml::node* parent = root_.at_path(prefix).node();
+    if (parent != nullptr && !parent->is_table())
+      fail(prefix, "expected a table ([" + prefix + "] ...), got " + type_name(*parent));
+  }
+}
+
 const toml::node* CaseFile::find(const std::string& key) const {
   const toml::node* node = root_.at_path(key).node();
-  if (node != nullptr) {
-    // Mark the key and all its parents as read.
-    std::string prefix;
-    for (const auto& part : split_key(key)) {
-      const std::string base = part.substr(0, part.find('['));  // "porosity[0]" -> "porosity"
-      used_.insert(prefix.empty() ? base : prefix + "." + base);
-      prefix = prefix.empty() ? part : prefix + "." + part;
-      used_.insert(prefix);
-    }
+  if (node == nullptr) {
+    reject_plain_value_parents(key);
+    return nullptr;
+  }
+  // Mark the key and all its parents as read.
+  std::string prefix;
+  for (const auto& part : split_key(key)) {
+    const std::string base = part.substr(0, part.find('['));  // "porosity[0]" -> "porosity"
+    used_.insert(prefix.empty() ? base : prefix + "." + base);
+    prefix = prefix.empty() ? part : prefix + "." + part;
+    used_.insert(prefix);
   }
   return node;
 }
@@ -130,6 +143,7 @@ void CaseFile::fail(const std::string& key, const std::string& what) const {
 bool CaseFile::has(const std::string& key) const {
   // Asking for an optional key makes its table known, so that a misspelt sibling is reported by
   // its own name (not as an unknown table).
+  reject_plain_value_parents(key);
   const auto parts = split_key(key);
   std::string prefix;
   for (size_t k = 0; k + 1 < parts.size(); ++k) {

@@ -64,6 +64,9 @@ class CaseFile {
 
  private:
   CaseFile(toml::table table, std::string name);
+  /// A table written as a plain value (`gas = "thermally_perfect"`, `--set boundary.x_max=wall`)
+  /// would read as absent, its keys taking their defaults: an error naming it instead.
+  void reject_plain_value_parents(const std::string& key) const;
   const toml::node* find(const std::string& key) const;
   const toml::node& require(const std::string& key) const;
   void collect_unused(const toml::node& node, const std::string& prefix,

@@ -66,6 +66,16 @@ def append(extra):
     return lambda text: text + extra
 
 
+def table_as_value(table, entry):
+    """Replaces the base case's [table] by the top-level `entry` (a table written as a value)."""
+    def edit(text):
+        block = re.search(rf"^\[{table}\]\n(?:[^\[\n].*\n)*\n?", text, re.MULTILINE)
+        if block is None:
+            raise RuntimeError(f"edit: no [{table}] in the base case")
+        return entry + "\n" + text.replace(block.group(0), "", 1)
+    return edit
+
+
 # name, edit of the case text (None: unchanged), extra command-line arguments (the case path is
 # CASE), MPI ranks, substrings the message must contain. Expected exit code 1 throughout.
 CASE = "@CASE@"
@@ -129,6 +139,16 @@ BAD_INPUTS = [
     ("negative pressure in a state", replace("right = { rho = 0.125, p = 0.1 }",
                                              "right = { rho = 0.125, p = -0.1 }"), [CASE], 1,
      ["key 'initial.right.p'", "> 0"]),
+    # A table written as a plain value used to be ignored: its keys took their defaults.
+    ("a table as a string: gas", table_as_value("gas", 'gas = "thermally_perfect"'), [CASE], 1,
+     ["case.toml", "key 'gas'", "expected a table ([gas] ...), got string"]),
+    ("a table as a string: numerics", table_as_value("numerics", 'numerics = "hllc"'), [CASE], 1,
+     ["key 'numerics'", "expected a table"]),
+    ("a boundary side as a string", replace("[boundary.x_min]\ntype = \"outflow\"",
+                                            "[boundary]\nx_min = \"outflow\""), [CASE], 1,
+     ["key 'boundary.x_min'", "expected a table"]),
+    ("--set of a table to a string", None, [CASE, "--set", "boundary.x_max=periodic"], 1,
+     ["key 'boundary.x_max'", "expected a table"]),
     ("unknown key in a state table", replace("right = { rho = 0.125, p = 0.1 }",
                                              "right = { rho = 0.125, p = 0.1, w = 3.0 }"), [CASE], 1,
      ["unknown key 'initial.right.w'"]),
