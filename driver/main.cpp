@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
         driver::read_run_settings(file, line.out_dir, gas_case.t_impact, gas_case.solver.grid);
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
+    if (coupled)
+      driver::reject_too_many_files(file, "dem.dump_interval", dem.dump_interval, settings.t_end,
+                                    1e5);
     file.reject_unused_keys();
     driver::Run run(gas_case, settings, coupled ? &dem : nullptr, MPI_COMM_WORLD);
     const std::string failure = run.run();

@@ -100,12 +100,11 @@ class Run::Impl {
            next_row = settings_.row_history_interval;
     size_t next_field_time = 0;  // into settings_.field_times
     std::string failure;
+    bool last_step_moved_clock = true;
     try {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
-        // A CFL step too small to move the clock would loop for ever. (The output times below may
-        // clip dt to zero for one step, which is harmless: a coupled step is at least one DEM
-        // step.)
+        // A CFL step too small to move the clock would loop for ever.
         if (!(solver_.time() + dt_cfl > solver_.time())) {
           char message[160];
           std::snprintf(message, sizeof message,
@@ -120,6 +119,19 @@ class Run::Impl {
         if (settings_.t_impact > solver_.time())
           dt = std::min(dt, settings_.t_impact - solver_.time());
         if (dem_) dt = advance_parcels(dt_cfl, dt);
+        // Output times may clip a gas-only step to zero once (an output due now, written below;
+        // a coupled step is at least one DEM step), but a step back or a second standstill in a
+        // row would loop for ever.
+        const bool moves_clock = solver_.time() + dt > solver_.time();
+        if (!moves_clock && (dt < 0.0 || !last_step_moved_clock)) {
+          char message[192];
+          std::snprintf(message, sizeof message,
+                        "at t = %.6e s the time step %.3e s, shortened to the next output time, "
+                        "no longer advances the time",
+                        solver_.time(), dt);
+          throw std::runtime_error(message);
+        }
+        last_step_moved_clock = moves_clock;
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;

@@ -2,9 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace driver {
+
+void reject_too_many_files(const cfd::CaseFile& file, const std::string& key, double interval,
+                           double t_end, double max_files) {
+  if (interval > 0.0 && t_end / interval > max_files)
+    file.fail(key,
+              "would write t_end / interval = " + (std::ostringstream() << t_end / interval).str() +
+                  " files, more than the limit of " + (std::ostringstream() << max_files).str());
+}
 
 RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
                               double t_impact, const cfd::Grid& grid) {
@@ -36,6 +45,10 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
   if (settings.probe_interval < 0.0) file.fail("output.probe_interval", "must be >= 0");
   if (settings.field_interval < 0.0) file.fail("output.field_interval", "must be >= 0");
   if (!(settings.progress_interval > 0.0)) file.fail("output.progress_interval", "must be > 0");
+  // Every snapshot is a file and the XDMF index is rewritten after each (its cost grows with the
+  // square of their number): more than 1000 is a typo (a unit too small), not a choice.
+  reject_too_many_files(file, "output.field_interval", settings.field_interval, settings.t_end,
+                        1000.0);
 
   if (file.has("output.field_times_after_impact")) {
     require_impact("output.field_times_after_impact");

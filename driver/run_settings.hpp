@@ -23,6 +23,11 @@ struct RunSettings {
   double t_impact = -1.0;              // from the case, < 0 if none
 };
 
+/// An output `interval` (of `key`) that would write more than `max_files` files (snapshots,
+/// dumps) over `t_end` is an error naming the key and the count.
+void reject_too_many_files(const cfd::CaseFile& file, const std::string& key, double interval,
+                           double t_end, double max_files);
+
 /// Reads [time], [output] and [probes]; `out_override` (from --out) wins over output.dir.
 /// t_impact (< 0 if none) gives meaning to the *_after_impact keys; probes and the history row
 /// must lie in `grid`.

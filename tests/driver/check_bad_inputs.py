@@ -76,6 +76,10 @@ def table_as_value(table, entry):
     return edit
 
 
+# The smallest coupled case, for the keys of [dem].
+COUPLED_CASE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
+                            "coupled_small", "coupled_small.toml")
+
 # name, edit of the case text (None: unchanged), extra command-line arguments (the case path is
 # CASE), MPI ranks, substrings the message must contain. Expected exit code 1 throughout.
 CASE = "@CASE@"
@@ -197,6 +201,11 @@ BAD_INPUTS = [
     # Used to run for ever in steps of 1e-300 s.
     ("a vanishing cfl", None, [CASE, "--set", "numerics.cfl=1e-300"], 1,
      ["key 'numerics.cfl'", "got 1e-300"]),
+    # Used to run for ever, writing a snapshot every 1e-300 s.
+    ("a vanishing field_interval", None, [CASE, "--set", "output.field_interval=1e-300"], 1,
+     ["key 'output.field_interval'", "1e+298 files", "limit of 1000"]),
+    ("a vanishing dem.dump_interval", None, [COUPLED_CASE, "--set", "dem.dump_interval=1e-300"], 1,
+     ["coupled_small.toml", "key 'dem.dump_interval'", "limit of 100000"]),
     # Used to wrap round to 400 cells and run.
     ("grid.nx beyond an int", None, [CASE, "--set", "grid.nx=4294967696"], 1,
      ["key 'grid.nx'", "4294967696"]),
