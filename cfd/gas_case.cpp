@@ -41,6 +41,24 @@ GasModel read_gas_model(const CaseFile& file) {
   return gas;
 }
 
+namespace {
+
+// Outside its fitted range thermally perfect air's cp(T) is extrapolated (cv < 0 near 9950 K,
+// cfd/gas_model.hpp): a state there is bad input, not a run to make. `what` names the state.
+void check_temperature_range(const CaseFile& file, const std::string& key, const GasModel& gas,
+                             const std::string& what, double T) {
+  if (!std::holds_alternative<ThermallyPerfectAir>(gas)) return;
+  constexpr double T_min = ThermallyPerfectAir::kMinFittedTemperature;
+  constexpr double T_max = ThermallyPerfectAir::kMaxFittedTemperature;
+  if (!(T >= T_min && T <= T_max))
+    file.fail(key, what + " T = " + (std::ostringstream() << T).str() +
+                       " K lies outside thermally perfect air's range " +
+                       (std::ostringstream() << T_min << "-" << T_max).str() +
+                       " K (where its NASA-7 polynomials were fitted)");
+}
+
+}  // namespace
+
 GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const GasModel& gas) {
   if (!file.has(key))
     file.fail(key, "missing (required): a state table {p, T, u, v} or {rho, p, ...}");
@@ -54,6 +72,7 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
   const double T = has_T ? file.get_positive(key + ".T") : 0.0;
   state.rho = has_rho ? rho : p / (R * T);
   state.p = has_p ? p : rho * R * T;
+  check_temperature_range(file, key, gas, "the state's", has_T ? T : state.p / (state.rho * R));
   state.u = file.get_double(key + ".u", 0.0);
   state.v = file.get_double(key + ".v", 0.0);
   return state;
@@ -174,9 +193,11 @@ BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& 
   if (type == "shock_inflow") {
     if (side != kXMin && side != kXMax) file.fail(key + ".type", "shock_inflow is for the x sides");
     bc.type = BoundaryType::inflow;
-    const NormalShock shock =
-        shock_of(file, key + ".mach", gas, read_mach(file, key + ".mach"),
-                 file.get_positive(key + ".p_ambient"), file.get_positive(key + ".T_ambient"));
+    const double T_ambient = file.get_positive(key + ".T_ambient");
+    check_temperature_range(file, key + ".T_ambient", gas, "the ambient", T_ambient);
+    const NormalShock shock = shock_of(file, key + ".mach", gas, read_mach(file, key + ".mach"),
+                                       file.get_positive(key + ".p_ambient"), T_ambient);
+    check_temperature_range(file, key + ".mach", gas, "the post-shock", shock.post.T);
     bc.state = post_shock_primitive(shock, side == kXMax);
   }
   return bc;
@@ -206,6 +227,7 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
   const double T1 =
       ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
   const NormalShock shock = shock_of(file, "initial.mach", gas, mach, ambient.p, T1);
+  check_temperature_range(file, "initial.mach", gas, "the post-shock", shock.post.T);
   const GasPrimitive post = post_shock_primitive(shock, false);
   if (file.has("initial.impact_x")) {
     const double impact_x = file.get_double("initial.impact_x");

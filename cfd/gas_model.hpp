@@ -140,6 +140,10 @@ inline double air_internal_energy(double T) {
 /// 8000 K and falls below R (cv < 0) near 9950 K, so results above ~7000 K are not physical.
 class ThermallyPerfectAir {
  public:
+  /// The range the polynomials were fitted over (DESIGN.md sec. 3): input states must lie in it.
+  static constexpr double kMinFittedTemperature = 200.0;
+  static constexpr double kMaxFittedTemperature = 6000.0;
+
   double gas_constant() const { return detail::kGasConstantAir; }
   double cv(double T) const { return detail::air_cv(T); }
   double cp(double T) const { return cv(T) + detail::kGasConstantAir; }
@@ -207,7 +211,7 @@ class ThermallyPerfectAir {
     constexpr double e_ref = detail::kAirLow.e_at(T_ref);
     constexpr double cv_ref = detail::kAirLow.cv_at(T_ref);
     const double T = T_ref + (e - e_ref) / cv_ref;
-    return T < 50.0 ? 50.0 : (T > 6000.0 ? 6000.0 : T);
+    return T < 50.0 ? 50.0 : (T > kMaxFittedTemperature ? kMaxFittedTemperature : T);
   }
 };
 

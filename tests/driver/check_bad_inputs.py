@@ -76,6 +76,15 @@ def table_as_value(table, entry):
     return edit
 
 
+def thermally_perfect(text):
+    """The base case in thermally perfect air, with states inside its range (200-6000 K)."""
+    for old, new in [('model = "calorically_perfect"\ngamma = 1.4\nR = 1.0', 'model = "thermally_perfect"'),
+                     ("left = { rho = 1.0, p = 1.0 }", "left = { p = 1.0e5, T = 300.0 }"),
+                     ("right = { rho = 0.125, p = 0.1 }", "right = { p = 1.0e4, T = 300.0 }")]:
+        text = replace(old, new)(text)
+    return text
+
+
 # The smallest coupled case, for the keys of [dem].
 COUPLED_CASE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
                             "coupled_small", "coupled_small.toml")
@@ -156,6 +165,18 @@ BAD_INPUTS = [
     ("unknown key in a state table", replace("right = { rho = 0.125, p = 0.1 }",
                                              "right = { rho = 0.125, p = 0.1, w = 3.0 }"), [CASE], 1,
      ["unknown key 'initial.right.w'"]),
+    # cfd/gas_model.hpp: beyond 6000 K cp(T) is extrapolated (cv < 0 near 9950 K). These ran.
+    ("thermally perfect state at 12000 K", thermally_perfect,
+     [CASE, "--set", "initial.left={ p = 1.0e5, T = 12000.0 }"], 1,
+     ["key 'initial.left'", "T = 12000 K", "range 200-6000 K"]),
+    ("thermally perfect post-shock state beyond range", thermally_perfect,
+     [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=14",
+      "--set", "boundary.x_min.p_ambient=1.0e5", "--set", "boundary.x_min.T_ambient=300.0"], 1,
+     ["key 'boundary.x_min.mach'", "post-shock T", "range 200-6000 K"]),
+    ("thermally perfect initial shock beyond range", thermally_perfect,
+     [CASE, "--set", "initial={ type = \"shock\", mach = 14, x_shock = 0.5, "
+                     "ambient = { p = 1.0e5, T = 300.0 } }"], 1,
+     ["key 'initial.mach'", "post-shock T", "range 200-6000 K"]),
     ("porosity alpha_g > 1",
      append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 1.5\n"), [CASE], 1,
      ["key 'porosity[0].alpha_g'", "(0, 1]"]),
