@@ -81,6 +81,12 @@ void CaseFile::set_override(const std::string& assignment) {
   const std::string value = assignment.substr(equals + 1);
   if (key.find('[') != std::string::npos)  // would otherwise be silently ignored
     throw CaseError("--set " + assignment + ": an element of an array of tables cannot be set");
+  // Empty parts would be dropped ("grid.nx." set grid.nx, "grid." replaced all of [grid]), and
+  // lines after the first would be read as other keys and dropped.
+  if (key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
+    throw CaseError("--set " + assignment + ": key '" + key + "' has an empty part");
+  if (assignment.find_first_of("\n\r") != std::string::npos)
+    throw CaseError("--set " + assignment + ": must be on one line");
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

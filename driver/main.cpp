@@ -35,7 +35,8 @@ CommandLine parse_command_line(int argc, char** argv) {
   CommandLine line;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
-    if ((arg == "--set" || arg == "--out") && k + 1 >= argc)
+    // An empty value would be no override (--out "" used to write to the default directory).
+    if ((arg == "--set" || arg == "--out") && (k + 1 >= argc || argv[k + 1][0] == '\0'))
       throw cfd::CaseError(std::string("command line: ") + arg + " needs a value\n" + kUsage);
     if (arg == "--set")
       line.overrides.emplace_back(argv[++k]);

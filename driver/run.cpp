@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <new>
+#include <optional>
 #include <stdexcept>
 
 #include "cfd/collective.hpp"
@@ -31,6 +33,24 @@ void prepare_output_directory(const std::string& dir) {
   std::filesystem::remove(probe, error);
 }
 
+// A grid too large for the memory is named by its size on every rank, instead of a bare
+// std::bad_alloc (or a rank left waiting for one that failed).
+cfd::GasSolver allocate_solver(const cfd::GasSolverConfig& config, MPI_Comm comm) {
+  std::optional<cfd::GasSolver> solver;
+  cfd::run_collectively(comm, [&] {
+    try {
+      solver.emplace(config, comm);
+    } catch (const std::bad_alloc&) {
+      const cfd::Grid& grid = config.grid;
+      throw std::runtime_error("grid.nx x grid.ny = " + std::to_string(grid.nx) + " x " +
+                               std::to_string(grid.ny) + " = " +
+                               std::to_string(static_cast<long>(grid.nx) * grid.ny) +
+                               " cells: the gas fields do not fit in memory");
+    }
+  });
+  return std::move(*solver);
+}
+
 std::string format_seconds(double seconds) {
   char text[32];
   if (seconds < 120.0)
@@ -47,7 +67,7 @@ class Run::Impl {
   Impl(const cfd::GasCase& gas_case, RunSettings settings, const coupling::DemSettings* dem,
        MPI_Comm comm)
       : settings_(std::move(settings)),
-        solver_(gas_case.solver, comm),
+        solver_(allocate_solver(gas_case.solver, comm)),
         warnings_(gas_case.warnings) {
     cfd::run_collectively(comm, [&] {
       if (solver_.rank() == 0) prepare_output_directory(settings_.output_dir);

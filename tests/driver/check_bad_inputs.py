@@ -11,6 +11,7 @@ import concurrent.futures
 import json
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -191,6 +192,16 @@ BAD_INPUTS = [
     ("history row outside the domain", append("[output]\nrow_history_y = 7.0\n"), [CASE], 1,
      ["case.toml", "key 'output.row_history_y'", "outside the domain"]),
     ("a directory as the case file", None, ["."], 1, [".: is a directory, not a case file"]),
+    # Names head the columns of probes.csv (a comma, quote or newline used to corrupt it) and
+    # are read back as dotted keys ('a.b' used to be reported missing).
+    ("probe name with a comma", replace("middle = [0.5, 0.0]", '"mid,dle" = [0.5, 0.0]'), [CASE],
+     1, ["case.toml", "key 'probes'", "probe name 'mid,dle'"]),
+    ("probe name with a quote", replace("middle = [0.5, 0.0]", '"mid\\"dle" = [0.5, 0.0]'),
+     [CASE], 1, ["key 'probes'", "probe name 'mid\"dle'"]),
+    ("probe name with a newline", replace("middle = [0.5, 0.0]", '"mid\\ndle" = [0.5, 0.0]'),
+     [CASE], 1, ["key 'probes'", "probe name 'mid\ndle'"]),
+    ("probe name with a dot", replace("middle = [0.5, 0.0]", '"mid.dle" = [0.5, 0.0]'), [CASE], 1,
+     ["key 'probes'", "probe name 'mid.dle'", "without '.'"]),
     ("probe with one coordinate", replace("middle = [0.5, 0.0]", "middle = [0.5]"), [CASE], 1,
      ["key 'probes.middle'", "[x, y]"]),
     ("TOML syntax error", replace("nx = 20", "nx = = 20"), [CASE], 1,
@@ -206,6 +217,18 @@ BAD_INPUTS = [
      ["--set grid.nx", "expected key=value"]),
     ("--set without a value", None, [CASE, "--set"], 1, ["--set needs a value"]),
     ("--out without a value", None, [CASE, "--out"], 1, ["--out needs a value"]),
+    # Used to write to the default directory.
+    ("--out with an empty value", None, [CASE, "--out", ""], 1, ["--out needs a value"]),
+    ("empty output.dir", append('[output]\ndir = ""\n'), [CASE], 1,
+     ["case.toml", "key 'output.dir'", "must not be empty"]),
+    # Used to set grid.nx, and to replace all of [grid].
+    ("--set of a key ending in '.'", None, [CASE, "--set", "grid.nx.=5"], 1,
+     ["--set grid.nx.=5", "key 'grid.nx.' has an empty part"]),
+    ("--set of a table's empty key", None, [CASE, "--set", "grid.=5"], 1,
+     ["--set grid.=5", "has an empty part"]),
+    # Used to drop the second line.
+    ("--set over two lines", None, [CASE, "--set", "grid.nx=50\ngrid.ny=3"], 1,
+     ["--set grid.nx=50", "must be on one line"]),
     ("--set of a bad value", None, [CASE, "--set", "grid.nx=abc"], 1,
      ["key 'grid.nx'", "expected an integer, got string"]),
     ("--set of an unknown key", None, [CASE, "--set", "numerics.flux_name=hllc"], 1,
@@ -369,6 +392,24 @@ def main():
           f"{'ok' if round_trip else 'summary.json does not give the path back'}")
     if result.returncode != 0 or not round_trip:
         failures.append("summary.json of a case whose path holds a tab, a quote, a backslash and \\x01")
+    # A grid beyond the memory used to stop with only "std::bad_alloc". The address space is
+    # limited to 2 GB, less than one field of this grid: the check needs no more memory than that.
+    directory = os.path.join(args.workdir, "grid_beyond_memory")
+    os.makedirs(directory)
+    with open(os.path.join(directory, "case.toml"), "w") as f:
+        f.write(BASE_CASE)
+    two_gigabytes = 2 << 30
+    result = subprocess.run(
+        [args.cfddem, os.path.join(directory, "case.toml"), "--set", "grid.nx=20000", "--set",
+         "grid.ny=20000", "--set", "grid.y_max=1", "--out", os.path.join(directory, "out")],
+        capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory,
+        preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (two_gigabytes, two_gigabytes)))
+    message = "grid.nx x grid.ny = 20000 x 20000 = 400000000 cells: the gas fields do not fit"
+    output = result.stdout + result.stderr
+    print(f"{'grid beyond the memory':42} {result.returncode:>4}  {output.strip()[:150]}")
+    if result.returncode != 1 or message not in output:
+        failures.append(f"grid beyond the memory: exit code {result.returncode} (expected 1), "
+                        f"message must contain {message!r}\n    output: {output.strip()}")
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1
