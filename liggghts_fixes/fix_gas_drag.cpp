@@ -72,7 +72,7 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
 
 void FixGasDrag::setup(int /*vflag*/) {
   check_sphere_masses();
-  reapply_or_evaluate_forces();
+  set_up_parcels(true);
 }
 
 // inline: GCC left it out of line (two callers), a call per parcel and step.
@@ -90,7 +90,7 @@ inline void FixGasDrag::apply_force(const StepArrays& a, int i, double F[3]) {
   }
 }
 
-void FixGasDrag::evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) {
+void FixGasDrag::evaluate_fresh(const int* index, int n, const BlockGas& gas) {
   refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   double F[3];
@@ -148,7 +148,8 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   // The coefficient acts for the next L steps (L = N with `every N`), so it is evaluated at the
   // parcel velocity predicted for the middle of them, u_p + (L-1)/2 × (change of u_p per step
   // since the parcel's last refresh): freezing K then costs an error of second order in L dt, not
-  // first. Not for parcels without an earlier refresh; at L = 1 there is nothing to predict.
+  // first. Not for parcels without an earlier refresh, nor in a gas field defined since (the
+  // old change of u_p says nothing of the new gas); at L = 1 there is nothing to predict.
   const bool predicting = every() > 1;
   const double half_interval = (refresh_interval() - 1) / 2.0;
   const double now = static_cast<double>(update->ntimestep);
@@ -168,7 +169,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
     if (predicting) {
       double* state = refresh_state(i);
       const double since = now - state[kRefreshedAt];  // steps
-      if (since > 0.0 && evaluated(i)) {
+      if (since > 0.0 && evaluated(i) && !field_replaced()) {
         const double lead = half_interval / since;
         for (int k = 0; k < 3; ++k) u_p[k] += lead * (v[i][k] - state[kUpx + k]);
       }

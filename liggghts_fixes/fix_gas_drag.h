@@ -51,7 +51,7 @@ class FixGasDrag : public FixGasExchange {
   void clear_instability() { instability_ = {}; }
 
  private:
-  void evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) override;
+  void evaluate_fresh(const int* index, int n, const BlockGas& gas) override;
   void begin_step() override;
   // Re-evaluates the K (and Re, M) of the parcels from the gas and their velocities (predicted
   // for the middle of the steps K will act for); stores u_g, and u_p and the step as refresh

@@ -84,8 +84,19 @@ void FixGasExchange::init() {
   if (modify->find_fix(field_id_.c_str()) > modify->find_fix(id)) {
     // The field was redefined since this fix was created (the constructor requires it before).
     // Not needed for correctness (the field samples lazily) but keeps scripts readable.
-    error->warning(FLERR, "gas field fix is defined after a gas exchange fix that uses it");
+    const std::string msg = "Fix " + std::string(style) + " (id " + id + "): its gas field fix '" +
+                            field_id_ + "' is defined after it";
+    error->warning(FLERR, msg.c_str());
   }
+  // Here, where every rank is: a rank without parcels of the group never samples the field, and
+  // an error found only on the others would leave it waiting.
+  field_->require_field();
+  // A field defined since the last run under the same ID: the stored coefficients are of the old
+  // gas, so they are re-evaluated at the set-up and at the first step, whatever `every`.
+  if (field_instance_ >= 0 && field_->instance() != field_instance_) field_replaced_ = true;
+  field_instance_ = field_->instance();
+  // Atoms deleted or created between runs may leave the count, and so the cache key, unchanged.
+  global_sums_count_ = -1;
 }
 
 bool FixGasExchange::collect_pass() {
@@ -132,8 +143,8 @@ void FixGasExchange::begin_pass() {
                      "was defined after the set-up of this run: a 'run' with 'pre no' must not "
                      "follow a new or redefined gas fix");
   }
-  due_ = refresh_scheduled();
-  if (due_) field_updates_seen_ = field_->updates();
+  due_ = refresh_scheduled() || field_replaced_;
+  if (due_) field_updates_seen_ = field_->updates(), field_replaced_ = false;
   check_ = parcels_may_have_changed();
   arrays_ = step_arrays();
   begin_step();
@@ -279,10 +290,9 @@ bool FixGasExchange::stored_values_are_current() const {
   return last_step_ >= 0 && last_step_ == update->ntimestep;
 }
 
-void FixGasExchange::reapply_or_evaluate_forces() {
-  // Setup may have migrated or sorted the parcels since the field's cache of this timestep.
-  field_->invalidate_cache();
-  const bool reuse = stored_values_are_current();
+void FixGasExchange::set_up_parcels(bool forces) {
+  field_->begin_setup();
+  const bool keep = !forces || (stored_values_are_current() && !field_replaced_);
   BlockGas gas;  // this step's sample of all parcels, when first needed
   double** f = atom->f;
   const int nlocal = atom->nlocal;
@@ -292,15 +302,16 @@ void FixGasExchange::reapply_or_evaluate_forces() {
     int n_fresh = 0;
     for (int j = 0; j < n; ++j) {
       const int i = parcels[j];
-      if (reuse && evaluated(i)) {
-        for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
+      if (keep && evaluated(i)) {
+        if (forces)
+          for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
       } else {
         fresh[n_fresh++] = i;
       }
     }
     if (n_fresh == 0) continue;
     if (!gas.base) gas.base = field_->gas_at_local_parcels();
-    evaluate_fresh_forces(fresh, n_fresh, gas);
+    evaluate_fresh(fresh, n_fresh, gas);
     for (int j = 0; j < n_fresh; ++j) mark_evaluated(fresh[j]);
   }
 }

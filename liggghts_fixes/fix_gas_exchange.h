@@ -99,6 +99,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // of each post_force.
   bool refreshing() const { return due_; }
   int every() const { return every_; }
+  // True from the init() that found the gas field fix redefined until the next refresh step.
+  bool field_replaced() const { return field_replaced_; }
   // Steps the coefficients of this step's refresh will act for: to the next multiple of `every`,
   // and with `on_update yes` at most to the end of the run (the coupling updates the gas between
   // its runs).
@@ -180,16 +182,18 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // True if the stored current values belong to the present timestep (valid for re-use in
   // setup() of a run that continues the previous one).
   bool stored_values_are_current() const;
-  // setup() of the force fixes (columns 0-2 = F): a run that continues the previous one
+  // setup(): parcels without stored values (the first run, parcels new or renumbered since)
+  // get evaluate_fresh() from the gas, so that the outputs at a run's start are theirs and their
+  // sums start from zero. With `forces` (columns 0-2 = F), a run that continues the previous one
   // re-applies the force of its last step instead of re-evaluating it at the half-kicked
   // velocity, so every evaluation acts for exactly one dt (half at the end of its step, half at
-  // the start of the next), which is what the exchange sums record. Parcels without a stored
-  // value (first run, new parcels) get evaluate_fresh_forces(), not accumulated: that first
-  // half-kick is not part of any exchange.
-  void reapply_or_evaluate_forces();
-  // Evaluate the force on parcels index[0..n) from the gas, store it in columns 0-2 and add it
-  // to atom->f (the rows are marked evaluated afterwards).
-  virtual void evaluate_fresh_forces(const int* /*index*/, int /*n*/, const BlockGas& /*gas*/) {}
+  // the start of the next), which is what the exchange sums record; otherwise, or in a gas field
+  // defined since, every parcel is evaluated afresh. That first half-kick is not part of any
+  // exchange. Without `forces` (heat), parcels that have coefficients keep them.
+  void set_up_parcels(bool forces);
+  // Evaluate parcels index[0..n) from the gas and store this step's values; a force fix also
+  // adds its force to atom->f (the rows are marked evaluated afterwards).
+  virtual void evaluate_fresh(const int* index, int n, const BlockGas& gas) = 0;
 
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
@@ -219,6 +223,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // This step's state, set before the blocks.
   bool due_ = false, check_ = false;
   long long field_updates_seen_ = -1;  // field_->updates() at the last refresh
+  long long field_instance_ = -1;      // field_->instance() at the last init()
+  bool field_replaced_ = false;        // since the last refresh
   StepArrays arrays_;
   std::vector<std::string> current_names_, exchange_names_;
   int n_current_ = 0, n_columns_ = 0;

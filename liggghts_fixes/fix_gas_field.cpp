@@ -14,8 +14,12 @@
 
 namespace cfddem {
 
+namespace {
+long long g_field_instances = 0;
+}  // namespace
+
 FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
-    : Fix(instance, narg, arg) {
+    : Fix(instance, narg, arg), instance_(++g_field_instances) {
   // The prescribed subclass parses its own keywords and calls parse_nz_keyword for nz.
   if (std::strcmp(style, "gas/field/external") != 0) return;
   for (int iarg = 3; iarg < narg;) {
@@ -55,6 +59,7 @@ int FixGasField::parse_nz_keyword(int narg, char** arg, int iarg) {
 
 void FixGasField::init() {
   cache_valid_ = false;
+  setup_pending_ = true;
   if (!nz_property_.empty()) {
     nz_fix_ = modify->find_fix_property(nz_property_.c_str(), "property/atom", "scalar", 0, 0,
                                         style, false);

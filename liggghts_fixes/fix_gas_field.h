@@ -38,6 +38,12 @@ class FixGasField : public LAMMPS_NS::Fix {
   const GasField* field() const { return field_; }
   // Force the next gas_at_local_parcels() to re-sample (e.g. the parcels were re-sorted).
   void invalidate_cache() { cache_valid_ = false; }
+  // Called by each exchange fix's setup(): the set-up may have migrated or sorted the parcels
+  // since the sample of this timestep (the last step of the previous run), so the first call
+  // after init() re-samples; the others share that sample.
+  void begin_setup() {
+    if (setup_pending_) invalidate_cache(), setup_pending_ = false;
+  }
   // The gas has changed (the coupling calls it after each gas step): re-sample, and count it
   // for the exchange fixes' `on_update yes`.
   void gas_updated() {
@@ -46,6 +52,10 @@ class FixGasField : public LAMMPS_NS::Fix {
   }
   // Number of gas_updated() and attach() calls so far.
   long long updates() const { return updates_; }
+  // Stops with an error unless a field is attached (collective: call it on every rank).
+  void require_field();
+  // Tells this fix from one defined since under the same ID (an exchange fix then re-evaluates).
+  long long instance() const { return instance_; }
 
   // The gas at atom->x[i] for 0 <= i < atom->nlocal, sampled at most once per time step.
   const GasAtPoint* gas_at_local_parcels();
@@ -77,14 +87,14 @@ class FixGasField : public LAMMPS_NS::Fix {
   int parse_sample_keyword(int narg, char** arg, int iarg);
   // True if the local parcels are the ones (same IDs, same order) the cache was sampled for.
   bool cache_holds_local_parcels() const;
-  // Stops with an error unless a field is attached.
-  void require_field();
 
   const GasField* field_ = nullptr;
   std::vector<GasAtPoint> cache_;
   std::vector<LAMMPS_NS::tagint> cache_tags_;  // atom IDs of the cached rows (sample on_update)
   bool cache_valid_ = false;
+  bool setup_pending_ = false;  // init() has run, no setup() yet
   long long updates_ = 0;
+  long long instance_;
   bool sample_every_step_ = true;
   LAMMPS_NS::bigint cache_step_ = -1;
 

@@ -6,6 +6,7 @@
 
 // clang-format off
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "modify.h"
@@ -51,7 +52,15 @@ void FixGasHeatGunn::post_create() {
   // Re-use a Temp property the script defined (e.g. for set region ... property/atom Temp);
   // otherwise create it, as LIGGGHTS' heat/gran does, with T0 as every parcel's initial value.
   temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
-  if (temp_fix_) return;
+  if (temp_fix_) {
+    if (T0_ > 0.0 && comm->me == 0) {
+      const std::string msg = "Fix " + std::string(style) + " (id " + id +
+                              "): keyword 'T0' ignored: the per-atom Temp exists already (from "
+                              "the script or an earlier fix) and keeps its values";
+      error->warning(FLERR, msg.c_str());
+    }
+    return;
+  }
   if (T0_ <= 0.0) {
     error->fix_error(FLERR, this,
                      "keyword 'T0' is required unless 'fix Temp all property/atom Temp scalar "
@@ -89,7 +98,20 @@ enum Column { kQ, kNu, kConductance, kTg, kDecay };
 
 void FixGasHeatGunn::setup(int /*vflag*/) {
   check_sphere_masses();
+  dt_ = update->dt;
+  shared_re_ = nullptr;  // gas/drag's Re is of its last step, not of this set-up
+  set_up_parcels(false);
   update_decay();  // masses or dt may have been set between runs
+}
+
+void FixGasHeatGunn::evaluate_fresh(const int* index, int n, const BlockGas& gas) {
+  refresh_block(index, n, gas);
+  // Q at the start of the run: the rate G (T_g - T_p) (a step's Q is the energy gained / dt).
+  const double* T_p = temp_fix_->vector_atom;
+  for (int j = 0; j < n; ++j) {
+    double* c = current_row(index[j]);
+    c[kQ] = c[kConductance] * (c[kTg] - T_p[index[j]]);
+  }
 }
 
 void FixGasHeatGunn::update_decay() {

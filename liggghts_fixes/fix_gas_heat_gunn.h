@@ -34,6 +34,7 @@ class FixGasHeatGunn : public FixGasExchange {
   // The decay factor exp(-dt/τ) - 1 of every evaluated parcel, for the present dt and masses.
   void update_decay();
   void refresh_block(const int* index, int n, const BlockGas& gas) override;
+  void evaluate_fresh(const int* index, int n, const BlockGas& gas) override;
   void step_block(int first, int last) override;
 
   double cp_particle_ = -1.0;  // c_pp [J/kg/K]

@@ -25,7 +25,7 @@ FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int 
 
 void FixGasPressureGradient::setup(int /*vflag*/) {
   check_sphere_masses();
-  reapply_or_evaluate_forces();  // as gas/drag; here it only matters after the field changed
+  set_up_parcels(true);  // as gas/drag; here it only matters after the field changed
 }
 
 void FixGasPressureGradient::step_block(int first, int last) {
@@ -42,7 +42,7 @@ void FixGasPressureGradient::step_block(int first, int last) {
   }
 }
 
-void FixGasPressureGradient::evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) {
+void FixGasPressureGradient::evaluate_fresh(const int* index, int n, const BlockGas& gas) {
   refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   for (int j = 0; j < n; ++j) {

@@ -19,7 +19,7 @@ class FixGasPressureGradient : public FixGasExchange {
 
  private:
   // F = -V_p ∇p: stores it and adds it to atom->f.
-  void evaluate_fresh_forces(const int* index, int n, const BlockGas& gas) override;
+  void evaluate_fresh(const int* index, int n, const BlockGas& gas) override;
   // F = -V_p ∇p for parcels index[0..n): stores it only.
   void refresh_block(const int* index, int n, const BlockGas& gas) override;
   void step_block(int first, int last) override;

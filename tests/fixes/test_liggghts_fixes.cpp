@@ -535,15 +535,28 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
 
   const int steps = 40;
   std::vector<double> drag_sum(9, 0.0), pg_sum(9, 0.0), heat_sum(3, 0.0);
+  std::vector<double> drag_work(3, 0.0), pg_work(3, 0.0);  // Σ n_z F·u_p
   for (int s = 0; s < steps; ++s) {
     dem.cmd("run 1 pre no post no");
+    const auto v = dem.velocities();
+    std::vector<double> Fd(9), Fp(9);
     for (int k = 0; k < 3; ++k) {
-      const auto Fd = dem.fix_column("drag", k), Fp = dem.fix_column("pg", k);
+      const auto drag_k = dem.fix_column("drag", k), pg_k = dem.fix_column("pg", k);
       for (int a = 0; a < 3; ++a) {
-        drag_sum[3 * a + k] += nz[a] * Fd[a];
-        pg_sum[3 * a + k] += nz[a] * Fp[a];
+        Fd[3 * a + k] = drag_k[a], Fp[3 * a + k] = pg_k[a];
+        drag_sum[3 * a + k] += nz[a] * drag_k[a];
+        pg_sum[3 * a + k] += nz[a] * pg_k[a];
       }
     }
+    // The fixes act at the half-kicked velocity: the step's end velocity less the second half
+    // kick of their forces (the only ones on these separate parcels).
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) {
+        const int c = 3 * a + k;
+        const double u_p = v[c] - 0.5 * dt * (Fd[c] + Fp[c]) / kSphereMass;
+        drag_work[a] += nz[a] * Fd[c] * u_p;
+        pg_work[a] += nz[a] * Fp[c] * u_p;
+      }
     const auto Q = dem.fix_column("heat", 0);
     for (int a = 0; a < 3; ++a) heat_sum[a] += nz[a] * Q[a];
   }
@@ -553,6 +566,13 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
       EXPECT_EQ(ed[a], drag_sum[3 * a + k]) << "drag parcel " << a + 1 << " component " << k;
       EXPECT_EQ(ep[a], pg_sum[3 * a + k]) << "pgrad parcel " << a + 1 << " component " << k;
     }
+  }
+  // The work column, to the round-off of the reconstructed velocity.
+  const auto wd = dem.exchange_column("drag", 3), wp = dem.exchange_column("pg", 3);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NE(drag_work[a], 0.0);
+    EXPECT_NEAR(wd[a], drag_work[a], 1e-12 * std::fabs(drag_work[a])) << "drag work " << a + 1;
+    EXPECT_NEAR(wp[a], pg_work[a], 1e-12 * std::fabs(pg_work[a])) << "pgrad work " << a + 1;
   }
   const auto eq = dem.exchange_column("heat", 0);
   const auto T = dem.temperatures("heat");
@@ -629,6 +649,63 @@ TEST(Exchange, GlobalSumsFollowDeletedParcels) {
   ASSERT_GT(both - second, 0.1 * both);  // the first parcel's share is not negligible
   dem.cmds({"group first id 1", "delete_atoms group first compress no", "run 0"});
   EXPECT_DOUBLE_EQ(drag->compute_vector(0), second);
+}
+
+// ... also when as many parcels are created as were deleted, so that the count is unchanged
+// (the cache was keyed on it too), and for every fix alike: a renumbered parcel's sums start from
+// zero at the set-up in gas/heat/gunn too (they once lingered there until its first step).
+TEST(Exchange, GlobalSumsFollowReplacedParcels) {
+  Dem dem(MPI_COMM_WORLD);
+  two_parcels_in_post_shock_gas(dem, "fix drag all gas/drag gas");
+  dem.cmds({"fix heat all gas/heat/gunn gas cp 840 T0 300", "run 10"});
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  auto* heat = cfddem::FixGasExchange::find(dem.lmp(), "heat");
+  ASSERT_GT(drag->compute_vector(0), 0.0);
+  dem.cmds({"group first id 1", "delete_atoms group first compress yes"});
+  for (const auto& l : parcel(2, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmd("run 0");
+  LAMMPS_NS::Atom* atom = dem.lmp()->atom;
+  ASSERT_EQ(atom->natoms, 2);
+  for (auto* fix : {drag, heat}) {
+    double sum = 0.0;
+    for (int i = 0; i < atom->nlocal; ++i) sum += fix->exchange(i, 0);
+    EXPECT_DOUBLE_EQ(fix->compute_vector(0), sum) << fix->id;
+    EXPECT_EQ(sum, 0.0) << fix->id << ": both parcels are new to it (renumbered, created)";
+  }
+}
+
+// A gas field redefined under the same ID between runs: the fixes evaluate the new gas from the
+// set-up on, whatever `every` (with `every 1000` they kept the old gas's coefficients, and the
+// parcel went on accelerating in a gas now at rest).
+TEST(ExternalField, RedefinedFieldIsUsedAtOnce) {
+  for (const char* every : {"1", "1000"}) {
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, 1e-7));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({kPostShock, std::string("fix drag all gas/drag gas every ") + every,
+              "fix heat all gas/heat/gunn gas cp 840 T0 300 every " + std::string(every),
+              "fix integr all nve/sphere", "run 100",
+              "fix gas all gas/field/prescribed u -10 0 0 p 308900 T 250", "run 3"});
+    const double u_g = dem.fix_column("drag", 6)[0], F = dem.fix_column("drag", 0)[0];
+    const double T_g = dem.fix_column("heat", 3)[0], Q = dem.fix_column("heat", 0)[0];
+    EXPECT_EQ(u_g, -10.0) << "every " << every;
+    EXPECT_LT(F, 0.0) << "every " << every << ": the parcel (moving at +x) is slowed";
+    EXPECT_EQ(T_g, 250.0) << "every " << every;
+    EXPECT_LT(Q, 0.0) << "every " << every << ": the parcel (at ~300 K) now cools";
+  }
+}
+
+// gas/heat/gunn evaluates the parcels at the set-up, as the force fixes do: the step-0 outputs
+// (thermo, dumps) are the heat rate G (T_g - T_p) of the gas they are in, not zero.
+TEST(HeatGunn, OutputsAtTheSetUpAreThoseOfTheGas) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293", "run 0"});
+  const double Q = dem.fix_column("heat", 0)[0], Nu = dem.fix_column("heat", 1)[0];
+  const double G = dem.fix_column("heat", 2)[0];
+  EXPECT_GT(Nu, 2.0);
+  EXPECT_DOUBLE_EQ(Q, G * (419.0 - 293.0));
 }
 
 // `volume_fraction on|off` switches Ψ whatever the order of the keywords; `phi_cap` only sets
