@@ -90,13 +90,33 @@ def pressure_gradient_momentum_exact(build, out):
 
 
 def drag_momentum_with_alpha(build, out):
-    """With alpha_g feedback the alpha_g grad p term is non-conservative: bounded imbalance."""
+    """With alpha_g feedback the alpha_g grad p term is non-conservative: bounded imbalance. In
+    the periodic box at near-uniform p it hardly acts; through the small curtain, with the
+    pressure-gradient force, it must stand in for that force's reaction (measured 3.3 % of the
+    exchange: alpha_g jumps at the curtain's edges) and the gas energy for its work through
+    -p d(alpha_g)/dt (measured 8e-5 of it)."""
     run(build, out)
     s = summary(out)
     start, end = momentum_balance(s, "x")
     transferred = abs(s["exchange_drag_impulse_x"])
     check(abs(end - start) <= 2e-3 * transferred,
           f"momentum imbalance {abs(end - start) / transferred:.2e} of the exchange (bound 2e-3)")
+    curtain = os.path.join(out, "curtain")
+    run(build, curtain, case=SMALL)
+    s = summary(curtain)
+    change = lambda key: s[key + "_end"] - s[key + "_start"]
+    inflow = sum(v for k, v in s.items() if k.startswith("inflow_") and k.endswith("_momentum_x"))
+    residual = (change("gas_momentum_x") + change("particle_momentum_x")
+                + change("particle_pending_drag_impulse_x")
+                + change("particle_pending_pressure_gradient_impulse_x") - inflow)
+    exchanged = abs(s["exchange_drag_impulse_x"]) + abs(s["exchange_pressure_gradient_impulse_x"])
+    check(abs(residual) <= 0.05 * exchanged,
+          f"curtain: x-momentum residual {residual / exchanged:.2e} of the exchange (bound 5e-2)")
+    work = s["exchange_pressure_gradient_work"]
+    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
+    check(work > 0.0 and abs(energy) <= 1e-3 * work,
+          f"curtain: gas energy source + heat + drag and pressure-gradient work {energy:.3e} J/m "
+          f"= {abs(energy) / work:.1e} of the pressure-gradient work (bound 1e-3)")
 
 
 def heat_exact(build, out):
@@ -177,6 +197,12 @@ def dilute_cloud_ode(build, out):
     change = np.abs(probes["a_u"] / 100.0 - 1.0).max()
     check(share < 1e-5 and change < 1.5 * share,
           f"gas velocity undisturbed to {change:.1e} (parcels took {share:.1e} of its momentum)")
+    # ... and what it lost is what they gained (a bound on the change alone passed without any
+    # deposit at all), up to the non-conservative alpha_g grad p term (measured 1.4e-3 of it).
+    start, end = momentum_balance(s, "x")
+    gained = s["particle_momentum_x_end"] - s["particle_momentum_x_start"]
+    check(abs(end - start) <= 1e-2 * gained,
+          f"gas + parcel momentum change {end - start:.2e} N s/m against the parcels' gain {gained:.2e}")
     rho, U, d, m = 1.0e5 / (287.05 * 300.0), 100.0, 0.0009, 2460 * 4 / 3 * math.pi * 0.00045**3
     mu = air_viscosity(300.0)
 
@@ -213,8 +239,8 @@ def compare_ranks(build, out, case_settings, tolerance, case=BOX):
 
 
 def ranks_dilute(build, out):
-    """No collisions: 1 and 2 ranks agree to 1e-6."""
-    compare_ranks(build, out, ["initial.state.v=-20.0"], 1e-6)
+    """No collisions: 1 and 2 ranks agree as closely as uneven slabs do (measured: identical)."""
+    compare_ranks(build, out, ["initial.state.v=-20.0"], 1e-11)
 
 
 def ranks_uneven_slabs(build, out):
@@ -224,10 +250,11 @@ def ranks_uneven_slabs(build, out):
 
 
 def ranks_colliding(build, out):
-    """A shock through a colliding curtain: contact order differs between decompositions, so
-    agreement is to a stated 1e-3 on probe values."""
+    """A shock through a colliding curtain: the contact sums may run in another order on two
+    ranks; measured, the probes agree to the bit but for a column near zero (1e-11 of its
+    largest value), so the bound is 1e-9."""
     case = os.path.join(os.path.dirname(HERE), "..", "cases", "coupled_small", "coupled_small.toml")
-    compare_ranks(build, out, [], 1e-3, case=os.path.abspath(case))
+    compare_ranks(build, out, [], 1e-9, case=os.path.abspath(case))
 
 
 def bad_inputs(build, out):

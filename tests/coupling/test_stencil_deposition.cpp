@@ -1,6 +1,6 @@
 // Gas <-> parcel transfer weights: interpolation is exact for linear fields (values and
-// gradient), weights sum to one, and deposition conserves the deposited total exactly, also
-// across MPI ranks and at walls (run on 1 and 2 ranks by ctest).
+// gradient), weights sum to one, and deposition conserves the deposited total exactly and is the
+// transpose of interpolation, also across MPI ranks and at walls (run on 1 and 2 ranks by ctest).
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -138,6 +138,61 @@ TEST(ParcelDeposition, CellWeightsConserveTotals) {
 }
 TEST(ParcelDeposition, TriangleWeightsConserveTotalsPeriodic) {
   check_deposition_conserves(coupling::Interpolation::triangle, cfd::BoundaryType::periodic);
+}
+
+// Deposition is the transpose of interpolation: for any cell field f whose ghosts are filled by
+// the boundaries (GasSolver::fill_ghosts, the rule of alpha_g), what the parcels deposit, folded,
+// summed against f over the owned cells equals the sum of each parcel's value times f
+// interpolated at it. The totals above cannot see a ghost share folded onto the wrong cell (a
+// wall ghost onto the far row, a periodic wrap off by one, a slab's columns reversed); this can.
+void check_deposition_is_adjoint(coupling::Interpolation method, cfd::BoundaryType sides) {
+  cfd::GasSolverConfig config = box_config(30, 10);
+  for (auto& bc : config.boundary) bc.type = sides;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  const coupling::StencilBuilder builder(solver, method);
+  std::mt19937 random(5 + solver.rank());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> f(solver.p().size(), 0.0);
+  for (int j = 0; j < solver.grid().ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i) f[solver.index(i, j)] = unit(random);
+  solver.fill_ghosts(f);
+  coupling::CellDeposits deposits(solver.p().size());
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  const cfd::Grid& g = solver.grid();
+  double sums[2] = {0.0, 0.0};  // parcels: sum q f(x_p); cells: sum D_c f_c
+  coupling::CellStencil stencil;
+  for (int n = 0; n < 500; ++n) {
+    // Every fifth parcel within half a cell of a side, where the stencils reach the ghosts.
+    const bool edge = n % 5 == 0;
+    const double x = edge && n % 2 == 0 ? (n % 4 == 0 ? x_lo : x_hi - 1e-12)
+                                        : x_lo + (x_hi - x_lo) * unit(random);
+    const double y = edge && n % 2 == 1 ? (n % 3 == 0 ? 0.5 * g.dy() * unit(random)
+                                                      : 0.2 - 0.5 * g.dy() * unit(random))
+                                        : 0.2 * unit(random);
+    const double q = unit(random) - 0.3;
+    ASSERT_TRUE(builder.build(x, y, stencil));
+    deposits.add(stencil, q, 0.0, 0.0, 0.0);
+    sums[0] += q * stencil.value(f.data());
+  }
+  deposits.fold(solver);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i)
+      sums[1] += deposits.particle_volume[solver.index(i, j)] * f[solver.index(i, j)];
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_NEAR(sums[1], sums[0], 1e-12 * 500) << "deposition is not the transpose of interpolation";
+}
+
+TEST(ParcelDeposition, TriangleDepositionIsTheTransposeOfInterpolationAtWalls) {
+  check_deposition_is_adjoint(coupling::Interpolation::triangle, cfd::BoundaryType::wall);
+}
+TEST(ParcelDeposition, TriangleDepositionIsTheTransposeOfInterpolationPeriodic) {
+  check_deposition_is_adjoint(coupling::Interpolation::triangle, cfd::BoundaryType::periodic);
+}
+TEST(ParcelDeposition, TriangleDepositionIsTheTransposeOfInterpolationAtOutflows) {
+  check_deposition_is_adjoint(coupling::Interpolation::triangle, cfd::BoundaryType::outflow);
+}
+TEST(ParcelDeposition, CellDepositionIsTheTransposeOfInterpolation) {
+  check_deposition_is_adjoint(coupling::Interpolation::cell, cfd::BoundaryType::wall);
 }
 
 }  // namespace

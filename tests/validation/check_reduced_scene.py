@@ -41,10 +41,15 @@ def main(build):
     reflected = np.median(probes["P1_p"][(t >= t_reflected) & (t < t_reflected + 2e-4)])
     ok &= check(plateau < reflected < p_rigid_wall,
                 f"reflected {reflected / 1e3:.1f} kPa between incident and rigid wall {p_rigid_wall / 1e3:.0f} kPa")
+    # The curtain's loading sets the reflected and transmitted pressures: this scene gives 674 and
+    # 183 kPa (13 Dec 2026; the paper 650 and 200 kPa). Halving n_z gives 578 / 242 kPa, doubling
+    # it 736 / 138, leaving the parcels' volume out of the gas 566 / 242: the 5 % bands catch each.
+    ok &= check(abs(reflected / 674e3 - 1) < 0.05, f"reflected {reflected / 1e3:.1f} kPa within 5 % of 674 kPa")
     t_p2 = arrival(t, probes["P2_p"], 1.2 * P_AMBIENT)
     transmitted = np.median(probes["P2_p"][(t >= t_p2) & (t < t_p2 + 2e-4)])
     ok &= check(P_AMBIENT < transmitted < plateau,
                 f"transmitted {transmitted / 1e3:.1f} kPa below the incident {plateau / 1e3:.1f} kPa")
+    ok &= check(abs(transmitted / 183e3 - 1) < 0.05, f"transmitted {transmitted / 1e3:.1f} kPa within 5 % of 183 kPa")
     t_bottom = arrival(t, probes["bottom_p"], 1.2 * P_AMBIENT)
     t_top = arrival(t, probes["top_p"], 1.2 * P_AMBIENT)
     ok &= check(t_bottom < t_top, f"transmitted front at x = 0.1 m: bottom wall {t_bottom * 1e3:.4f} ms, "
