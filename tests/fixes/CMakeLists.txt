@@ -78,6 +78,14 @@ bad_argument_test(external_sample "fix ext2 all gas/field/external sample someti
                   "Fix gas/field/external \\(id ext2\\): keyword 'sample' expects every_step or on_update")
 bad_argument_test(external_unattached "fix d2 all gas/drag ext"
                   "no gas field attached")
+# ... also on 2 ranks, one of which holds no parcel: it never samples the field, and the check
+# made there only hung it.
+add_test(NAME fixes.bad_argument.external_unattached_two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root --oversubscribe
+                 $<TARGET_FILE:liggghts_cfddem> -in ${BAD_ARGS_SCRIPT} -var bad "fix d2 all gas/drag ext"
+                 -log none -echo none)
+set_tests_properties(fixes.bad_argument.external_unattached_two_ranks PROPERTIES LABELS fixes
+                     TIMEOUT 30 PASS_REGULAR_EXPRESSION "no gas field attached")
 # A gas fix redefined between runs and a `run ... pre no` (no set-up): an error naming the fix,
 # whether it leads the fixes' shared pass or follows in it.
 foreach(redefined drag pg)
