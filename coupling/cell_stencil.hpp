@@ -74,7 +74,10 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
     s.count = 1;
     s.cell[0] = solver_.index(i, j);
     s.weight[0] = 1.0;
-    // Central differences of the cell values (one-sided across the y walls through the ghosts).
+    // Central differences of the cell values, through the ghosts at the sides (at a wall, whose
+    // ghost mirrors the cell, (p_1 - p_0) / (2 dy)). Not the gradient of the piecewise-constant
+    // field this stencil deposits into, so with alpha_g feedback -p d(alpha_g)/dt matches the
+    // pressure-gradient work only to discretisation level (docs/coupling.md).
     s.gradient_count = grid.is_1d() ? 2 : 4;
     s.gradient_cell = {solver_.index(i + 1, j), solver_.index(i - 1, j), solver_.index(i, j + 1),
                        solver_.index(i, j - 1)};

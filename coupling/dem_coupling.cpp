@@ -265,6 +265,14 @@ void DemCoupling::align_decomposition() {
 void DemCoupling::check_box_within_gas_domain() const {
   // A parcel outside the gas domain would feel the gas (sampled at the nearest cell) while its
   // reaction had no cell to go to: the exchange would no longer be what the gas gives up.
+  // A shrink-wrapped side would let the box, and the parcels, grow out of the gas domain later.
+  for (int dim = 0; dim < 2; ++dim)
+    for (int side = 0; side < 2; ++side)
+      if (lmp_->domain->boundary[dim][side] >= 2)
+        throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': boundary " +
+                                 (dim == 0 ? "x" : "y") +
+                                 " is shrink-wrapped (s or m): the box could grow beyond the gas "
+                                 "domain; use f (parcels leaving it are lost) or p");
   const cfd::Grid& grid = solver_.grid();
   const double* lo = lmp_->domain->boxlo;
   const double* hi = lmp_->domain->boxhi;

@@ -64,7 +64,9 @@ struct ParticleStatistics {
   double kinetic_energy = 0.0;  // sum of n_z m_p |v|^2 / 2 (per unit depth)
 };
 
-/// Exchange totals since the start of the run (per unit depth, SI): what the gas gave up.
+/// Exchange totals since the start of the run (per unit depth, SI): what the parcels received,
+/// which the gas gave up (in two-way coupling) but for parcels that have just left the gas
+/// domain and that LIGGGHTS removes at its next re-neighbouring (the box's sides are f or p).
 struct ExchangeTotals {
   double drag_impulse_x = 0.0, drag_impulse_y = 0.0, drag_work = 0.0, heat = 0.0,
          pressure_gradient_impulse_x = 0.0, pressure_gradient_impulse_y = 0.0,

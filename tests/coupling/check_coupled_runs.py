@@ -279,6 +279,8 @@ def bad_inputs(build, out):
         # LIGGGHTS takes any -var: a misspelt name left the script's default in force.
         (["dem.variables.densty=10"], "key 'dem.variables.densty': the LIGGGHTS script"),
         (["dem.script=."], "cannot open LIGGGHTS script"),
+        # A shrink-wrapped box grows with the parcels, out of the gas domain.
+        (["dem.variables.x_boundary=s"], "boundary x is shrink-wrapped"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
