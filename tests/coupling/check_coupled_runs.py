@@ -286,8 +286,8 @@ def bad_inputs(build, out):
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
                      case=SMALL if settings[0].startswith("dem.variables.density") else BOX)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
-    # LIGGGHTS' own errors: one it stops with MPI_Abort (an error of one rank, here on every
-    # rank) printed nothing but Open MPI's banner, and one raised during a run left an earlier
+    # LIGGGHTS' own errors: one it stops with MPI_Abort (an error of one rank: read_data opens
+    # its file on rank 0) printed nothing but Open MPI's banner, and one raised during a run left an earlier
     # run's "completed" summary.json in place. Now the ERROR line and the command before it are
     # printed, and summary.json says what stopped the run.
     for ranks in (1, 2):
