@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 // clang-format off
 #include "error.h"
@@ -16,7 +17,9 @@ double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::str
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
+  // Decimal only: strtod also reads hexadecimal ("0x10" = 16), which no script means.
+  const bool hexadecimal = std::strpbrk(text, "xX") != nullptr;
+  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value) || hexadecimal) {
     const std::string msg = "keyword '" + keyword + "' expects a number, got '" + text + "'";
     error->fix_error(FLERR, fix, msg.c_str());
   }

@@ -52,6 +52,8 @@ bad_argument_test(drag_law "fix drag all gas/drag gas law magic"
                   "Fix gas/drag \\(id drag\\): keyword 'law' expects ling")
 bad_argument_test(drag_cap "fix drag all gas/drag gas phi_cap abc"
                   "Fix gas/drag \\(id drag\\): keyword 'phi_cap' expects a number, got 'abc'")
+bad_argument_test(heat_cp_hexadecimal "fix heat all gas/heat/gunn gas cp 0x10 T0 300"
+                  "Fix gas/heat/gunn \\(id heat\\): keyword 'cp' expects a number, got '0x10'")
 bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
                   "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'nosuchfield'")
 # An unknown last keyword is unknown (it was reported as lacking a value).
