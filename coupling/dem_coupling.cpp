@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,9 +41,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
 
-// Whether a LIGGGHTS script (or a file it includes) refers to variable `name` (${name}, v_name,
-// or $n for a one-letter name); true also when an include cannot be followed, so as not to guess.
-bool script_refers_to(const std::string& script, const std::string& name) {
+// Whether a LIGGGHTS script (or a file it reads on with `include` or `jump`) refers to variable
+// `name` (${name}, v_name, or $n for a one-letter name); true also when such a file cannot be
+// followed (its name has a variable, it cannot be opened), so as not to guess. `seen`: the files
+// read so far (scripts may read each other).
+bool script_refers_to(const std::string& script, const std::string& name,
+                      std::set<std::string>& seen) {
+  if (!seen.insert(script).second) return false;
   std::ifstream file(script);
   std::ostringstream text;
   text << file.rdbuf();
@@ -64,10 +69,12 @@ bool script_refers_to(const std::string& script, const std::string& name) {
   std::string line;
   while (std::getline(lines, line)) {
     std::istringstream words(line);
-    std::string command, included;
-    if (!(words >> command >> included) || command != "include") continue;
-    if (included.find('$') != std::string::npos || !std::ifstream(included)) return true;
-    if (script_refers_to(included, name)) return true;
+    std::string command, other;
+    if (!(words >> command >> other) || (command != "include" && command != "jump") ||
+        other == "SELF")
+      continue;
+    if (other.find('$') != std::string::npos || !std::ifstream(other)) return true;
+    if (script_refers_to(other, name, seen)) return true;
   }
   return false;
 }
@@ -98,7 +105,8 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   for (const auto& name : file.table_keys("dem.variables")) {
     settings.variables[name] = file.get_scalar_text("dem.variables." + name);
     // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
-    if (!script_refers_to(settings.script, name))
+    std::set<std::string> seen;
+    if (!script_refers_to(settings.script, name, seen))
       file.fail("dem.variables." + name, "the LIGGGHTS script '" + settings.script +
                                              "' never uses variable '" + name + "' (no ${" + name +
                                              "} or v_" + name + " in it)");
@@ -118,10 +126,14 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   argv.reserve(args.size());
   for (auto& arg : args) argv.push_back(arg.data());
   lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), solver_.comm());
-  const bool logs = solver_.rank() == 0;
-  lmp_->screen =
-      open_liggghts_screen({lmp_->screen, screen, logs ? log : std::string(),
-                            logs ? &lmp_->logfile : nullptr, std::move(on_liggghts_error)});
+  // Both replaced, so that a script error is reported as it happens (liggghts_screen.hpp).
+  std::shared_ptr<LiggghtsLogTail> log_tail;
+  if (lmp_->logfile != nullptr) {
+    log_tail = std::make_shared<LiggghtsLogTail>();
+    lmp_->logfile = open_liggghts_log(lmp_->logfile, log_tail);
+  }
+  screen_ = open_liggghts_screen({lmp_->screen, screen, log_tail, std::move(on_liggghts_error)});
+  lmp_->screen = screen_;
   register_cfddem_fix_styles(lmp_);
   // Slabs in x, like the gas solver's, so that coupling stays rank-local plus halo.
   if (solver_.ranks() > 1) lmp_->input->one("processors * 1 1");
@@ -163,7 +175,10 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   }
 }
 
-DemCoupling::~DemCoupling() { delete lmp_; }
+DemCoupling::~DemCoupling() {
+  delete lmp_;
+  std::fclose(screen_);  // LIGGGHTS leaves its screen open
+}
 
 double DemCoupling::dem_time_step() const { return lmp_->update->dt; }
 
@@ -316,23 +331,23 @@ void DemCoupling::check_decomposition() const {
   }
 }
 
+bool DemCoupling::add_to_deposits(int i, double fx, double fy, double power) {
+  const cfd::Grid& grid = solver_.grid();
+  const double* x = lmp_->atom->x[i];
+  if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) return true;
+  CellStencil stencil;
+  if (!field_->stencils().build(x[0], x[1], stencil)) return false;
+  deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(lmp_->atom->radius[i]), fx, fy,
+                power);
+  return true;
+}
+
 void DemCoupling::compute_alpha_g() {
   // At the start: a deposit of the parcels' volume alone.
   const double t0 = MPI_Wtime();
   deposits_.clear();
-  const cfd::Grid& grid = solver_.grid();
-  LAMMPS_NS::Atom* atom = lmp_->atom;
-  CellStencil stencil;
   long unreachable = 0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const double* x = atom->x[i];
-    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
-    if (!field_->stencils().build(x[0], x[1], stencil)) {
-      ++unreachable;
-      continue;
-    }
-    deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), 0.0, 0.0, 0.0);
-  }
+  for (int i = 0; i < lmp_->atom->nlocal; ++i) unreachable += !add_to_deposits(i, 0.0, 0.0, 0.0);
   stop_if_unreachable(unreachable);
   solver_.fold_ghost_deposits(deposits_.particle_volume);
   alpha_g_from_parcel_volume();
@@ -419,7 +434,6 @@ void DemCoupling::deposit(double dt_cfd) {
   const double dt_dem = dem_time_step();
   const double steps = std::round(dt_cfd / dt_dem);
   deposits_.clear();
-  CellStencil stencil;
   ExchangeTotals step_totals;
   long unreachable = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -447,15 +461,8 @@ void DemCoupling::deposit(double dt_cfd) {
       power += q;
       step_totals.heat += q * dt_dem;
     }
-    const double* x = atom->x[i];
-    if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) continue;
-    if (!field_->stencils().build(x[0], x[1], stencil)) {
-      ++unreachable;
-      continue;
-    }
     // The gas loses what the parcels gained (in one-way coupling the sources are not applied).
-    deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(atom->radius[i]), -fx / steps,
-                  -fy / steps, -power / steps);
+    unreachable += !add_to_deposits(i, -fx / steps, -fy / steps, -power / steps);
   }
   stop_if_unreachable(unreachable);
   stop_if_drag_unstable(static_cast<int>(steps));

@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <memory>
@@ -124,6 +125,9 @@ class DemCoupling {
   void deposit(double dt_cfd);
   // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).
   bool gas_feels_alpha_g() const { return settings_.two_way && settings_.alpha_g_feedback; }
+  // Parcel i's volume and exchange (fx, fy, power: per unit time) into deposits_ with its
+  // stencil, unless it is outside the gas domain; false if it is beyond this rank's slab and halo.
+  bool add_to_deposits(int i, double fx, double fy, double power);
   void compute_alpha_g();
   void alpha_g_from_parcel_volume();
   void record_initial_heights();
@@ -137,6 +141,7 @@ class DemCoupling {
   cfd::GasSolver& solver_;
   std::string output_dir_;
   LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+  std::FILE* screen_ = nullptr;  // LIGGGHTS' screen (coupling/liggghts_screen.hpp)
   std::unique_ptr<CfdGasField> field_;
   std::vector<cfddem::FixGasField*> field_fixes_;
   cfddem::FixGasExchange *drag_ = nullptr, *pressure_gradient_ = nullptr, *heat_ = nullptr;

@@ -1,30 +1,44 @@
 #pragma once
-// LIGGGHTS' screen stream, replaced by one that reports its errors at once.
+// LIGGGHTS' screen and log streams, replaced by ones that report its errors at once.
 //
 // LIGGGHTS reports a script error by printing "ERROR..." to its screen and then calling exit()
 // (an error every rank sees) or MPI_Abort (an error of one rank). MPI_Abort runs no exit handler
 // and leaves buffered files unwritten, and ranks other than 0 have no screen at all, so the user
-// would see nothing but Open MPI's banner. The replacement passes everything on to the screen
-// file (rank 0, line by line) and, on every rank, copies each ERROR line to stderr as it is
-// written, with the line of LIGGGHTS' log (which echoes the commands) just before it: many of
-// LIGGGHTS' messages do not name the command, e.g. "Label wasn't found" after a `jump`.
+// would see nothing but Open MPI's banner. The replacement screen passes everything on to the
+// screen file (rank 0, line by line) and, on every rank, copies each ERROR line to stderr as it
+// is written, with the last line of the log before it (the log echoes each command before
+// LIGGGHTS runs it: many of LIGGGHTS' messages do not name the command, e.g. "Label wasn't
+// found" after a `jump`). The log is followed only while it is the stream given here: after a
+// `log` command in the script the line before an error is not known.
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace coupling {
 
+/// What the log stream has written last, for the screen stream's report.
+struct LiggghtsLogTail {
+  std::string last_line;  // the last complete non-empty line
+  bool open = true;       // false once LIGGGHTS has closed the stream (`log` command, end)
+};
+
 struct LiggghtsScreen {
   std::FILE* file = nullptr;  // LIGGGHTS' screen file (rank 0), or nullptr
-  std::string file_name, log_name;
-  std::FILE* const* log = nullptr;  // where LIGGGHTS keeps its log stream (flushed before reading)
-  // Called once, with the first ERROR line, before LIGGGHTS stops the process.
+  std::string file_name;
+  std::shared_ptr<const LiggghtsLogTail> log;  // rank 0's log, or nullptr
+  // Called once, with the first ERROR line, before LIGGGHTS stops the process (from inside its
+  // fprintf: it must not throw).
   std::function<void(const std::string& error)> on_error;
 };
 
-/// A stream that LIGGGHTS can use as its screen (it closes it at the end, which closes
-/// `screen.file`).
+/// A stream for LIGGGHTS' screen. LIGGGHTS does not close its screen: the owner closes it with
+/// std::fclose (which closes `screen.file`) after deleting the LAMMPS instance.
 std::FILE* open_liggghts_screen(LiggghtsScreen screen);
+
+/// A stream for LIGGGHTS' log that passes everything on to `file` and keeps its last line in
+/// `tail`. LIGGGHTS closes it (which closes `file`).
+std::FILE* open_liggghts_log(std::FILE* file, std::shared_ptr<LiggghtsLogTail> tail);
 
 }  // namespace coupling

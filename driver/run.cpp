@@ -302,14 +302,21 @@ class Run::Impl {
   }
 
   // What can still be said, without the other ranks, when LIGGGHTS stops the process from inside
-  // a DEM sub-cycle (exit or MPI_Abort; the gas is then at the start of that gas step).
-  void write_stopped_summary(const std::string& status) const {
-    JsonSummary summary;
-    summary.add("status", status);
-    summary.add_strings("warnings", all_warnings());
-    summary.add("cfd_steps", solver_.steps());
-    summary.add("t_end", solver_.time());
-    summary.write(path("summary.json"));
+  // a DEM sub-cycle (exit or MPI_Abort; the gas is then at the start of that gas step). Called
+  // from inside LIGGGHTS' fprintf, on the rank that found the error: nothing may escape, and the
+  // file is replaced in one rename, should two ranks get here at once.
+  void write_stopped_summary(const std::string& status) const noexcept {
+    try {
+      JsonSummary summary;
+      summary.add("status", status);
+      summary.add_strings("warnings", all_warnings());
+      summary.add("cfd_steps", solver_.steps());
+      summary.add("t_end", solver_.time());
+      const std::string written = path("summary.json.rank" + std::to_string(solver_.rank()));
+      summary.write(written);
+      std::filesystem::rename(written, path("summary.json"));
+    } catch (...) {  // the error itself is on stderr already
+    }
   }
 
   // `status`: completed, unphysical: <message> or error: <message>.

@@ -88,9 +88,6 @@ void FixGasExchange::init() {
                             field_id_ + "' is defined after it";
     error->warning(FLERR, msg.c_str());
   }
-  // Here, where every rank is: a rank without parcels of the group never samples the field, and
-  // an error found only on the others would leave it waiting.
-  field_->require_field();
   // A field defined since the last run under the same ID: the stored coefficients are of the old
   // gas, so they are re-evaluated at the set-up and at the first step, whatever `every`.
   if (field_instance_ >= 0 && field_->instance() != field_instance_) field_replaced_ = true;
@@ -291,8 +288,12 @@ bool FixGasExchange::stored_values_are_current() const {
 }
 
 void FixGasExchange::set_up_parcels(bool forces) {
+  // Here, where every rank is (not in init(): write_data and others init before the coupling
+  // attaches its field): a rank without parcels of the group never samples the field, and an
+  // error found only on the others would leave it waiting.
+  field_->require_field();
   field_->begin_setup();
-  const bool keep = !forces || (stored_values_are_current() && !field_replaced_);
+  const bool keep = !field_replaced_ && (!forces || stored_values_are_current());
   BlockGas gas;  // this step's sample of all parcels, when first needed
   double** f = atom->f;
   const int nlocal = atom->nlocal;

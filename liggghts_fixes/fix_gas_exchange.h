@@ -187,9 +187,10 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // sums start from zero. With `forces` (columns 0-2 = F), a run that continues the previous one
   // re-applies the force of its last step instead of re-evaluating it at the half-kicked
   // velocity, so every evaluation acts for exactly one dt (half at the end of its step, half at
-  // the start of the next), which is what the exchange sums record; otherwise, or in a gas field
-  // defined since, every parcel is evaluated afresh. That first half-kick is not part of any
-  // exchange. Without `forces` (heat), parcels that have coefficients keep them.
+  // the start of the next), which is what the exchange sums record; otherwise every parcel is
+  // evaluated afresh. That first half-kick is not part of any exchange. Without `forces` (heat),
+  // parcels that have coefficients keep them. In a gas field defined since, every parcel is
+  // evaluated afresh. Stops with an error, on every rank, if the field has no gas attached.
   void set_up_parcels(bool forces);
   // Evaluate parcels index[0..n) from the gas and store this step's values; a force fix also
   // adds its force to atom->f (the rows are marked evaluated afterwards).

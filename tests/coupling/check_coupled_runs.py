@@ -306,6 +306,21 @@ def bad_inputs(build, out):
     check("cfddem: LIGGGHTS: ERROR: Lost atoms" in result.stderr and status.startswith("error: LIGGGHTS: ERROR: Lost atoms")
           and summary(where)["t_end"] > 0.0,
           f"an error inside a run is reported and recorded (status: {status[:60]}, t = {summary(where)['t_end']:.2e} s)")
+    # Legitimate scripts the input checks must let through: one that inits LIGGGHTS before the
+    # coupling attaches its field (write_data; the missing-field check once stopped it), and one
+    # that uses a variable only in a file it jumps to (once refused as "never uses variable").
+    written = os.path.join(out, "box.data")
+    run(build, os.path.join(out, "write_data"), "time.t_end=1e-5", "dem.variables.write_data=1",
+        f"dem.variables.data_out={written}")
+    check(os.path.exists(written), "a script with write_data runs")
+    jumping = os.path.join(out, "in.jump")
+    with open(jumping, "w") as f:
+        f.write(f"jump {os.path.join(HERE, 'cases', 'in.box')}\n")
+    run(build, os.path.join(out, "jump"), "time.t_end=1e-5", f"dem.script={jumping}", "dem.variables.nz=1447")
+    result = run(build, os.path.join(out, "jump_misspelt"), f"dem.script={jumping}", "dem.variables.nzz=1447",
+                 expect_exit=1)
+    check("never uses variable 'nzz'" in result.stderr, "a variable used only in a jumped-to file is accepted, "
+          "a misspelt one still refused")
     # LIGGGHTS' dump command took a path with a space for two words.
     result = run(build, os.path.join(out, "with space"), "dem.dump_interval=1e-6", expect_exit=1)
     check("contains a space, tab, #, $ or quote" in result.stderr, "dump into a path with a space refused: "

@@ -685,7 +685,11 @@ TEST(ExternalField, RedefinedFieldIsUsedAtOnce) {
     dem.cmds({kPostShock, std::string("fix drag all gas/drag gas every ") + every,
               "fix heat all gas/heat/gunn gas cp 840 T0 300 every " + std::string(every),
               "fix integr all nve/sphere", "run 100",
-              "fix gas all gas/field/prescribed u -10 0 0 p 308900 T 250", "run 3"});
+              "fix gas all gas/field/prescribed u -10 0 0 p 308900 T 250", "run 0"});
+    // At the set-up already, for every fix (gas/heat/gunn kept the old gas there).
+    EXPECT_EQ(dem.fix_column("drag", 6)[0], -10.0) << "every " << every;
+    EXPECT_EQ(dem.fix_column("heat", 3)[0], 250.0) << "every " << every;
+    dem.cmd("run 3");
     const double u_g = dem.fix_column("drag", 6)[0], F = dem.fix_column("drag", 0)[0];
     const double T_g = dem.fix_column("heat", 3)[0], Q = dem.fix_column("heat", 0)[0];
     EXPECT_EQ(u_g, -10.0) << "every " << every;

@@ -43,7 +43,8 @@ def main(build):
                 f"reflected {reflected / 1e3:.1f} kPa between incident and rigid wall {p_rigid_wall / 1e3:.0f} kPa")
     # The curtain's loading sets the reflected and transmitted pressures: this scene gives 674 and
     # 183 kPa (13 Dec 2026; the paper 650 and 200 kPa). Halving n_z gives 578 / 242 kPa, doubling
-    # it 736 / 138, leaving the parcels' volume out of the gas 566 / 242: the 5 % bands catch each.
+    # it 736 / 138, leaving the parcels' volume out of the gas 638 / 203: the 5 % bands catch
+    # each (the last by its transmitted pressure, +11 %).
     ok &= check(abs(reflected / 674e3 - 1) < 0.05, f"reflected {reflected / 1e3:.1f} kPa within 5 % of 674 kPa")
     t_p2 = arrival(t, probes["P2_p"], 1.2 * P_AMBIENT)
     transmitted = np.median(probes["P2_p"][(t >= t_p2) & (t < t_p2 + 2e-4)])
