@@ -367,7 +367,7 @@ void DemCoupling::alpha_g_from_parcel_volume() {
       if (alpha < settings_.alpha_g_min) ++clamped;
       alpha_g_[c] = std::max(settings_.alpha_g_min, alpha);
     }
-  solver_.fill_ghosts(alpha_g_);
+  if (!gas_feels_alpha_g()) solver_.fill_ghosts(alpha_g_);  // else the parcels see the gas's
   MPI_Allreduce(MPI_IN_PLACE, &clamped, 1, MPI_LONG, MPI_SUM, solver_.comm());
   if (clamped > 0 && clamped_cell_steps_ == 0) {
     std::ostringstream text;

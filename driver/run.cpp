@@ -124,14 +124,6 @@ class Run::Impl {
     try {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
-        // A CFL step too small to move the clock would loop for ever.
-        if (!(solver_.time() + dt_cfl > solver_.time())) {
-          char message[160];
-          std::snprintf(message, sizeof message,
-                        "at t = %.6e s the CFL time step %.3e s no longer advances the time",
-                        solver_.time(), dt_cfl);
-          throw std::runtime_error(message);
-        }
         double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
         if (next_field_time < settings_.field_times.size())
@@ -141,14 +133,14 @@ class Run::Impl {
         if (dem_) dt = advance_parcels(dt_cfl, dt);
         // Output times may clip a gas-only step to zero once (an output due now, written below;
         // a coupled step is at least one DEM step), but a step back or a second standstill in a
-        // row would loop for ever.
+        // row (also a CFL step too small to move the clock) would loop for ever.
         const bool moves_clock = solver_.time() + dt > solver_.time();
         if (!moves_clock && (dt < 0.0 || !last_step_moved_clock)) {
-          char message[192];
+          char message[224];
           std::snprintf(message, sizeof message,
-                        "at t = %.6e s the time step %.3e s, shortened to the next output time, "
-                        "no longer advances the time",
-                        solver_.time(), dt);
+                        "at t = %.6e s the time step %.3e s (CFL step %.3e s, shortened to the "
+                        "next output time) no longer advances the time",
+                        solver_.time(), dt, dt_cfl);
           throw std::runtime_error(message);
         }
         last_step_moved_clock = moves_clock;

@@ -98,10 +98,9 @@ enum Column { kQ, kNu, kConductance, kTg, kDecay };
 
 void FixGasHeatGunn::setup(int /*vflag*/) {
   check_sphere_masses();
-  dt_ = update->dt;
+  update_decay();        // masses or dt may have been set between runs
   shared_re_ = nullptr;  // gas/drag's Re is of its last step, not of this set-up
   set_up_parcels(false);
-  update_decay();  // masses or dt may have been set between runs
 }
 
 void FixGasHeatGunn::evaluate_fresh(const int* index, int n, const BlockGas& gas) {

@@ -97,23 +97,31 @@ TEST(FirstOrderForwardEuler, RusanovFailsJustAboveCflOne) {
   }
 }
 
-// The case file warns about euler + MUSCL above CFL 0.2: every flux and limiter holds there.
-TEST(MusclForwardEuler, StableAtCflPointTwoWithEveryFluxAndLimiter) {
+// Every flux with each of `reconstructions` and `integrator` completes every problem at `cfl`
+// with the accuracy of CFL 0.1 (L1 within 1.5x) and a TV excess below `tv_bound` where the
+// exact solution has a monotone TV (not the vortex).
+template <std::size_t N>
+void expect_stable(TimeIntegrator integrator, double cfl,
+                   const Reconstruction (&reconstructions)[N], double tv_bound) {
   for (const FluxScheme flux : {FluxScheme::slau2, FluxScheme::hllc, FluxScheme::rusanov})
-    for (const Reconstruction limiter :
-         {Reconstruction::muscl_minmod, Reconstruction::muscl_van_leer})
+    for (const Reconstruction reconstruction : reconstructions)
       for (const char* problem : kProblems) {
-        const auto n = [&](double cfl) {
-          return numerics(flux, limiter, TimeIntegrator::euler, cfl);
-        };
-        const SchemeTrial t = trial(problem, n(0.2)), small = trial(problem, n(0.1));
-        print(label(problem, n(0.2)), t);
-        ASSERT_TRUE(t.completed) << label(problem, n(0.2));
-        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << label(problem, n(0.2));
+        const auto n = [&](double c) { return numerics(flux, reconstruction, integrator, c); };
+        const SchemeTrial t = trial(problem, n(cfl)), small = trial(problem, n(0.1));
+        print(label(problem, n(cfl)), t);
+        ASSERT_TRUE(t.completed) << label(problem, n(cfl));
+        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << label(problem, n(cfl));
         if (std::string(problem) != "isentropic_vortex") {
-          EXPECT_LT(t.tv_excess, 0.1) << label(problem, n(0.2));  // measured <= 0.052
+          EXPECT_LT(t.tv_excess, tv_bound) << label(problem, n(cfl));
         }
       }
+}
+
+// The case file warns about euler + MUSCL above CFL 0.2: every flux and limiter holds there
+// (TV excess measured <= 0.052).
+TEST(MusclForwardEuler, StableAtCflPointTwoWithEveryFluxAndLimiter) {
+  const Reconstruction limiters[] = {Reconstruction::muscl_minmod, Reconstruction::muscl_van_leer};
+  expect_stable(TimeIntegrator::euler, 0.2, limiters, 0.1);
 }
 
 TEST(MusclForwardEuler, IsNotStableAtCflHalfWhereRk3Is) {
@@ -135,24 +143,11 @@ TEST(MusclForwardEuler, IsNotStableAtCflHalfWhereRk3Is) {
   }
 }
 
+// TV excess at most 0.128 (SLAU2 + MUSCL-minmod on the moving shock; 0.33 at CFL 1.1).
 TEST(Rk3, EveryFluxAndReconstructionRunsUpToCflOne) {
-  for (const FluxScheme flux : {FluxScheme::slau2, FluxScheme::hllc, FluxScheme::rusanov})
-    for (const Reconstruction reconstruction :
-         {Reconstruction::first_order, Reconstruction::muscl_minmod,
-          Reconstruction::muscl_van_leer})
-      for (const char* problem : kProblems) {
-        const auto n = [&](double cfl) {
-          return numerics(flux, reconstruction, TimeIntegrator::rk3, cfl);
-        };
-        const SchemeTrial t = trial(problem, n(1.0)), small = trial(problem, n(0.1));
-        print(label(problem, n(1.0)), t);
-        ASSERT_TRUE(t.completed) << label(problem, n(1.0));
-        EXPECT_LT(t.l1_rho, 1.5 * small.l1_rho) << label(problem, n(1.0));
-        if (std::string(problem) != "isentropic_vortex") {
-          // At most 0.128 (SLAU2 + MUSCL-minmod on the moving shock; 0.33 at CFL 1.1).
-          EXPECT_LT(t.tv_excess, 0.15) << label(problem, n(1.0));
-        }
-      }
+  const Reconstruction all[] = {Reconstruction::first_order, Reconstruction::muscl_minmod,
+                                Reconstruction::muscl_van_leer};
+  expect_stable(TimeIntegrator::rk3, 1.0, all, 0.15);
 }
 
 }  // namespace
