@@ -156,18 +156,33 @@ class ThermallyPerfectAir {
   }
 
   /// Inverse of e(T) by Newton's method on e(T) - e = 0 with de/dT = cv, started from T_guess
-  /// (the cell's previous temperature). Stops when |dT| < 1e-10 T. A guess that is not in
-  /// (0, 8000] K (including NaN) is replaced by a constant-cv estimate. Returns NaN when e lies
-  /// below e(0 K), where no positive temperature exists.
+  /// (the cell's previous temperature), safeguarded by bisection: e(T) increases on
+  /// [0, kTemperatureOfLargestEnergy], and a step that leaves the bracket known to hold the root
+  /// is replaced by its midpoint (from a cold start above ~7000 K plain Newton oscillated).
+  /// Stops when the step is below 1e-10 T. A guess that is not in (0, 8000] K (including NaN) is
+  /// replaced by a constant-cv estimate. Returns NaN when no temperature exists: e below e(0 K),
+  /// or above the largest e the extrapolated polynomial reaches (8.7e6 J/kg).
   double temperature_from_internal_energy(double e, double T_guess) const {
-    if (!(e >= detail::kAirLow.e0)) return std::numeric_limits<double>::quiet_NaN();
+    constexpr double kNoTemperature = std::numeric_limits<double>::quiet_NaN();
+    if (!(e >= detail::kAirLow.e0 && e <= detail::air_internal_energy(kTemperatureOfLargestEnergy)))
+      return kNoTemperature;
+    double below = 0.0, above = kTemperatureOfLargestEnergy;  // e(below) <= e <= e(above)
     double T = (T_guess > 0.0 && T_guess <= kMaxTrustedGuess) ? T_guess : constant_cv_estimate(e);
-    for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
+    for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
       const double dT = newton_step(e, T);
-      T -= dT;
-      if (std::abs(dT) < kRelativeTolerance * T) break;
+      const double newton = T - dT;
+      if (std::abs(dT) < kRelativeTolerance * newton) return newton;
+      (dT > 0.0 ? above : below) = T;  // dT has the sign of e(T) - e (cv > 0 in the bracket)
+      if (newton > below && newton < above) {
+        T = newton;
+      } else {
+        const double midpoint = 0.5 * (below + above);
+        const bool converged = std::abs(midpoint - T) < kRelativeTolerance * midpoint;
+        T = midpoint;
+        if (converged) return T;
+      }
     }
-    return T;
+    return kNoTemperature;
   }
 
   /// Branch-free variant for vectorised loops over cells: exactly three Newton steps from T_guess.
@@ -193,8 +208,12 @@ class ThermallyPerfectAir {
 
  private:
   // e(T) is monotone and nearly convex: Newton takes 3 steps from a guess within 1 % and at most
-  // 6 from anywhere in 200-8000 K (measured over 200-5000 K); the cap only bounds bad input.
-  static constexpr int kMaxNewtonIterations = 20;
+  // 6 from anywhere in 200-5000 K (measured); bisection needs ~40 halvings of the bracket at
+  // most, so the cap is never reached.
+  static constexpr int kMaxIterations = 100;
+  // Where the extrapolated high-range cv falls to zero (9972.60 K) and e(T) peaks, rounded down:
+  // the upper end of the interval on which e(T) increases.
+  static constexpr double kTemperatureOfLargestEnergy = 9972.0;
   static constexpr double kRelativeTolerance = 1e-10;
   // Far above 6000 K the extrapolated cv falls (negative near 9950 K): never start there.
   static constexpr double kMaxTrustedGuess = 8000.0;

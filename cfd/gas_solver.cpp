@@ -102,6 +102,10 @@ long GasSolver::stages_per_step() const {
 }
 
 void GasSolver::set_alpha_g(const std::function<double(double, double)>& alpha_g) {
+  if (state_set_)
+    throw std::logic_error(
+        "GasSolver::set_alpha_g after set_state: the conserved variables already hold alpha_g "
+        "times the gas's; set alpha_g first, or change it in a run through alpha_g_rate()");
   const Grid& grid = config_.grid;
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < slab_.nx_local; ++i) {
@@ -147,6 +151,7 @@ void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& sta
       config_.gas);
   exchange_halos({&rho_, &u_, &v_, &p_, &alpha_g_});
   fill_physical_boundaries();
+  state_set_ = true;
 }
 
 double GasSolver::stable_time_step() const {
@@ -291,6 +296,8 @@ std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {
             << ") at x = " << grid.x_centre(slab_.i_begin + i) << " m, y = " << grid.y_centre(j)
             << " m: rho = " << rho_[c] << " kg/m^3, u = " << u_[c] << " m/s, v = " << v_[c]
             << " m/s, p = " << p_[c] << " Pa, T = " << T_[c] << " K, alpha_g = " << alpha_g_[c];
+    if (std::isnan(T_[c]) && rho_[c] > 0.0 && std::isfinite(rho_[c]))
+      message << " (the gas model has no temperature for this cell's internal energy)";
     return message.str();
   }
   return "unphysical gas state in row " + std::to_string(j);

@@ -92,7 +92,9 @@ class GasSolver {
  public:
   GasSolver(GasSolverConfig config, MPI_Comm comm);
 
-  /// Sets alpha_g(x, y) at cell centres (default 1). Call before set_state.
+  /// Sets alpha_g(x, y) at cell centres (default 1). Only before set_state (std::logic_error
+  /// after it: the conserved variables hold alpha_g rho, u, v, E, so a new alpha_g would silently
+  /// rescale the gas); during a run alpha_g changes through alpha_g_rate().
   void set_alpha_g(const std::function<double(double x, double y)>& alpha_g);
   /// Sets alpha_g from a field indexed like the solver's (owned cells are read).
   void set_alpha_g(const std::vector<double>& alpha_g);
@@ -178,6 +180,7 @@ class GasSolver {
   std::vector<Slab> slabs_;
   int row_stride_ = 0, cells_with_ghosts_ = 0;
   double time_ = 0.0, step_start_time_ = 0.0;
+  bool state_set_ = false;  // set_state was called: alpha_g is fixed but through alpha_g_rate
   long steps_ = 0;
   ResidualKernel kernel_;
 

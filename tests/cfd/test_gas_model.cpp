@@ -190,6 +190,28 @@ TEST(ThermallyPerfectAir, FixedStepTemperatureConvergesFromWarmStartsAndFlagsThe
   EXPECT_FALSE(converged);
 }
 
+// Above the largest e the extrapolated polynomial reaches (cv < 0 beyond ≈ 9970 K) no temperature
+// exists: Newton used to stop after its 20 iterations anywhere (12 689 K for e_max + 1 kJ/kg,
+// with e(T) 4.9e6 J/kg off) and the cell was accepted. Up to 9000 K it still converges from any
+// start; beyond e_max it must say so.
+TEST(ThermallyPerfectAir, NoTemperatureAboveTheLargestEnergyOfThePolynomial) {
+  const ThermallyPerfectAir air;
+  double e_max = 0.0;
+  for (double T = 9000.0; T <= 11000.0; T += 0.5) e_max = std::max(e_max, air.internal_energy(T));
+  for (double excess : {1.0, 1e3, 1e6}) {
+    for (double guess : {300.0, 5000.0, 9900.0}) {
+      EXPECT_TRUE(std::isnan(air.temperature_from_internal_energy(e_max + excess, guess)))
+          << "e = e_max + " << excess << ", guess = " << guess;
+    }
+  }
+  for (double T = 200.0; T <= 9000.0; T += 97.3) {
+    for (double guess : {300.0, 0.0, 7999.0}) {
+      EXPECT_NEAR(air.temperature_from_internal_energy(air.internal_energy(T), guess), T, 1e-9 * T)
+          << "T = " << T << ", guess = " << guess;
+    }
+  }
+}
+
 TEST(ThermallyPerfectAir, NoTemperatureBelowZeroKelvinEnergy) {
   const ThermallyPerfectAir air;
   const double e_at_0K = air.internal_energy(0.0);

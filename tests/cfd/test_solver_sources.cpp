@@ -127,6 +127,39 @@ TEST(AlphaGRate, UniformShrinkCompressesThermallyPerfectAirIsentropically) {
   check_isentropic_compression(cfd::ThermallyPerfectAir{}, "thermally perfect");
 }
 
+// The conserved variables hold alpha_g rho, ...: an alpha_g set after the state would rescale
+// the gas silently, so it is refused; a state set again afterwards is fine.
+TEST(Sources, AlphaGCannotBeSetAfterTheState) {
+  cfd::GasSolver solver(small_box(cfd::CaloricallyPerfectGas{1.4, 287.05}, BoundaryType::periodic),
+                        MPI_COMM_WORLD);
+  solver.set_alpha_g([](double, double) { return 0.5; });
+  const auto at_rest = [](double, double) { return cfd::GasPrimitive{1.0, 0.0, 0.0, kPressure}; };
+  solver.set_state(at_rest);
+  EXPECT_THROW(solver.set_alpha_g([](double, double) { return 0.8; }), std::logic_error);
+  EXPECT_NO_THROW(solver.set_state(at_rest));
+  EXPECT_NEAR(solver.conserved_totals().mass, 0.5 * 1.0 * 0.08 * 0.06, 1e-17);  // alpha_g rho area
+}
+
+// Heating thermally perfect air beyond the largest internal energy its polynomial reaches
+// (8.7e6 J/kg, ≈ 9970 K) must stop the run as unphysical, naming the cause: the temperature
+// inversion once returned an unconverged T there and the cell was accepted.
+TEST(Sources, AirHeatedBeyondThePolynomialStopsTheRun) {
+  cfd::GasSolver solver(small_box(cfd::ThermallyPerfectAir{}, BoundaryType::periodic),
+                        MPI_COMM_WORLD);
+  const double rho = kPressure / (cfd::ThermallyPerfectAir{}.gas_constant() * kTemperature);
+  solver.set_state([rho](double, double) { return cfd::GasPrimitive{rho, 0.0, 0.0, kPressure}; });
+  std::fill(solver.energy_source().begin(), solver.energy_source().end(), 1e12);  // W/m^3
+  std::string message;
+  try {
+    for (int step = 0; step < 3000; ++step) solver.advance(1e-8);  // 1e4 J/m^3 per step
+  } catch (const cfd::UnphysicalState& stop) {
+    message = stop.what();
+  }
+  EXPECT_NE(message.find("no temperature for this cell's internal energy"), std::string::npos)
+      << message;
+  EXPECT_GT(solver.time(), 0.0);
+}
+
 TEST(Sources, UniformSourcesChangeTotalsAtThePrescribedRates) {
   for (const cfd::GasModel& gas : {cfd::GasModel{cfd::CaloricallyPerfectGas{1.4, 287.05}},
                                    cfd::GasModel{cfd::ThermallyPerfectAir{}}}) {
