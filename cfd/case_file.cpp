@@ -1,5 +1,6 @@
 #include "cfd/case_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -136,10 +137,41 @@ const toml::node* CaseFile::find(const std::string& key) const {
   return node;
 }
 
+namespace {
+// Levenshtein distance (insertions, deletions, substitutions), for misspelling hints.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t substituted = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substituted});
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
 const toml::node& CaseFile::require(const std::string& key) const {
   const toml::node* node = find(key);
-  if (node == nullptr) fail(key, "missing (required)");
-  return *node;
+  if (node != nullptr) return *node;
+  // A key of the same table that differs by one or two letters is likely the one meant.
+  const size_t dot = key.rfind('.');
+  const std::string table = dot == std::string::npos ? "" : key.substr(0, dot);
+  const std::string name = key.substr(dot == std::string::npos ? 0 : dot + 1);
+  const toml::table* siblings = table.empty() ? &root_ : root_.at_path(table).as_table();
+  std::string hint;
+  if (siblings != nullptr)
+    for (const auto& [sibling, value] : *siblings) {
+      const std::string other(sibling.str());
+      if (other != name && edit_distance(other, name) <= 2)
+        hint += (hint.empty() ? "; the file has '" : "', '") +
+                (table.empty() ? other : table + "." + other);
+    }
+  fail(key, "missing (required)" + (hint.empty() ? "" : hint + "': misspelt?"));
 }
 
 void CaseFile::fail(const std::string& key, const std::string& what) const {

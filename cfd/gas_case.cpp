@@ -1,5 +1,7 @@
 #include "cfd/gas_case.hpp"
 
+#include <mpi.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -259,6 +261,12 @@ GasCase read_gas_case(const CaseFile& file) {
     if (!(config.x_cuts[k] > config.grid.x_min && config.x_cuts[k] < config.grid.x_max) ||
         (k > 0 && !(config.x_cuts[k] > config.x_cuts[k - 1])))
       file.fail("parallel.x_cuts", "cuts must increase strictly inside (grid.x_min, grid.x_max)");
+  int ranks = 1, mpi_running = 0;
+  MPI_Initialized(&mpi_running);
+  if (mpi_running) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks > 1 && !config.x_cuts.empty() && config.x_cuts.size() != static_cast<size_t>(ranks - 1))
+    file.fail("parallel.x_cuts", std::to_string(config.x_cuts.size()) + " cuts for " +
+                                     std::to_string(ranks) + " MPI ranks (needs ranks - 1)");
   for (size_t k = 0; k < file.array_size("porosity"); ++k) {
     const std::string key = "porosity[" + std::to_string(k) + "]";
     PorosityBox box;

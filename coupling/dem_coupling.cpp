@@ -141,6 +141,10 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' did not create a simulation box");
+  if (!lmp_->update->timestep_set)
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "' sets no timestep (LIGGGHTS would take its default, 1e-8 s): add "
+                             "'timestep DT'");
   const double dt = lmp_->update->dt;
   if (!(dt > 0.0 && std::isfinite(dt))) {
     std::ostringstream message;
@@ -148,7 +152,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
             << " s: must be positive";
     throw std::runtime_error(message.str());
   }
-  check_box_within_gas_domain();
+  check_box_against_gas_domain();
   align_decomposition();
   find_fixes();
   check_resolution();
@@ -277,7 +281,7 @@ void DemCoupling::align_decomposition() {
   irregular.migrate_atoms();
 }
 
-void DemCoupling::check_box_within_gas_domain() const {
+void DemCoupling::check_box_against_gas_domain() const {
   // A parcel outside the gas domain would feel the gas (sampled at the nearest cell) while its
   // reaction had no cell to go to: the exchange would no longer be what the gas gives up.
   // A shrink-wrapped side would let the box, and the parcels, grow out of the gas domain later.
@@ -302,6 +306,31 @@ void DemCoupling::check_box_within_gas_domain() const {
             << "]: parcels there would feel the gas but the gas not them; make the box lie "
                "within the gas domain";
     throw std::runtime_error(message.str());
+  }
+  // A side periodic in LIGGGHTS alone would move parcels across a gas that does not wrap there;
+  // periodic in both, the box must span the gas domain so that both wrap at the same place.
+  for (int dim = 0; dim < 2; ++dim) {
+    if (lmp_->domain->periodicity[dim] == 0) continue;
+    const char* axis = dim == 0 ? "x" : "y";
+    const bool gas_periodic = solver_.config().boundary[dim == 0 ? cfd::kXMin : cfd::kYMin].type ==
+                              cfd::BoundaryType::periodic;
+    const double gas_lo = dim == 0 ? grid.x_min : grid.y_min;
+    const double gas_hi = dim == 0 ? grid.x_max : grid.y_max;
+    const double tolerance = dim == 0 ? tolerance_x : tolerance_y;
+    std::ostringstream message;
+    message << "LIGGGHTS script '" << settings_.script << "': boundary " << axis
+            << " is periodic (p) ";
+    if (!gas_periodic) {
+      message << "but the gas's " << axis << " sides are not (boundary." << axis
+              << "_min/max): parcels would jump across the gas; use f, or make both periodic";
+      throw std::runtime_error(message.str());
+    }
+    if (std::abs(lo[dim] - gas_lo) > tolerance || std::abs(hi[dim] - gas_hi) > tolerance) {
+      message << "but the box's " << axis << " [" << lo[dim] << ", " << hi[dim]
+              << "] is not the periodic gas domain's [" << gas_lo << ", " << gas_hi
+              << "]: both must wrap at the same place";
+      throw std::runtime_error(message.str());
+    }
   }
 }
 
@@ -386,6 +415,27 @@ void DemCoupling::start() {
   lmp_->input->one("run 0 post no");
   timers_.dem += MPI_Wtime() - t0;
   stop_if_drag_unstable(0);
+  parcels_ = count_parcels();
+}
+
+long DemCoupling::count_parcels() const {
+  long parcels = lmp_->atom->nlocal;
+  MPI_Allreduce(MPI_IN_PLACE, &parcels, 1, MPI_LONG, MPI_SUM, solver_.comm());
+  return parcels;
+}
+
+void DemCoupling::warn_once_if_parcels_lost() {
+  const long parcels = count_parcels();
+  if (parcels < parcels_ && !warned_parcels_lost_) {
+    std::ostringstream text;
+    text << "t = " << std::scientific << std::setprecision(6) << solver_.time()
+         << " s: " << parcels_ - parcels
+         << " parcels left the LIGGGHTS box (through an f side) and no longer take part (warned "
+            "once; summary.json has parcels_start and parcels)";
+    warn(text.str());
+    warned_parcels_lost_ = true;
+  }
+  parcels_ = parcels;
 }
 
 void DemCoupling::stop_if_drag_unstable(int substeps) const {
@@ -424,6 +474,7 @@ void DemCoupling::advance_parcels_and_deposit(int substeps) {
   lmp_->input->one(command.c_str());
   dem_steps_ += substeps;
   timers_.dem += MPI_Wtime() - t0;
+  warn_once_if_parcels_lost();
   deposit(substeps * dem_time_step());
 }
 
@@ -508,7 +559,8 @@ DemCoupling::ParcelRow DemCoupling::parcel_row(int i) const {
   // What the parcel felt in x besides the gas forces: contacts (gravity acts along y).
   row.contact_x = lmp_->atom->f[i][0] - row.drag_x - row.pgrad_x;
   row.heat = heat_ ? heat_->array_atom[i][0] : 0.0;
-  row.re = drag_ ? drag_->array_atom[i][3] : 0.0;
+  // Re is gas/drag's column; without the fix there is none (gas/heat/gunn does not output it).
+  row.re = drag_ ? drag_->array_atom[i][3] : std::numeric_limits<double>::quiet_NaN();
   row.T = temperature ? static_cast<LAMMPS_NS::FixPropertyAtom*>(temperature)->vector_atom[i]
                       : std::numeric_limits<double>::quiet_NaN();
   return row;

@@ -113,6 +113,9 @@ class DemCoupling {
  private:
   // Records `text` and prints it as a warning on rank 0.
   void warn(const std::string& text);
+  long count_parcels() const;  // on all ranks
+  // Parcels leave through the box's f sides silently in LIGGGHTS (thermo_modify lost ignore).
+  void warn_once_if_parcels_lost();
   void find_fixes();
   void check_resolution() const;
   void align_decomposition();
@@ -121,7 +124,7 @@ class DemCoupling {
   // limit of its explicit integration, dt_dem K/m_p < 2, in the last `substeps` DEM steps.
   void stop_if_drag_unstable(int substeps) const;
   void check_decomposition() const;
-  void check_box_within_gas_domain() const;
+  void check_box_against_gas_domain() const;
   void deposit(double dt_cfd);
   // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).
   bool gas_feels_alpha_g() const { return settings_.two_way && settings_.alpha_g_feedback; }
@@ -152,6 +155,8 @@ class DemCoupling {
   ExchangeTotals totals_;
   CouplingTimers timers_;
   long dem_steps_ = 0, clamped_cell_steps_ = 0;
+  long parcels_ = 0;  // in the DEM after the last sub-cycle
+  bool warned_parcels_lost_ = false;
   std::vector<std::string> warnings_;
   std::vector<double> initial_y_by_id_;
 };

@@ -26,6 +26,13 @@ double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::str
   return value;
 }
 
+void require_si_units(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* unit_style) {
+  if (unit_style != nullptr && std::strcmp(unit_style, "si") == 0) return;
+  const std::string msg = std::string("needs 'units si' (the script has 'units ") +
+                          (unit_style ? unit_style : "?") + "'): the gas models are in SI";
+  error->fix_error(FLERR, fix, msg.c_str());
+}
+
 double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
                       const char* text, bool allow_zero) {
   const double value = parse_number(error, fix, keyword, text);

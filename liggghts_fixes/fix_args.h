@@ -23,6 +23,10 @@ double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::s
 bool parse_yes_no(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
                   const char* text);
 
+// Requires `units si` (unit_style is LIGGGHTS' Update::unit_style): the gas models, the fields'
+// keywords and the coupling are in SI, and other units would be read as SI without a word.
+void require_si_units(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* unit_style);
+
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
                     int count);

@@ -30,6 +30,7 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
       current_names_(std::move(current_names)),
       exchange_names_(std::move(exchange_names)),
       n_state_(refresh_state_columns) {
+  require_si_units(error, this, update->unit_style);
   if (narg < 4)
     error->fix_error(FLERR, this, "expects the ID of a gas/field/* fix as first argument");
   field_id_ = arg[3];
@@ -292,6 +293,7 @@ void FixGasExchange::set_up_parcels(bool forces) {
   // attaches its field): a rank without parcels of the group never samples the field, and an
   // error found only on the others would leave it waiting.
   field_->require_field();
+  check_no_twin_on_the_same_parcels();
   field_->begin_setup();
   const bool keep = !field_replaced_ && (!forces || stored_values_are_current());
   BlockGas gas;  // this step's sample of all parcels, when first needed
@@ -314,6 +316,27 @@ void FixGasExchange::set_up_parcels(bool forces) {
     if (!gas.base) gas.base = field_->gas_at_local_parcels();
     evaluate_fresh(fresh, n_fresh, gas);
     for (int j = 0; j < n_fresh; ++j) mark_evaluated(fresh[j]);
+  }
+}
+
+void FixGasExchange::check_no_twin_on_the_same_parcels() {
+  // Two fixes of one style on a parcel would apply its force (or integrate its Temp) twice; the
+  // later of the two reports it. Different groups (e.g. two drag laws for two particle types)
+  // are fine.
+  for (int k = 0; k < modify->find_fix(id); ++k) {
+    const LAMMPS_NS::Fix* other = modify->fix[k];
+    if (std::strcmp(other->style, style) != 0) continue;
+    long shared = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      shared += (atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit);
+    MPI_Allreduce(MPI_IN_PLACE, &shared, 1, MPI_LONG, MPI_SUM, world);
+    if (shared > 0) {
+      const std::string msg = "acts on " + std::to_string(shared) + " parcels that fix '" +
+                              other->id + "' (also " + style +
+                              ") acts on: each would count them once more; give the two fixes "
+                              "groups without common parcels";
+      error->fix_error(FLERR, this, msg.c_str());
+    }
   }
 }
 

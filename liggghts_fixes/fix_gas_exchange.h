@@ -199,6 +199,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
   void check_sphere_masses();
+  void check_no_twin_on_the_same_parcels();  // at set-up, on every rank
 
   FixGasField* field_ = nullptr;
   int first_keyword_ = 4;

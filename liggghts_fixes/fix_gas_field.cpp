@@ -20,6 +20,7 @@ long long g_field_instances = 0;
 
 FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : Fix(instance, narg, arg), instance_(++g_field_instances) {
+  require_si_units(error, this, update->unit_style);
   // The prescribed subclass parses its own keywords and calls parse_nz_keyword for nz.
   if (std::strcmp(style, "gas/field/external") != 0) return;
   for (int iarg = 3; iarg < narg;) {
@@ -116,7 +117,8 @@ void FixGasField::require_field() {
   if (field_) return;
   error->fix_error(FLERR, this,
                    "no gas field attached (gas/field/external needs FixGasField::attach() from "
-                   "the coupling before the run; use gas/field/prescribed in scripts)");
+                   "the coupling before the run; use gas/field/prescribed in scripts). A script "
+                   "coupled by cfddem must not 'run': cfddem runs it");
 }
 
 FixGasField* FixGasField::find(LAMMPS_NS::LAMMPS* instance, const char* id) {

@@ -281,6 +281,13 @@ def bad_inputs(build, out):
         (["dem.script=."], "cannot open LIGGGHTS script"),
         # A shrink-wrapped box grows with the parcels, out of the gas domain.
         (["dem.variables.x_boundary=s"], "boundary x is shrink-wrapped"),
+        # A side periodic in LIGGGHTS alone moved parcels across a gas that does not wrap, and a
+        # periodic box narrower than the gas wrapped them mid-domain (both ran to completion).
+        (["boundary.x_min.type=wall", "boundary.x_max.type=wall"],
+         "boundary x is periodic (p) but the gas's x sides are not"),
+        (["dem.variables.x_hi=0.03"], "is not the periodic gas domain's [0, 0.04]"),
+        # Without a timestep command LIGGGHTS runs at its default 1e-8 s, unannounced.
+        (["dem.variables.set_timestep=0"], "sets no timestep"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
@@ -306,6 +313,13 @@ def bad_inputs(build, out):
     check("cfddem: LIGGGHTS: ERROR: Lost atoms" in result.stderr and status.startswith("error: LIGGGHTS: ERROR: Lost atoms")
           and summary(where)["t_end"] > 0.0,
           f"an error inside a run is reported and recorded (status: {status[:60]}, t = {summary(where)['t_end']:.2e} s)")
+    # Parcels leaving through an f side used to vanish without a word.
+    where = os.path.join(out, "parcels_lost")
+    result = run(build, where, "time.t_end=1e-4", "dem.variables.x_boundary=f", "dem.variables.vx0=500.0")
+    warnings = summary(where)["warnings"]
+    check(any("parcels left the LIGGGHTS box" in w for w in warnings) and "parcels left" in result.stderr
+          and summary(where)["parcels"] < summary(where)["parcels_start"],
+          f"lost parcels are warned about ({warnings})")
     # Legitimate scripts the input checks must let through: one that inits LIGGGHTS before the
     # coupling attaches its field (write_data; the missing-field check once stopped it), and one
     # that uses a variable only in a file it jumps to (once refused as "never uses variable").

@@ -273,6 +273,11 @@ BAD_INPUTS = [
     # must agree on the error, or the other one waits forever in the first collective call.
     ("grid too small for 2 ranks", replace("nx = 20", "nx = 3"), [CASE], 2,
      ["grid.nx = 3", "too small for 2 MPI ranks"]),
+    # Named no file; and a misspelt required key was reported only as missing.
+    ("two x_cuts for 2 ranks", append("[parallel]\nx_cuts = [0.3, 0.6]\n"), [CASE], 2,
+     ["case.toml", "key 'parallel.x_cuts'", "2 cuts for 2 MPI ranks"]),
+    ("misspelt required key", replace("nx = 20\n", "nxx = 20\n"), [CASE], 1,
+     ["key 'grid.nx': missing (required); the file has 'grid.nxx': misspelt?"]),
     # Only rank 0 creates the directory and opens the files: the other rank must learn of its
     # failure (it used to wait for it in a barrier forever).
     ("output directory below a file, 2 ranks", None, [CASE, "--out", CASE + "/out"], 2,

@@ -41,10 +41,11 @@ example_test(curtain_2d_two_ranks ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 
 
 # Bad arguments: LIGGGHTS-style errors that name the fix and the argument.
 set(BAD_ARGS_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.bad_argument)
+# Arguments after `expected` go to liggghts_cfddem (e.g. -var units cgs).
 function(bad_argument_test name line expected)
   add_test(NAME fixes.bad_argument.${name}
            COMMAND $<TARGET_FILE:liggghts_cfddem> -in ${BAD_ARGS_SCRIPT} -var bad "${line}"
-                   -log none -echo none)
+                   -log none -echo none ${ARGN})
   set_tests_properties(fixes.bad_argument.${name} PROPERTIES LABELS fixes TIMEOUT 30
                        PASS_REGULAR_EXPRESSION "${expected}")
 endfunction()
@@ -78,6 +79,18 @@ bad_argument_test(field_nz "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 30
                   "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' expects a positive")
 bad_argument_test(external_sample "fix ext2 all gas/field/external sample sometimes"
                   "Fix gas/field/external \\(id ext2\\): keyword 'sample' expects every_step or on_update")
+# Two fixes of one style on the same parcels doubled the drag, or heated them twice.
+bad_argument_test(drag_twice "if \"1 > 0\" then \"fix d1 all gas/drag gas\" \"fix d2 all gas/drag gas law stokes\""
+                  "Fix gas/drag \\(id d2\\): acts on 1 parcels that fix 'd1' \\(also gas/drag\\) acts on")
+bad_argument_test(heat_twice "if \"1 > 0\" then \"fix h1 all gas/heat/gunn gas cp 840 T0 300\" \"fix h2 all gas/heat/gunn gas cp 840\""
+                  "Fix gas/heat/gunn \\(id h2\\): acts on 1 parcels that fix 'h1'")
+# ... while two on disjoint groups (e.g. two drag laws for two particle types) run.
+bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"group nobody id 999\" \"fix d1 all gas/drag gas\" \"fix d2 nobody gas/drag gas law stokes\""
+                  "Loop time of")
+# Other units were read as SI without a word.
+bad_argument_test(units_cgs "fix d1 all gas/drag gas"
+                  "Fix gas/field/prescribed \\(id gas\\): needs 'units si' \\(the script has 'units cgs'\\)"
+                  -var units cgs)
 bad_argument_test(external_unattached "fix d2 all gas/drag ext"
                   "no gas field attached")
 # ... also on 2 ranks, one of which holds no parcel: it never samples the field, and the check

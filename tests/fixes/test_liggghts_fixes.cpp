@@ -985,13 +985,16 @@ TEST(ExternalField, OnUpdateRefreshesWhenTheGasIsUpdated) {
   } field;
   Dem dem(MPI_COMM_WORLD);
   add_two_parcels_at_rest(dem);
-  dem.cmds({"fix gas all gas/field/external sample on_update",
-            "fix updated all gas/drag gas law stokes every 1000 on_update yes",
-            "fix scheduled all gas/drag gas law stokes every 1000", "fix integr all nve/sphere"});
+  // One parcel each: two drag fixes on one parcel are refused.
+  dem.cmds(
+      {"group first id 1", "group second id 2", "fix gas all gas/field/external sample on_update",
+       "fix updated first gas/drag gas law stokes every 1000 on_update yes",
+       "fix scheduled second gas/drag gas law stokes every 1000", "fix integr all nve/sphere"});
   cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
   gas->attach(&field);
-  auto u_g_used = [&dem](const char* id) {  // column 7 (u_g x) of parcel 1
-    return cfddem::FixGasExchange::find(dem.lmp(), id)->array_atom[0][6];
+  auto u_g_used = [&dem](const char* id) {  // column 7 (u_g x) of the fix's parcel
+    const int parcel = std::string(id) == "updated" ? 1 : 2;
+    return cfddem::FixGasExchange::find(dem.lmp(), id)->array_atom[dem.lmp()->atom->map(parcel)][6];
   };
   dem.cmd("run 10");
   EXPECT_EQ(u_g_used("updated"), 10.0);
