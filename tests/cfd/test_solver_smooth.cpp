@@ -78,17 +78,23 @@ struct Orders {
   double l1_rho, linf_rho, l1_p;
 };
 
-/// Runs the grids, prints the table, returns the orders between the two finest grids.
-std::vector<Orders> study(const SmoothProblem& problem, const Scheme& scheme,
-                          const std::vector<int>& grids) {
+/// The errors on each grid of a study and the orders between consecutive grids.
+struct Study {
+  std::vector<Errors> errors;
+  std::vector<Orders> orders;
+};
+
+/// Runs the grids and prints the table.
+Study study(const SmoothProblem& problem, const Scheme& scheme, const std::vector<int>& grids) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
     std::printf("%s, %s + RK3\n%6s %12s %6s %12s %6s %12s %6s\n", problem.name.c_str(),
                 scheme.name.c_str(), "n x n", "L1(rho)", "order", "Linf(rho)", "order", "L1(p)",
                 "order");
-  std::vector<Errors> errors;
-  std::vector<Orders> orders;
+  Study result;
+  std::vector<Errors>& errors = result.errors;
+  std::vector<Orders>& orders = result.orders;
   for (int n : grids) {
     errors.push_back(run_and_measure(problem, scheme, n));
     const Errors& f = errors.back();
@@ -106,7 +112,7 @@ std::vector<Orders> study(const SmoothProblem& problem, const Scheme& scheme,
       std::printf("%6d %12.4e %6.3f %12.4e %6.3f %12.4e %6.3f\n", n, f.l1_rho, o.l1_rho, f.linf_rho,
                   o.linf_rho, f.l1_p, o.l1_p);
   }
-  return orders;
+  return result;
 }
 
 const Scheme kSlau2Minmod{FluxScheme::slau2, Reconstruction::muscl_minmod, "SLAU2 + MUSCL-minmod"};
@@ -116,12 +122,28 @@ const Scheme kHllcMinmod{FluxScheme::hllc, Reconstruction::muscl_minmod, "HLLC +
 const Scheme kSlau2FirstOrder{FluxScheme::slau2, Reconstruction::first_order,
                               "SLAU2 + first order"};
 
-// Observed L1 orders of MUSCL-minmod (kappa = 1/3) lie between 2 and 3: the unlimited kappa = 1/3
-// scheme is third order in space, the limiter clips it to lower order only near the extrema
-// (where the Linf order drops to about 1.6). The upper bounds only catch a broken measurement.
+// Observed L1 orders of MUSCL-minmod (kappa = 1/3) rise from 2.13 to 2.39 over these grids: a
+// pre-asymptotic value, which shows neither second nor third order. Unlimited, the kappa = 1/3
+// scheme measured 3.00 on this wave (an experiment, docs/verification.md); minmod drops it to
+// first order at every extremum (Linf order 1.6), and the L1 order lies between. The initial
+// point values do not limit it: started from exact cell averages, the errors differ by < 1.3 %.
+// The upper bounds only catch a broken measurement.
 void expect_second_order(const std::vector<Orders>& orders) {
   EXPECT_GT(orders.back().l1_rho, 1.8);
   EXPECT_LT(orders.back().l1_rho, 3.1);
+}
+
+// The orders alone let a more dissipative scheme through (swapped kappa weights or a fully upwind
+// MUSCL still measure orders 1.8-1.9 on the density wave, with 1.7-13x the errors), so the errors
+// themselves are bounded, grid by grid, 15 % above the values measured (docs/verification.md).
+constexpr double kErrorMargin = 1.15;
+
+/// The error `member` of every grid of `study` below kErrorMargin times its measured value.
+void expect_errors_below(const Study& study, double Errors::*member,
+                         const std::vector<double>& measured) {
+  ASSERT_EQ(study.errors.size(), measured.size());
+  for (size_t k = 0; k < measured.size(); ++k)
+    EXPECT_LT(study.errors[k].*member, kErrorMargin * measured[k]) << "grid " << k;
 }
 
 /// With uniform p and velocity, the moving contact keeps the pressure uniform to round-off.
@@ -131,32 +153,50 @@ void expect_pressure_stays_uniform(const SmoothProblem& problem, const Scheme& s
 }
 
 TEST(SmoothConvergence, DensityWaveMusclMinmodIsSecondOrder) {
-  expect_second_order(study(density_wave(), kSlau2Minmod, {16, 32, 64, 128}));
+  const Study result = study(density_wave(), kSlau2Minmod, {16, 32, 64, 128});
+  expect_second_order(result.orders);
+  expect_errors_below(result, &Errors::l1_rho, {5.0183e-03, 1.1432e-03, 2.4024e-04, 4.5895e-05});
   expect_pressure_stays_uniform(density_wave(), kSlau2Minmod);
 }
 
 TEST(SmoothConvergence, DensityWaveMusclVanLeerIsSecondOrder) {
-  expect_second_order(study(density_wave(), kSlau2VanLeer, {16, 32, 64, 128}));
+  const Study result = study(density_wave(), kSlau2VanLeer, {16, 32, 64, 128});
+  expect_second_order(result.orders);
+  expect_errors_below(result, &Errors::l1_rho, {1.0795e-02, 3.6894e-03, 9.5522e-04, 2.3955e-04});
   expect_pressure_stays_uniform(density_wave(), kSlau2VanLeer);
 }
 
 TEST(SmoothConvergence, DensityWaveHllcMusclMinmodIsSecondOrder) {
-  expect_second_order(study(density_wave(), kHllcMinmod, {16, 32, 64}));
+  const Study result = study(density_wave(), kHllcMinmod, {16, 32, 64});
+  expect_second_order(result.orders);
+  expect_errors_below(result, &Errors::l1_rho, {5.0183e-03, 1.1432e-03, 2.4024e-04});
   expect_pressure_stays_uniform(density_wave(), kHllcMinmod);
 }
 
 TEST(SmoothConvergence, DensityWaveFirstOrderIsFirstOrder) {
-  const std::vector<Orders> orders = study(density_wave(), kSlau2FirstOrder, {32, 64, 128});
-  EXPECT_GT(orders.back().l1_rho, 0.8);
-  EXPECT_LT(orders.back().l1_rho, 1.2);
+  const Study result = study(density_wave(), kSlau2FirstOrder, {32, 64, 128});
+  EXPECT_GT(result.orders.back().l1_rho, 0.8);
+  EXPECT_LT(result.orders.back().l1_rho, 1.2);
+  expect_errors_below(result, &Errors::l1_rho, {3.3795e-02, 1.8196e-02, 9.4486e-03});
 }
 
 TEST(SmoothConvergence, IsentropicVortexMusclIsSecondOrder) {
-  for (const Scheme& scheme : {kSlau2Minmod, kSlau2VanLeer}) {
-    SCOPED_TRACE(scheme.name);
-    const std::vector<Orders> orders = study(isentropic_vortex(), scheme, {20, 40, 80});
-    EXPECT_GT(orders.back().l1_rho, 1.8);
-    EXPECT_GT(orders.back().l1_p, 1.8);
+  struct Measured {
+    Scheme scheme;
+    std::vector<double> l1_rho, l1_p;
+  };
+  for (const Measured& m : {Measured{kSlau2Minmod,
+                                     {1.4477e-02, 3.5239e-03, 5.0934e-04},
+                                     {2.0134e-02, 5.0822e-03, 7.0093e-04}},
+                            Measured{kSlau2VanLeer,
+                                     {1.8456e-02, 6.5043e-03, 1.2575e-03},
+                                     {2.4908e-02, 9.3209e-03, 1.7723e-03}}}) {
+    SCOPED_TRACE(m.scheme.name);
+    const Study result = study(isentropic_vortex(), m.scheme, {20, 40, 80});
+    EXPECT_GT(result.orders.back().l1_rho, 1.8);
+    EXPECT_GT(result.orders.back().l1_p, 1.8);
+    expect_errors_below(result, &Errors::l1_rho, m.l1_rho);
+    expect_errors_below(result, &Errors::l1_p, m.l1_p);
   }
 }
 
