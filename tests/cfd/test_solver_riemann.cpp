@@ -156,9 +156,23 @@ void expect_converges(const Study& study, double low, double high) {
   }
 }
 
+// The orders alone let a more dissipative scheme through (swapped kappa weights or a fully upwind
+// MUSCL keep orders 0.65-1.1, with 13-80 % larger errors), so the finest-grid errors are bounded
+// 10 % above the values measured (docs/verification.md).
+constexpr double kErrorMargin = 1.1;
+
+/// L1(rho), L1(u), L1(p) on the finest grid below kErrorMargin times the measured values.
+void expect_finest_errors_below(const Study& study, const L1Error& measured) {
+  const L1Error& finest = study.errors.back();
+  EXPECT_LT(finest.rho, kErrorMargin * measured.rho);
+  EXPECT_LT(finest.u, kErrorMargin * measured.u);
+  EXPECT_LT(finest.p, kErrorMargin * measured.p);
+}
+
 TEST(RiemannConvergence, SodSlau2MusclMinmod) {
   const Study study = convergence_study(sod(), kSlau2Minmod);
   expect_converges(study, 0.6, 1.2);
+  expect_finest_errors_below(study, {6.80654e-04, 1.20223e-03, 4.01666e-04});
   // The finest grid is already accurate: 1 % of the density jump over the domain length.
   EXPECT_LT(study.errors.back().rho, 0.01 * (1.0 - 0.125));
 }
@@ -166,29 +180,49 @@ TEST(RiemannConvergence, SodSlau2MusclMinmod) {
 TEST(RiemannConvergence, LaxSlau2MusclMinmod) {
   const Study study = convergence_study(lax(), kSlau2Minmod);
   expect_converges(study, 0.6, 1.2);
+  expect_finest_errors_below(study, {2.85757e-03, 1.50829e-03, 1.98078e-03});
 }
 
 TEST(RiemannConvergence, MovingShockSlau2MusclMinmod) {
   // A lone shock is captured over a fixed number of cells: first order in L1, exactly.
   const Study study = convergence_study(moving_shock(), kSlau2Minmod);
   expect_converges(study, 0.9, 1.1);
+  expect_finest_errors_below(study, {1.02109e-03, 1.97933e-01, 1.27702e+02});
 }
 
 TEST(RiemannConvergence, OtherFluxesConverge) {
-  for (const RiemannProblem& problem : {sod(), lax(), moving_shock()})
-    for (const Scheme& scheme : {kHllcMinmod, kRusanovMinmod}) {
-      SCOPED_TRACE(problem.name + ", " + scheme.name);
-      const Study study = convergence_study(problem, scheme);
-      expect_converges(study, 0.55, 1.2);
-    }
+  struct Run {
+    RiemannProblem problem;
+    Scheme scheme;
+    L1Error finest;  // measured
+  };
+  for (const Run& run :
+       {Run{sod(), kHllcMinmod, {7.03916e-04, 1.23490e-03, 4.29011e-04}},
+        Run{sod(), kRusanovMinmod, {9.24182e-04, 1.45776e-03, 5.59292e-04}},
+        Run{lax(), kHllcMinmod, {2.89653e-03, 1.58324e-03, 1.97124e-03}},
+        Run{lax(), kRusanovMinmod, {3.64461e-03, 1.98132e-03, 2.40650e-03}},
+        Run{moving_shock(), kHllcMinmod, {1.17099e-03, 2.25953e-01, 1.45184e+02}},
+        Run{moving_shock(), kRusanovMinmod, {1.31816e-03, 2.31070e-01, 1.47318e+02}}}) {
+    SCOPED_TRACE(run.problem.name + ", " + run.scheme.name);
+    const Study study = convergence_study(run.problem, run.scheme);
+    expect_converges(study, 0.55, 1.2);
+    expect_finest_errors_below(study, run.finest);
+  }
 }
 
 TEST(RiemannConvergence, FirstOrderConvergesSlowerThanMuscl) {
-  for (const RiemannProblem& problem : {sod(), lax()}) {
+  struct Run {
+    RiemannProblem problem;
+    L1Error first_order_finest;  // measured
+  };
+  for (const Run& run : {Run{sod(), {4.74312e-03, 6.47296e-03, 3.17103e-03}},
+                         Run{lax(), {1.49949e-02, 9.93682e-03, 1.22628e-02}}}) {
+    const RiemannProblem& problem = run.problem;
     SCOPED_TRACE(problem.name);
     const Study muscl = convergence_study(problem, kSlau2Minmod);
     const Study first = convergence_study(problem, kSlau2FirstOrder);
     expect_converges(first, 0.45, 1.0);
+    expect_finest_errors_below(first, run.first_order_finest);
     // Smearing of the contact dominates: its width grows like sqrt(t dx) at first order and like
     // (t dx^2)^(1/3) at second order, so the density error falls more slowly at first order.
     EXPECT_LT(first.fitted_order().rho, muscl.fitted_order().rho);
@@ -201,6 +235,7 @@ TEST(RiemannConvergence, FirstOrderConvergesSlowerThanMuscl) {
   // On a lone shock both are first order; MUSCL has the smaller error constant.
   const Study muscl = convergence_study(moving_shock(), kSlau2Minmod);
   const Study first = convergence_study(moving_shock(), kSlau2FirstOrder);
+  expect_finest_errors_below(first, {4.08972e-03, 7.59125e-01, 5.10256e+02});
   for (size_t k = 0; k < kGrids.size(); ++k)
     EXPECT_GT(first.errors[k].p, 1.5 * muscl.errors[k].p) << "grid " << kGrids[k];
 }
