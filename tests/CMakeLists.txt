@@ -11,7 +11,18 @@ foreach(src ${CFD_TEST_SOURCES})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE cfd mpi_test_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cfd)
+endforeach()
+
+# The cfd tests written for any number of ranks (they reduce over the slabs with MPI) also run
+# whole on 2 ranks, one ctest each (ctest -L cfd_2ranks). test_stability_limits refuses more
+# than one rank; the unit tests of fluxes, models and reconstruction use no solver.
+foreach(name test_solver_conservation test_solver_nozzle test_solver_rest_state test_solver_riemann
+             test_solver_shock_reflection test_solver_smooth test_solver_sources)
+  add_test(NAME cfd.${name}.2ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root
+                   --oversubscribe $<TARGET_FILE:${name}>)
+  set_tests_properties(cfd.${name}.2ranks PROPERTIES LABELS cfd_2ranks PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fixes/CMakeLists.txt)
