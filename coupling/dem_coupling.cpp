@@ -429,8 +429,8 @@ void DemCoupling::warn_once_if_parcels_lost() {
   if (parcels < parcels_ && !warned_parcels_lost_) {
     std::ostringstream text;
     text << "t = " << std::scientific << std::setprecision(6) << solver_.time()
-         << " s: " << parcels_ - parcels
-         << " parcels left the LIGGGHTS box (through an f side) and no longer take part (warned "
+         << " s: " << parcels_ - parcels << (parcels_ - parcels == 1 ? " parcel" : " parcels")
+         << " left the LIGGGHTS box (through an f side) and no longer take part (warned "
             "once; summary.json has parcels_start and parcels)";
     warn(text.str());
     warned_parcels_lost_ = true;

@@ -317,7 +317,7 @@ def bad_inputs(build, out):
     where = os.path.join(out, "parcels_lost")
     result = run(build, where, "time.t_end=1e-4", "dem.variables.x_boundary=f", "dem.variables.vx0=500.0")
     warnings = summary(where)["warnings"]
-    check(any("parcels left the LIGGGHTS box" in w for w in warnings) and "parcels left" in result.stderr
+    check(any("left the LIGGGHTS box" in w for w in warnings) and "left the LIGGGHTS box" in result.stderr
           and summary(where)["parcels"] < summary(where)["parcels_start"],
           f"lost parcels are warned about ({warnings})")
     # Legitimate scripts the input checks must let through: one that inits LIGGGHTS before the
