@@ -148,6 +148,7 @@ class Run::Impl {
         solver_.advance(dt);
         gas_seconds_ += MPI_Wtime() - t0;
         last_dt_ = dt;
+        last_cfl_dt_ = dt_cfl;
         const double t1 = MPI_Wtime();
         if (!impact_recorded_ && settings_.t_impact >= 0.0 &&
             solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
@@ -280,9 +281,15 @@ class Run::Impl {
     if (solver_.rank() != 0) return;
     const double fraction = solver_.time() / settings_.t_end;
     const double eta = fraction > 0.0 ? std::max(0.0, wall * (1.0 - fraction) / fraction) : 0.0;
-    std::printf("t = %.6e s (%5.1f %%)  step %ld  dt = %.3e s  wall %s  ETA %s\n", solver_.time(),
-                100.0 * fraction, solver_.steps(), last_dt_, format_seconds(wall).c_str(),
-                format_seconds(eta).c_str());
+    // A step shortened to reach an output time or t_end says so: on its own it would read as if
+    // the stable step had changed. (A coupled step is a whole number of DEM steps below it.)
+    char shortened[64] = "";
+    const double rounding = dem_ ? dem_->dem_time_step() : 1e-9 * last_cfl_dt_;
+    if (last_dt_ < last_cfl_dt_ - rounding)
+      std::snprintf(shortened, sizeof shortened, " (shortened; CFL step %.3e s)", last_cfl_dt_);
+    std::printf("t = %.6e s (%5.1f %%)  step %ld  dt = %.3e s%s  wall %s  ETA %s\n", solver_.time(),
+                100.0 * fraction, solver_.steps(), last_dt_, shortened,
+                format_seconds(wall).c_str(), format_seconds(eta).c_str());
     std::fflush(stdout);
   }
 
@@ -448,7 +455,7 @@ class Run::Impl {
   cfd::ConservedTotals totals_start_;
   coupling::ParticleStatistics particles_start_;
   double setup_seconds_ = 0.0, gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0,
-         last_dt_ = 0.0;
+         last_dt_ = 0.0, last_cfl_dt_ = 0.0;
   double last_snapshot_time_ = -1.0;  // of the last field snapshot (none yet: -1)
 };
 
