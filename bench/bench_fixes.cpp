@@ -369,29 +369,35 @@ BENCHMARK(BM_FixCost)
     ->ArgsProduct({{3000, 30000}, {1, 2, 5, 10, 20, 50, 100}})
     ->ArgNames({"parcels", "every"})
     ->Unit(benchmark::kMillisecond)
-    ->UseManualTime()
-    ->MinTime(4.0);
+    ->UseManualTime();
 BENCHMARK(BM_EachFixCost)
     ->ArgsProduct({{3000, 30000},
                    {static_cast<int>(Fixes::drag), static_cast<int>(Fixes::pressure_gradient),
                     static_cast<int>(Fixes::heat)}})
     ->ArgNames({"parcels", "fix"})
     ->Unit(benchmark::kMillisecond)
-    ->UseManualTime()
-    ->MinTime(4.0);
+    ->UseManualTime();
 
 BENCHMARK(BM_ArithmeticFloor)
     ->ArgsProduct({{3000, 30000}, {0, 1}})
     ->ArgNames({"parcels", "outputs"})
     ->Unit(benchmark::kMillisecond)
-    ->UseManualTime()
-    ->MinTime(4.0);
+    ->UseManualTime();
 
-// LIGGGHTS needs MPI, hence our own main instead of benchmark_main.
+// LIGGGHTS needs MPI, hence our own main instead of benchmark_main. The paired medians need many
+// iterations: 4 s per benchmark unless --benchmark_min_time says otherwise (a MinTime() on the
+// benchmarks would override the flag).
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  benchmark::Initialize(&argc, argv);
-  const bool bad_arguments = benchmark::ReportUnrecognizedArguments(argc, argv);
+  std::vector<char*> args(argv, argv + argc);
+  const bool min_time_given = std::any_of(args.begin(), args.end(), [](const char* a) {
+    return std::string(a).rfind("--benchmark_min_time", 0) == 0;
+  });
+  std::string default_min_time = "--benchmark_min_time=4";
+  if (!min_time_given) args.push_back(default_min_time.data());
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  const bool bad_arguments = benchmark::ReportUnrecognizedArguments(count, args.data());
   if (!bad_arguments) benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   MPI_Finalize();

@@ -22,6 +22,9 @@ def main():
     parser.add_argument("--after-impact", type=float, default=5e-4)
     parser.add_argument("--np", type=int, default=1)
     args = parser.parse_args()
+    if not os.path.exists(os.path.join(args.build, "cfddem")):
+        sys.exit(f"coupled_split: {os.path.join(args.build, 'cfddem')} not found (build first: "
+                 "make -C BUILD_DIR)")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for parcels, width in ((3000, 0.024), (30000, 0.24)):

@@ -18,10 +18,13 @@ import re
 import subprocess
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("fixes_tradeoff.py: needs matplotlib (apt install python3-matplotlib; scripts/setup.sh does)")
 
 ERROR_LINE = re.compile(r"every (\d+): largest \|v - v_ode\| = (\S+) m/s .*\|T - T_ode\| = (\S+) K")
 
@@ -74,6 +77,10 @@ def main():
         sys.exit(f"fixes_tradeoff: --every expects integers separated by commas, got '{args.every}'")
     if not intervals or intervals[0] < 1:
         sys.exit(f"fixes_tradeoff: --every expects positive integers, got '{args.every}'")
+    for program in ("bench_fixes", os.path.join("tests", "fixes", "test_liggghts_fixes")):
+        if not os.path.exists(os.path.join(args.build, program)):
+            sys.exit(f"fixes_tradeoff: {os.path.join(args.build, program)} not found (build first: "
+                     "make -C BUILD_DIR)")
     os.makedirs(args.out, exist_ok=True)
 
     errors = single_parcel_errors(args.build, intervals)

@@ -23,10 +23,13 @@ import sys
 from collections import defaultdict
 from pathlib import Path
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("scheme_map.py: needs matplotlib (apt install python3-matplotlib; scripts/setup.sh does)")
 import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -71,11 +74,12 @@ def largest_stable_cfl(rows):
     return limits
 
 
-def write_stability_figure(rows, schemes, cfls, path):
-    fig, axes = plt.subplots(1, len(PROBLEMS), figsize=(17, 7), sharey=True)
+def write_stability_figure(rows, problems, schemes, cfls, path):
+    fig, axes = plt.subplots(1, len(problems), figsize=(17, 7), sharey=True, squeeze=False)
+    axes = axes[0]
     code = {"stable": 0, "oscillating": 1, "failed": 2}
     cmap = matplotlib.colors.ListedColormap([STATUS_COLOUR[s] for s in code])
-    for ax, problem in zip(axes, PROBLEMS):
+    for ax, problem in zip(axes, problems):
         grid = np.full((len(schemes), len(cfls)), np.nan)
         for r in rows:
             if r["problem"] == problem:
@@ -93,10 +97,11 @@ def write_stability_figure(rows, schemes, cfls, path):
     fig.savefig(path, dpi=100)
 
 
-def write_cost_figure(rows, schemes, path):
-    fig, axes = plt.subplots(1, len(PROBLEMS), figsize=(17, 5.5))
+def write_cost_figure(rows, problems, schemes, path):
+    fig, axes = plt.subplots(1, len(problems), figsize=(17, 5.5), squeeze=False)
+    axes = axes[0]
     colours = plt.cm.tab20(np.linspace(0, 1, len(schemes)))
-    for ax, problem in zip(axes, PROBLEMS):
+    for ax, problem in zip(axes, problems):
         for colour, scheme in zip(colours, schemes):
             runs = sorted((float(r["cell_stage_updates"]), float(r["l1_rho"]), float(r["cfl"])) for r in rows
                           if r["problem"] == problem and scheme_name(r) == scheme and r["status"] == "stable")
@@ -114,14 +119,14 @@ def write_cost_figure(rows, schemes, path):
     fig.savefig(path, dpi=100)
 
 
-def write_limits(rows, schemes, path):
+def write_limits(rows, problems, schemes, path):
     limits = largest_stable_cfl(rows)
     at = {(r["problem"], scheme_name(r), float(r["cfl"])): r for r in rows}
-    lines = ["| scheme | " + " | ".join(f"{p}: largest stable CFL | L1(ρ) at CFL 0.5" for p in PROBLEMS) + " |",
-             "| --- " * (1 + 2 * len(PROBLEMS)) + "|"]
+    lines = ["| scheme | " + " | ".join(f"{p}: largest stable CFL | L1(ρ) at CFL 0.5" for p in problems) + " |",
+             "| --- " * (1 + 2 * len(problems)) + "|"]
     for scheme in schemes:
         cells = []
-        for problem in PROBLEMS:
+        for problem in problems:
             run = at.get((problem, scheme, 0.5))
             l1 = f"{float(run['l1_rho']):.2e}" if run and run["status"] == "stable" else run["status"] if run else "—"
             cells += [f"{limits.get((problem, scheme), 0.0):g}", l1]
@@ -151,11 +156,12 @@ def main():
     if not rows:
         sys.exit(f"scheme_map.py: {table} holds no runs")
     classify(rows)
+    problems = [p for p in PROBLEMS if any(r["problem"] == p for r in rows)]  # as run (--problem)
     schemes = list(dict.fromkeys(scheme_name(r) for r in rows))
     cfls = sorted({float(r["cfl"]) for r in rows})
-    write_stability_figure(rows, schemes, cfls, out / "scheme_map_stability.png")
-    write_cost_figure(rows, schemes, out / "scheme_map_cost.png")
-    write_limits(rows, schemes, out / "scheme_map_limits.md")
+    write_stability_figure(rows, problems, schemes, cfls, out / "scheme_map_stability.png")
+    write_cost_figure(rows, problems, schemes, out / "scheme_map_cost.png")
+    write_limits(rows, problems, schemes, out / "scheme_map_limits.md")
     print(f"scheme_map.py: {len(rows)} runs, figures and limits in {out}/")
 
 

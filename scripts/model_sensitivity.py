@@ -20,10 +20,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("model_sensitivity.py: needs matplotlib (apt install python3-matplotlib; scripts/setup.sh does)")
 import numpy as np  # noqa: E402
 
 # The scene's probes and the paper's published numbers, where the validation plots keep them.

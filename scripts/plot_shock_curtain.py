@@ -28,11 +28,15 @@ import math
 import sys
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+try:  # the numbers need numpy only; without matplotlib the figures are skipped
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    plt = None
 
 # ---- the scene and the paper's published numbers (DESIGN.md section 4) ------------------------
 PROBE_X = {"P1": -0.732, "P2": 0.608}
@@ -788,6 +792,11 @@ def main(argv=None):
         print(f"plot_shock_curtain: wrote {run.dir / 'energy_budget.json'}")
         print_numbers(numbers)
         print_budget(budget)
+        if plt is None:
+            print("plot_shock_curtain.py: warning: matplotlib is missing (apt install "
+                  "python3-matplotlib; scripts/setup.sh does): numbers written, figures skipped",
+                  file=sys.stderr)
+            return 0
         fig4_probe_pressure(run, numbers, args.experiment)
         fig3_xt_pressure(run)
         fig5_fronts(run, numbers)

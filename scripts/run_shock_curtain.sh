@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The validation scene end to end: curtain parcels (seeded), the coupled run, the plots.
-#   scripts/run_shock_curtain.sh [4mm|2mm] [--np N] [--out DIR] [cfddem --set options...]
+#   scripts/run_shock_curtain.sh [4mm|2mm] [--np N] [--out DIR] [--set key=value ...]
 # 4 mm: 500 x 50 cells, 3045 parcels (default); 2 mm: 1000 x 100 cells, 3093 parcels.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,15 +9,25 @@ resolution=4mm
 ranks=1
 out=""
 extra=()
+usage="usage: scripts/run_shock_curtain.sh [4mm|2mm] [--np N] [--out DIR] [--set key=value ...]"
 while [ $# -gt 0 ]; do
   case "$1" in
     4mm|2mm) resolution=$1 ;;
-    --np) ranks=$2; shift ;;
-    --out) out=$2; shift ;;
-    *) extra+=("$1") ;;
+    --np|--out)
+      if [ $# -lt 2 ]; then echo "run_shock_curtain: $1 needs a value; $usage" >&2; exit 1; fi
+      if [ "$1" = --np ]; then ranks=$2; else out=$2; fi
+      shift ;;
+    --set) extra+=("$1" "${2:?run_shock_curtain: --set needs key=value}"); shift ;;
+    --set=*|--*) extra+=("$1") ;;
+    *) echo "run_shock_curtain: unknown argument '$1' (grids: 4mm, 2mm); $usage" >&2; exit 1 ;;
   esac
   shift
 done
+if ! [[ "$ranks" =~ ^[1-9][0-9]*$ ]]; then echo "run_shock_curtain: --np '$ranks' is not a positive integer" >&2; exit 1; fi
+if [ ! -x ./build/cfddem ]; then
+  echo "run_shock_curtain: ./build/cfddem not found: build first (bash scripts/setup.sh, or scripts/run_main.sh)" >&2
+  exit 1
+fi
 case $resolution in
   4mm) grid=(--set grid.nx=500 --set grid.ny=50); parcels=3045 ;;
   2mm) grid=(--set grid.nx=1000 --set grid.ny=100); parcels=3093 ;;
