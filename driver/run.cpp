@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -17,6 +19,21 @@
 namespace driver {
 
 namespace {
+
+// When and on how loaded a machine a run started: its timings mean little without them.
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+double load_average_1min() {  // -1 where /proc/loadavg is not there
+  std::ifstream file("/proc/loadavg");
+  double load = -1.0;
+  return (file >> load) ? load : -1.0;
+}
 
 // Creates `dir` and checks that files can be written in it, before LIGGGHTS opens its log there
 // (LIGGGHTS aborts the MPI job without a message when it cannot).
@@ -340,6 +357,8 @@ class Run::Impl {
     summary.add("status", status);
     summary.add_strings("warnings", all_warnings());
     summary.add("wall_seconds", wall_seconds_);
+    summary.add("started_utc", started_utc_);
+    if (load_at_start_ >= 0.0) summary.add("load_average_1min_at_start", load_at_start_);
     summary.add("cfd_steps", solver_.steps());
     summary.add("cells", static_cast<long>(cells));
     summary.add("ranks", static_cast<long>(solver_.ranks()));
@@ -456,6 +475,8 @@ class Run::Impl {
   coupling::ParticleStatistics particles_start_;
   double setup_seconds_ = 0.0, gas_seconds_ = 0.0, output_seconds_ = 0.0, wall_seconds_ = 0.0,
          last_dt_ = 0.0, last_cfl_dt_ = 0.0;
+  std::string started_utc_ = utc_now();
+  double load_at_start_ = load_average_1min();
   double last_snapshot_time_ = -1.0;  // of the last field snapshot (none yet: -1)
 };
 

@@ -3,6 +3,7 @@
 impact, and the physics it must show.
 
 usage: check_reduced_scene.py BUILD_DIR"""
+import datetime
 import math
 import os
 import sys
@@ -93,7 +94,11 @@ def main(build):
     ok &= check(abs(thermal - s["exchange_heat"]) <= heat_tolerance * s["exchange_heat"],
                 f"parcel heat content gain {thermal:.6e} J/m vs heat exchanged {s['exchange_heat']:.6e} J/m "
                 f"(within {heat_tolerance:.1e} of it)")
-    print(f"reduced scene: {s['wall_seconds']:.1f} s wall, {s['cfd_steps']} gas steps, {s['dem_steps']} DEM steps")
+    started = datetime.datetime.strptime(s["started_utc"], "%Y-%m-%dT%H:%M:%SZ")
+    ok &= check(abs(datetime.datetime.utcnow() - started) < datetime.timedelta(hours=1),
+                f"summary.json records when the run started ({s['started_utc']} UTC)")
+    print(f"reduced scene: {s['wall_seconds']:.1f} s wall, {s['cfd_steps']} gas steps, {s['dem_steps']} DEM steps"
+          f" (started {s['started_utc']}, load {s.get('load_average_1min_at_start', 'unknown')})")
     return ok
 
 
