@@ -107,6 +107,8 @@ def measures(out):
     row["heat_to_particles_J_per_m"] = summary["exchange_heat_after_impact"]
     row["wall_s"] = summary["wall_seconds"]
     row["dem_s"] = summary["wall_seconds_by_phase"]["dem"]
+    # Timings compare only between runs side by side (older runs' summaries lack the time).
+    row["started_utc"] = summary.get("started_utc", "unknown")
     return row
 
 
@@ -120,9 +122,9 @@ def number(value, scale):
 def write_table(out, rows):
     with open(out / "model_sensitivity.csv", "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["variant"] + [m[0] for m in MEASURES])
+        writer.writerow(["variant"] + [m[0] for m in MEASURES] + ["started_utc"])
         for name, row in rows.items():
-            writer.writerow([name] + [row[m[0]] for m in MEASURES])
+            writer.writerow([name] + [row[m[0]] for m in MEASURES] + [row["started_utc"]])
     lines = ["| variant | " + " | ".join(f"{m[1]} [{m[4]}]" if m[4] else m[1] for m in MEASURES) + " |",
              "| --- " * (len(MEASURES) + 1) + "|",
              "| paper | " + " | ".join(number(m[2], m[3]) if m[2] else "" for m in MEASURES) + " |"]
@@ -139,7 +141,9 @@ def write_table(out, rows):
             cells.append(cell)
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
     text = ("Differences: to the paper where it gives a number, otherwise to the `reference` variant.\n\n"
-            + "\n".join(lines) + "\n\n" + "\n".join(f"- `{n}`: {d}" for n, d, _ in VARIANTS if n in rows) + "\n")
+            + "\n".join(lines) + "\n\n" + "\n".join(f"- `{n}`: {d}" for n, d, _ in VARIANTS if n in rows)
+            + "\n\nRuns started (UTC; compare times only of runs side by side): "
+            + ", ".join(f"{n} {row['started_utc']}" for n, row in rows.items()) + "\n")
     (out / "model_sensitivity.md").write_text(text)
 
 
