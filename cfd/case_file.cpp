@@ -158,7 +158,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 const toml::node& CaseFile::require(const std::string& key) const {
   const toml::node* node = find(key);
   if (node != nullptr) return *node;
-  // A key of the same table that differs by one or two letters is likely the one meant.
+  // A key of the same table one or two letters longer or shorter is likely the one meant (one of
+  // the same length is as likely another valid key: x_max for x_min, ny for nx).
   const size_t dot = key.rfind('.');
   const std::string table = dot == std::string::npos ? "" : key.substr(0, dot);
   const std::string name = key.substr(dot == std::string::npos ? 0 : dot + 1);
@@ -167,7 +168,7 @@ const toml::node& CaseFile::require(const std::string& key) const {
   if (siblings != nullptr)
     for (const auto& [sibling, value] : *siblings) {
       const std::string other(sibling.str());
-      if (other != name && edit_distance(other, name) <= 2)
+      if (other.size() != name.size() && edit_distance(other, name) <= 2)
         hint += (hint.empty() ? "; the file has '" : "', '") +
                 (table.empty() ? other : table + "." + other);
     }

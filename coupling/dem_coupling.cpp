@@ -310,7 +310,8 @@ void DemCoupling::check_box_against_gas_domain() const {
   // A side periodic in LIGGGHTS alone would move parcels across a gas that does not wrap there;
   // periodic in both, the box must span the gas domain so that both wrap at the same place.
   for (int dim = 0; dim < 2; ++dim) {
-    if (lmp_->domain->periodicity[dim] == 0) continue;
+    // A gas of one row (1-D) is uniform in y: parcels may wrap there wherever they like.
+    if (lmp_->domain->periodicity[dim] == 0 || (dim == 1 && grid.is_1d())) continue;
     const char* axis = dim == 0 ? "x" : "y";
     const bool gas_periodic = solver_.config().boundary[dim == 0 ? cfd::kXMin : cfd::kYMin].type ==
                               cfd::BoundaryType::periodic;
@@ -430,8 +431,8 @@ void DemCoupling::warn_once_if_parcels_lost() {
     std::ostringstream text;
     text << "t = " << std::scientific << std::setprecision(6) << solver_.time()
          << " s: " << parcels_ - parcels << (parcels_ - parcels == 1 ? " parcel" : " parcels")
-         << " left the LIGGGHTS box (through an f side) and no longer take part (warned "
-            "once; summary.json has parcels_start and parcels)";
+         << " fewer in LIGGGHTS after this gas step (net: left through an f side, or deleted by "
+            "the script; warned once; summary.json has parcels_start and parcels)";
     warn(text.str());
     warned_parcels_lost_ = true;
   }

@@ -18,12 +18,19 @@ while [ $# -gt 0 ]; do
       if [ "$1" = --np ]; then ranks=$2; else out=$2; fi
       shift ;;
     --set) extra+=("$1" "${2:?run_shock_curtain: --set needs key=value}"); shift ;;
-    --set=*|--*) extra+=("$1") ;;
+    --set=*) extra+=(--set "${1#--set=}") ;;
+    --np=*) ranks=${1#--np=} ;;
+    -h|--help) echo "$usage"; exit 0 ;;
+    --out=*) out=${1#--out=} ;;
     *) echo "run_shock_curtain: unknown argument '$1' (grids: 4mm, 2mm); $usage" >&2; exit 1 ;;
   esac
   shift
 done
 if ! [[ "$ranks" =~ ^[1-9][0-9]*$ ]]; then echo "run_shock_curtain: --np '$ranks' is not a positive integer" >&2; exit 1; fi
+if [[ "$out" =~ [[:space:]] ]]; then
+  echo "run_shock_curtain: --out '$out' contains white space, which LIGGGHTS' read_data cannot take" >&2
+  exit 1
+fi
 if [ ! -x ./build/cfddem ]; then
   echo "run_shock_curtain: ./build/cfddem not found: build first (bash scripts/setup.sh, or scripts/run_main.sh)" >&2
   exit 1

@@ -317,9 +317,13 @@ def bad_inputs(build, out):
     where = os.path.join(out, "parcels_lost")
     result = run(build, where, "time.t_end=1e-4", "dem.variables.x_boundary=f", "dem.variables.vx0=500.0")
     warnings = summary(where)["warnings"]
-    check(any("left the LIGGGHTS box" in w for w in warnings) and "left the LIGGGHTS box" in result.stderr
+    check(any("fewer in LIGGGHTS after this gas step" in w for w in warnings)
+          and "fewer in LIGGGHTS after this gas step" in result.stderr
           and summary(where)["parcels"] < summary(where)["parcels_start"],
           f"lost parcels are warned about ({warnings})")
+    # A 1-D gas (one row, y walls) is uniform in y: the box's periodic y is no contradiction.
+    run(build, os.path.join(out, "one_row"), "time.t_end=1e-5", "grid.ny=1", "boundary.y_min.type=wall",
+        "boundary.y_max.type=wall")
     # Legitimate scripts the input checks must let through: one that inits LIGGGHTS before the
     # coupling attaches its field (write_data; the missing-field check once stopped it), and one
     # that uses a variable only in a file it jumps to (once refused as "never uses variable").

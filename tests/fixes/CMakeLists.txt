@@ -85,7 +85,7 @@ bad_argument_test(drag_twice "if \"1 > 0\" then \"fix d1 all gas/drag gas\" \"fi
 bad_argument_test(heat_twice "if \"1 > 0\" then \"fix h1 all gas/heat/gunn gas cp 840 T0 300\" \"fix h2 all gas/heat/gunn gas cp 840\""
                   "Fix gas/heat/gunn \\(id h2\\): acts on 1 parcels that fix 'h1'")
 # ... while two on disjoint groups (e.g. two drag laws for two particle types) run.
-bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"group nobody id 999\" \"fix d1 all gas/drag gas\" \"fix d2 nobody gas/drag gas law stokes\""
+bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"create_atoms 1 single 0.005 0 0 units box\" \"set atom 2 diameter 0.0009 density 2460\" \"group first id 1\" \"group second id 2\" \"fix d1 first gas/drag gas\" \"fix d2 second gas/drag gas law stokes\""
                   "Loop time of")
 # Other units were read as SI without a word.
 bad_argument_test(units_cgs "fix d1 all gas/drag gas"
