@@ -426,8 +426,9 @@ long DemCoupling::count_parcels() const {
 }
 
 void DemCoupling::warn_once_if_parcels_lost() {
+  if (warned_parcels_lost_) return;  // no count needed any more
   const long parcels = count_parcels();
-  if (parcels < parcels_ && !warned_parcels_lost_) {
+  if (parcels < parcels_) {
     std::ostringstream text;
     text << "t = " << std::scientific << std::setprecision(6) << solver_.time()
          << " s: " << parcels_ - parcels << (parcels_ - parcels == 1 ? " parcel" : " parcels")
@@ -671,10 +672,9 @@ ParticleStatistics DemCoupling::statistics() const {
     upf = std::min(upf, atom->x[i][0]);
     dpf = std::max(dpf, atom->x[i][0]);
   }
-  long parcels = atom->nlocal;
+  const long parcels = count_parcels();
   MPI_Comm comm = solver_.comm();
   MPI_Allreduce(MPI_IN_PLACE, sums, kCount, MPI_DOUBLE, MPI_SUM, comm);
-  MPI_Allreduce(MPI_IN_PLACE, &parcels, 1, MPI_LONG, MPI_SUM, comm);
   MPI_Allreduce(MPI_IN_PLACE, &upf, 1, MPI_DOUBLE, MPI_MIN, comm);
   MPI_Allreduce(MPI_IN_PLACE, &dpf, 1, MPI_DOUBLE, MPI_MAX, comm);
   ParticleStatistics s;

@@ -326,6 +326,7 @@ class Run::Impl {
       JsonSummary summary;
       summary.add("status", status);
       summary.add_strings("warnings", all_warnings());
+      summary.add("started_utc", started_utc_);
       summary.add("cfd_steps", solver_.steps());
       summary.add("t_end", solver_.time());
       const std::string written = path("summary.json.rank" + std::to_string(solver_.rank()));
