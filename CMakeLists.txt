@@ -38,14 +38,10 @@ target_include_directories(cfd PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_PARALLEL_INCLUD
 target_link_libraries(cfd PUBLIC MPI::MPI_CXX tomlplusplus::tomlplusplus ${HDF5_PARALLEL_LIBRARY})
 
 # ---- liggghts_fixes/: LIGGGHTS fix styles (know only the gas-field interface) -----------------
-if(EXISTS ${CMAKE_SOURCE_DIR}/liggghts_fixes/CMakeLists.txt)
-  add_subdirectory(liggghts_fixes)
-endif()
+add_subdirectory(liggghts_fixes)
 
 # ---- coupling/ and the driver -----------------------------------------------------------------
-if(EXISTS ${CMAKE_SOURCE_DIR}/coupling/CMakeLists.txt)
-  add_subdirectory(coupling)
-endif()
+add_subdirectory(coupling)
 add_subdirectory(driver)
 
 # ---- tests and benchmarks ---------------------------------------------------------------------

@@ -56,8 +56,7 @@ double holding_pressure_gradient(LAMMPS_NS::LAMMPS* lmp, const char* id) {
   in.diameter = kParcelDiameter;
   for (int k = 0; k < 3; ++k) in.u_rel[k] = gas.u[k];
   const double drag = models::drag_force(models::DragLaw::ling, in, 0.3).force[0];
-  const double volume = M_PI / 6.0 * kParcelDiameter * kParcelDiameter * kParcelDiameter;
-  return drag / volume;
+  return drag / models::sphere_volume(0.5 * kParcelDiameter);
 }
 
 // Which gas fixes a system has.
@@ -250,7 +249,6 @@ class FusedArithmetic {
 
   void block(int first, int last) {
     namespace models = cfddem::models;
-    constexpr double kPi = 3.14159265358979323846;
     const int n = last - first;
     double slip[3][kBlock], Re[kBlock], M[kBlock], Phi[kBlock], Nu[kBlock], cbrt_Pr[kBlock];
     const double* v = v_.data() + 3 * first;
@@ -272,9 +270,9 @@ class FusedArithmetic {
     for (int j = 0; j < n; ++j) {
       const int i = first + j;
       const double d = diameter_[i];
-      const double K = models::stokes_coefficient(mu_g_[i], d) * Phi[j] *
-                       models::volume_fraction_factor(1.0 - alpha_g_[i], kPhiCap);
-      const double volume = kPi / 6.0 * d * d * d;
+      const double K = models::drag_coefficient(
+          mu_g_[i], d, Phi[j], models::volume_fraction_correction(alpha_g_[i], kPhiCap));
+      const double volume = models::sphere_volume(0.5 * d);
       double power_drag = 0.0, power_pgrad = 0.0;
       for (int k = 0; k < 3; ++k) {
         const double F_drag = K * slip[k][j];

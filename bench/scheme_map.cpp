@@ -62,9 +62,9 @@ int run_map(int argc, char** argv) {
                "cell_stage_updates,seconds,failure\n");
   for (const char* problem : {"sod", "moving_shock", "isentropic_vortex"}) {
     if (!only.empty() && only != problem) continue;
-    for (const auto& flux : cfd_test::kFluxes)
-      for (const auto& reconstruction : cfd_test::kReconstructions)
-        for (const auto& integrator : cfd_test::kIntegrators)
+    for (const auto& flux : cfd::kFluxSchemes)
+      for (const auto& reconstruction : cfd::kReconstructions)
+        for (const auto& integrator : cfd::kTimeIntegrators)
           for (const double cfl : kCfl) {
             cfd::Numerics numerics;
             numerics.flux = flux.value;

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <sstream>
 
@@ -36,9 +37,9 @@ GasModel read_gas_model(const CaseFile& file) {
           "only a calorically perfect gas takes gamma and R (thermally perfect air has its own)");
     return ThermallyPerfectAir{};
   }
-  CaloricallyPerfectGas gas;
-  gas.gamma = file.get_double("gas.gamma", 1.4);
-  gas.R = file.get_positive("gas.R", 287.05);
+  CaloricallyPerfectGas gas;  // air by default
+  gas.gamma = file.get_double("gas.gamma", gas.gamma);
+  gas.R = file.get_positive("gas.R", gas.R);
   if (!(gas.gamma > 1.0)) file.fail("gas.gamma", "must be > 1");
   return gas;
 }
@@ -114,19 +115,32 @@ Grid read_grid(const CaseFile& file) {
   return grid;
 }
 
+// The scheme of table `schemes` that `key` names (by default `fallback`'s).
+template <typename Enum, std::size_t N>
+Enum read_scheme(const CaseFile& file, const std::string& key, const SchemeName<Enum> (&schemes)[N],
+                 Enum fallback) {
+  std::vector<std::string> names;
+  std::string fallback_name;
+  for (const auto& scheme : schemes) {
+    names.emplace_back(scheme.name);
+    if (scheme.value == fallback) fallback_name = scheme.name;
+  }
+  const std::string chosen = file.get_choice(key, names, fallback_name);
+  for (const auto& scheme : schemes)
+    if (chosen == scheme.name) return scheme.value;
+  return fallback;  // get_choice accepts only the names
+}
+
 Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings) {
   Numerics numerics;
-  const std::string flux = file.get_choice("numerics.flux", {"slau2", "hllc", "rusanov"}, "slau2");
-  numerics.flux = flux == "slau2"  ? FluxScheme::slau2
-                  : flux == "hllc" ? FluxScheme::hllc
-                                   : FluxScheme::rusanov;
+  numerics.flux = read_scheme(file, "numerics.flux", kFluxSchemes, Numerics{}.flux);
   const std::string reconstruction =
       file.get_choice("numerics.reconstruction", {"muscl", "first_order"}, "muscl");
   const std::string limiter = file.get_choice("numerics.limiter", {"minmod", "van_leer"}, "minmod");
   numerics.reconstruction = reconstruction == "first_order" ? Reconstruction::first_order
                             : limiter == "minmod"           ? Reconstruction::muscl_minmod
                                                             : Reconstruction::muscl_van_leer;
-  numerics.kappa = file.get_double("numerics.kappa", 1.0 / 3.0);
+  numerics.kappa = file.get_double("numerics.kappa", Numerics{}.kappa);
   if (!(numerics.kappa >= -1.0 && numerics.kappa < 1.0))
     file.fail("numerics.kappa", "must be in [-1, 1)");
   const auto ignored = [&](const std::string& key, const std::string& why) {
@@ -138,9 +152,9 @@ Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings)
   } else if (numerics.reconstruction == Reconstruction::muscl_van_leer) {
     ignored("numerics.kappa", "kappa is the MUSCL-minmod parameter (van_leer has none)");
   }
-  const std::string time = file.get_choice("numerics.time_integrator", {"rk3", "euler"}, "rk3");
-  numerics.time_integrator = time == "rk3" ? TimeIntegrator::rk3 : TimeIntegrator::euler;
-  numerics.cfl = file.get_double("numerics.cfl", 0.5);
+  numerics.time_integrator =
+      read_scheme(file, "numerics.time_integrator", kTimeIntegrators, Numerics{}.time_integrator);
+  numerics.cfl = file.get_double("numerics.cfl", Numerics{}.cfl);
   // Below 1e-4 a run would take 10^4 times its normal number of steps: a typo, not a choice.
   if (!(numerics.cfl >= 1e-4 && numerics.cfl <= 1.0))
     file.fail("numerics.cfl",
@@ -227,7 +241,7 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
   if (ambient.u != 0.0 || ambient.v != 0.0)
     file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
   const double T1 =
-      ambient.p / (ambient.rho * std::visit([](const auto& g) { return g.gas_constant(); }, gas));
+      std::visit([&](const auto& g) { return temperature(g, ambient.rho, ambient.p); }, gas);
   const NormalShock shock = shock_of(file, "initial.mach", gas, mach, ambient.p, T1);
   check_temperature_range(file, "initial.mach", gas, "the post-shock", shock.post.T);
   const GasPrimitive post = post_shock_primitive(shock, false);

@@ -230,8 +230,15 @@ class ThermallyPerfectAir {
     constexpr double e_ref = detail::kAirLow.e_at(T_ref);
     constexpr double cv_ref = detail::kAirLow.cv_at(T_ref);
     const double T = T_ref + (e - e_ref) / cv_ref;
+    // Only a first guess: below the fitted range is fine as long as it stays positive.
     return T < 50.0 ? 50.0 : (T > kMaxFittedTemperature ? kMaxFittedTemperature : T);
   }
 };
+
+/// Both models are ideal gases, p = rho R T: the temperature of a state.
+template <class Gas>
+double temperature(const Gas& gas, double rho, double p) {
+  return p / (rho * gas.gas_constant());
+}
 
 }  // namespace cfd

@@ -18,26 +18,18 @@ namespace {
 
 constexpr int G = kGhostLayers;
 
-struct Slau2 {
+// A flux function as a type, so that residual_kernel is compiled for each with the flux inlined.
+template <Flux (*flux_function)(const FaceState&, const FaceState&, double, double)>
+struct FluxOf {
   CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
-    return slau2_flux(l, r, nx, ny);
-  }
-};
-struct Hllc {
-  CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
-    return hllc_flux(l, r, nx, ny);
-  }
-};
-struct Rusanov {
-  CFD_INLINE Flux operator()(const FaceState& l, const FaceState& r, double nx, double ny) const {
-    return rusanov_flux(l, r, nx, ny);
+    return flux_function(l, r, nx, ny);
   }
 };
 
 /// Closes a face state with the gas model: T = p / (rho R), then c(T) and H = h(T) + |V|^2/2.
 template <class Gas>
 CFD_INLINE FaceState face_state(const Gas& gas, double rho, double u, double v, double p) {
-  const double T = p / (rho * gas.gas_constant());
+  const double T = temperature(gas, rho, p);
   return FaceState{rho, u, v, p, gas.sound_speed(T), gas.enthalpy(T) + 0.5 * (u * u + v * v)};
 }
 
@@ -90,6 +82,7 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm)
     conserved_[k].assign(cells_with_ghosts_, 0.0);
     residual_[k].assign(cells_with_ghosts_, 0.0);
   }
+  // Room for the most fields one exchange sends: rho, u, v, p and alpha_g.
   halo_send_.resize(5 * G * (grid.ny + 2 * G));
   face_line_.resize(slab_.nx_local + 1);
   newton_pending_.resize(slab_.nx_local);
@@ -137,9 +130,10 @@ void GasSolver::set_state(const std::function<GasPrimitive(double, double)>& sta
           for (int i = 0; i < slab_.nx_local; ++i) {
             const int c = index(i, j);
             const GasPrimitive s = state(grid.x_centre(slab_.i_begin + i), grid.y_centre(j));
-            if (!(s.rho > 0.0 && s.p > 0.0 && std::isfinite(s.u) && std::isfinite(s.v)))
-              throw std::invalid_argument("initial state needs rho > 0, p > 0 and finite velocity");
-            const double T = s.p / (s.rho * gas.gas_constant());
+            if (!physical_state(s.rho, s.u, s.v, s.p))
+              throw std::invalid_argument(
+                  "initial state needs rho > 0, finite p > 0 and finite velocity");
+            const double T = temperature(gas, s.rho, s.p);
             const double a = alpha_g_[c];
             rho_[c] = s.rho, u_[c] = s.u, v_[c] = s.v, p_[c] = s.p, T_[c] = T;
             conserved_[0][c] = a * s.rho;
@@ -174,7 +168,7 @@ double GasSolver::stable_time_step() const {
         for (const BoundaryCondition& bc : config_.boundary) {
           if (bc.type != BoundaryType::inflow) continue;
           const GasPrimitive& s = bc.state;
-          max_rate = std::max(max_rate, rate(s.u, s.v, s.p / (s.rho * gas.gas_constant())));
+          max_rate = std::max(max_rate, rate(s.u, s.v, temperature(gas, s.rho, s.p)));
         }
       },
       config_.gas);
@@ -433,7 +427,8 @@ void GasSolver::residual_kernel() {
   const FluxFunction flux_function{};
   const Reconstructor reconstructor = make_reconstructor<Reconstructor>(config_.numerics);
   const int nxl = slab_.nx_local, ny = config_.grid.ny;
-  for (int k = 0; k < 4; ++k) std::fill(residual_[k].begin(), residual_[k].end(), 0.0);
+  // No clearing: the x sweep assigns R of every owned cell, the y sweep adds to it, and the
+  // ghost entries are never read.
   double* r_mass = residual_[0].data();
   double* r_mx = residual_[1].data();
   double* r_my = residual_[2].data();
@@ -544,11 +539,11 @@ GasSolver::ResidualKernel GasSolver::select_kernel() const {
   auto with_flux = [&](auto gas_tag) -> ResidualKernel {
     switch (config_.numerics.flux) {
       case FluxScheme::slau2:
-        return with_reconstruction(gas_tag, Slau2{});
+        return with_reconstruction(gas_tag, FluxOf<slau2_flux>{});
       case FluxScheme::hllc:
-        return with_reconstruction(gas_tag, Hllc{});
+        return with_reconstruction(gas_tag, FluxOf<hllc_flux>{});
       case FluxScheme::rusanov:
-        return with_reconstruction(gas_tag, Rusanov{});
+        return with_reconstruction(gas_tag, FluxOf<rusanov_flux>{});
     }
     return nullptr;
   };

@@ -45,6 +45,23 @@ enum class FluxScheme { slau2, hllc, rusanov };
 enum class Reconstruction { first_order, muscl_minmod, muscl_van_leer };
 enum class TimeIntegrator { euler, rk3 };
 
+/// The name of each scheme: the case file's numerics.flux and numerics.time_integrator. A
+/// reconstruction is named as in the scheme map; the case file gives muscl_minmod as
+/// reconstruction = muscl with limiter = minmod.
+template <typename Enum>
+struct SchemeName {
+  const char* name;
+  Enum value;
+};
+inline constexpr SchemeName<FluxScheme> kFluxSchemes[] = {
+    {"slau2", FluxScheme::slau2}, {"hllc", FluxScheme::hllc}, {"rusanov", FluxScheme::rusanov}};
+inline constexpr SchemeName<Reconstruction> kReconstructions[] = {
+    {"first_order", Reconstruction::first_order},
+    {"muscl_minmod", Reconstruction::muscl_minmod},
+    {"muscl_van_leer", Reconstruction::muscl_van_leer}};
+inline constexpr SchemeName<TimeIntegrator> kTimeIntegrators[] = {{"rk3", TimeIntegrator::rk3},
+                                                                  {"euler", TimeIntegrator::euler}};
+
 struct Numerics {
   FluxScheme flux = FluxScheme::slau2;
   Reconstruction reconstruction = Reconstruction::muscl_minmod;

@@ -26,7 +26,6 @@ class ProbeRecorder {
   ProbeRecorder(const ProbeRecorder&) = delete;
   ProbeRecorder& operator=(const ProbeRecorder&) = delete;
   void record(const GasSolver& solver);
-  const std::vector<Probe>& probes() const { return probes_; }
 
  private:
   std::vector<Probe> probes_;

@@ -52,7 +52,6 @@ class StencilBuilder {
   /// Stencil of point (x, y); returns false if the point is outside this rank's reach (its slab
   /// plus one ghost column) or outside the domain in y.
   bool build(double x, double y, CellStencil& stencil) const;
-  Interpolation method() const { return method_; }
 
  private:
   const cfd::GasSolver& solver_;

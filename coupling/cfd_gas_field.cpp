@@ -42,7 +42,7 @@ void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const 
           g.grad_p[2] = 0.0;
           g.alpha_g = stencil.value(alpha_g_.data());
           // T from the interpolated rho and p keeps the gas equation of state exact at the parcel.
-          g.T = g.p / (g.rho * gas.gas_constant());
+          g.T = cfd::temperature(gas, g.rho, g.p);
           const cfd::AirTransport transport = transport_(g.T);
           g.mu = transport.viscosity;
           g.kappa = transport.thermal_conductivity;

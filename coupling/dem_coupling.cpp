@@ -18,7 +18,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "fix.h"
-#include "fix_property_atom.h"
 #include "input.h"
 #include "irregular.h"
 #include "lammps.h"
@@ -31,15 +30,16 @@
 #include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_exchange.h"
 #include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/fix_gas_heat_gunn.h"
+#include "liggghts_fixes/fix_gas_pressure_gradient.h"
+#include "liggghts_fixes/models/sphere.h"
 #include "liggghts_fixes/register_fixes.h"
 
 namespace coupling {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double parcel_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
+using Exchange = cfddem::FixGasExchange;  // its exchange columns: Exchange::kSumFx, ...
 
 // Whether a LIGGGHTS script (or a file it reads on with `include` or `jump`) refers to variable
 // `name` (${name}, v_name, or $n for a one-letter name); true also when such a file cannot be
@@ -179,6 +179,13 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
   }
 }
 
+ExchangeTotals ExchangeTotals::summed_over(MPI_Comm comm) const {
+  static_assert(sizeof(ExchangeTotals) == kCount * sizeof(double), "reduced as doubles");
+  ExchangeTotals sum = *this;
+  MPI_Allreduce(MPI_IN_PLACE, &sum, kCount, MPI_DOUBLE, MPI_SUM, comm);
+  return sum;
+}
+
 DemCoupling::~DemCoupling() {
   delete lmp_;
   std::fclose(screen_);  // LIGGGHTS leaves its screen open
@@ -274,8 +281,8 @@ void DemCoupling::align_decomposition() {
     const double cut = grid.x_min + solver_.slab_of(r).i_begin * grid.dx();
     lmp_->comm->xsplit[r] = std::clamp((cut - box_lo) / box_length, 0.0, 1.0);
   }
-  lmp_->comm->uniform =
-      0;  // as LAMMPS' balance command: owners are found from xsplit, not by division
+  // As LAMMPS' balance command does: owners are then found from xsplit, not by division.
+  lmp_->comm->uniform = 0;
   lmp_->domain->set_local_box();
   LAMMPS_NS::Irregular irregular(lmp_);
   irregular.migrate_atoms();
@@ -354,9 +361,7 @@ void DemCoupling::check_decomposition() const {
     message << "LIGGGHTS sub-domains do not match the gas slabs (rank " << solver_.rank()
             << ": LIGGGHTS x in [" << sublo[0] << ", " << subhi[0] << "], gas slab [" << slab_lo
             << ", " << slab_hi
-            << "]): give the LIGGGHTS box the gas domain's x extent, keep 'processors * 1 1', and "
-               "use a grid.nx "
-               "divisible by the number of ranks";
+            << "]): give the LIGGGHTS box the gas domain's x extent and keep 'processors * 1 1'";
     throw std::runtime_error(message.str());
   }
 }
@@ -367,8 +372,9 @@ bool DemCoupling::add_to_deposits(int i, double fx, double fy, double power) {
   if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) return true;
   CellStencil stencil;
   if (!field_->stencils().build(x[0], x[1], stencil)) return false;
-  deposits_.add(stencil, field_fixes_[0]->nz(i) * parcel_volume(lmp_->atom->radius[i]), fx, fy,
-                power);
+  deposits_.add(stencil,
+                field_fixes_[0]->nz(i) * cfddem::models::sphere_volume(lmp_->atom->radius[i]), fx,
+                fy, power);
   return true;
 }
 
@@ -477,15 +483,15 @@ void DemCoupling::advance_parcels_and_deposit(int substeps) {
   dem_steps_ += substeps;
   timers_.dem += MPI_Wtime() - t0;
   warn_once_if_parcels_lost();
-  deposit(substeps * dem_time_step());
+  deposit(substeps);
 }
 
-void DemCoupling::deposit(double dt_cfd) {
+void DemCoupling::deposit(int substeps) {
   const double t0 = MPI_Wtime();
   const cfd::Grid& grid = solver_.grid();
   LAMMPS_NS::Atom* atom = lmp_->atom;
-  const double dt_dem = dem_time_step();
-  const double steps = std::round(dt_cfd / dt_dem);
+  const double dt_dem = dem_time_step(), dt_cfd = substeps * dt_dem;
+  const double steps = substeps;
   deposits_.clear();
   ExchangeTotals step_totals;
   long unreachable = 0;
@@ -495,22 +501,23 @@ void DemCoupling::deposit(double dt_cfd) {
     double fx = 0.0, fy = 0.0, power = 0.0;
     if (drag_ != nullptr) {
       const double* e = drag_->exchange_row(i);
-      fx = e[0], fy = e[1], power = e[3];
-      step_totals.drag_impulse_x += e[0] * dt_dem;
-      step_totals.drag_impulse_y += e[1] * dt_dem;
-      step_totals.drag_work += e[3] * dt_dem;
+      fx = e[Exchange::kSumFx], fy = e[Exchange::kSumFy], power = e[Exchange::kSumWork];
+      step_totals.drag_impulse_x += e[Exchange::kSumFx] * dt_dem;
+      step_totals.drag_impulse_y += e[Exchange::kSumFy] * dt_dem;
+      step_totals.drag_work += e[Exchange::kSumWork] * dt_dem;
     }
     if (pressure_gradient_ != nullptr) {
       const double* e = pressure_gradient_->exchange_row(i);
       // With alpha_g feedback the alpha_g grad p term is its reaction; without it (alpha_g = 1)
       // the gas must give it up like the drag.
-      if (!settings_.alpha_g_feedback) fx += e[0], fy += e[1], power += e[3];
-      step_totals.pressure_gradient_impulse_x += e[0] * dt_dem;
-      step_totals.pressure_gradient_impulse_y += e[1] * dt_dem;
-      step_totals.pressure_gradient_work += e[3] * dt_dem;
+      if (!settings_.alpha_g_feedback)
+        fx += e[Exchange::kSumFx], fy += e[Exchange::kSumFy], power += e[Exchange::kSumWork];
+      step_totals.pressure_gradient_impulse_x += e[Exchange::kSumFx] * dt_dem;
+      step_totals.pressure_gradient_impulse_y += e[Exchange::kSumFy] * dt_dem;
+      step_totals.pressure_gradient_work += e[Exchange::kSumWork] * dt_dem;
     }
     if (heat_ != nullptr) {
-      const double q = heat_->exchange_row(i)[0];
+      const double q = heat_->exchange_row(i)[Exchange::kSumQ];
       power += q;
       step_totals.heat += q * dt_dem;
     }
@@ -518,7 +525,7 @@ void DemCoupling::deposit(double dt_cfd) {
     unreachable += !add_to_deposits(i, -fx / steps, -fy / steps, -power / steps);
   }
   stop_if_unreachable(unreachable);
-  stop_if_drag_unstable(static_cast<int>(steps));
+  stop_if_drag_unstable(substeps);
   for (auto* fix : {drag_, pressure_gradient_, heat_})
     if (fix != nullptr) fix->reset_exchange();
   totals_.drag_impulse_x += step_totals.drag_impulse_x;
@@ -549,22 +556,24 @@ void DemCoupling::deposit(double dt_cfd) {
   timers_.coupling += MPI_Wtime() - t0;
 }
 
-DemCoupling::ParcelRow DemCoupling::parcel_row(int i) const {
-  // The fixes' per-atom arrays start with this step's per-real-particle values (Fx ... / Q ...).
-  LAMMPS_NS::Fix* temperature = heat_
-                                    ? lmp_->modify->find_fix_property(
-                                          "Temp", "property/atom", "scalar", 0, 0, "cfddem", false)
-                                    : nullptr;
+const double* DemCoupling::parcel_temperatures() const {
+  return heat_ ? static_cast<const cfddem::FixGasHeatGunn*>(heat_)->temperature() : nullptr;
+}
+
+DemCoupling::ParcelRow DemCoupling::parcel_row(int i, const double* temperature) const {
+  // This step's per-real-particle values from the fixes' per-atom arrays.
   ParcelRow row;
-  row.drag_x = drag_ ? drag_->array_atom[i][0] : 0.0;
-  row.pgrad_x = pressure_gradient_ ? pressure_gradient_->array_atom[i][0] : 0.0;
+  row.drag_x = drag_ ? drag_->array_atom[i][cfddem::FixGasDrag::kFx] : 0.0;
+  row.pgrad_x = pressure_gradient_
+                    ? pressure_gradient_->array_atom[i][cfddem::FixGasPressureGradient::kFx]
+                    : 0.0;
   // What the parcel felt in x besides the gas forces: contacts (gravity acts along y).
   row.contact_x = lmp_->atom->f[i][0] - row.drag_x - row.pgrad_x;
-  row.heat = heat_ ? heat_->array_atom[i][0] : 0.0;
+  row.heat = heat_ ? heat_->array_atom[i][cfddem::FixGasHeatGunn::kQ] : 0.0;
   // Re is gas/drag's column; without the fix there is none (gas/heat/gunn does not output it).
-  row.re = drag_ ? drag_->array_atom[i][3] : std::numeric_limits<double>::quiet_NaN();
-  row.T = temperature ? static_cast<LAMMPS_NS::FixPropertyAtom*>(temperature)->vector_atom[i]
-                      : std::numeric_limits<double>::quiet_NaN();
+  row.re = drag_ ? drag_->array_atom[i][cfddem::FixGasDrag::kRe]
+                 : std::numeric_limits<double>::quiet_NaN();
+  row.T = temperature ? temperature[i] : std::numeric_limits<double>::quiet_NaN();
   return row;
 }
 
@@ -594,8 +603,9 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
   LAMMPS_NS::Atom* atom = lmp_->atom;
   std::vector<double> local;
   local.reserve(static_cast<size_t>(kColumns) * atom->nlocal);
+  const double* temperature = parcel_temperatures();
   for (int i = 0; i < atom->nlocal; ++i) {
-    const ParcelRow row = parcel_row(i);
+    const ParcelRow row = parcel_row(i, temperature);
     const auto id = static_cast<size_t>(atom->tag[i]);
     const double y0 = id < initial_y_by_id_.size() ? initial_y_by_id_[id]
                                                    : std::numeric_limits<double>::quiet_NaN();
@@ -640,18 +650,17 @@ ParticleStatistics DemCoupling::statistics() const {
     kPx,
     kPy,
     kKe,
-    kDragX,
     kDragY,
-    kPgradX,
     kPgradY,
     kCount
   };
   double sums[kCount] = {};
   double upf = std::numeric_limits<double>::max(), dpf = -upf;
+  const double* temperature = parcel_temperatures();
   for (int i = 0; i < atom->nlocal; ++i) {
     const double nz = field_fixes_[0]->nz(i), m = atom->rmass[i];
     const double* v = atom->v[i];
-    const ParcelRow row = parcel_row(i);
+    const ParcelRow row = parcel_row(i, temperature);
     sums[kWeight] += nz;
     sums[kU] += nz * v[0];
     sums[kT] += nz * row.T;
@@ -663,12 +672,9 @@ ParticleStatistics DemCoupling::statistics() const {
     sums[kPx] += nz * m * v[0];
     sums[kPy] += nz * m * v[1];
     sums[kKe] += 0.5 * nz * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (drag_ != nullptr)
-      sums[kDragX] += nz * drag_->array_atom[i][0], sums[kDragY] += nz * drag_->array_atom[i][1];
-    if (pressure_gradient_ != nullptr) {
-      sums[kPgradX] += nz * pressure_gradient_->array_atom[i][0];
-      sums[kPgradY] += nz * pressure_gradient_->array_atom[i][1];
-    }
+    if (drag_ != nullptr) sums[kDragY] += nz * drag_->array_atom[i][cfddem::FixGasDrag::kFy];
+    if (pressure_gradient_ != nullptr)
+      sums[kPgradY] += nz * pressure_gradient_->array_atom[i][cfddem::FixGasPressureGradient::kFy];
     upf = std::min(upf, atom->x[i][0]);
     dpf = std::max(dpf, atom->x[i][0]);
   }
@@ -688,9 +694,9 @@ ParticleStatistics DemCoupling::statistics() const {
   s.pgrad_x_mean = sums[kPgrad] * w, s.contact_x_mean = sums[kContact] * w;
   s.heat_mean = sums[kHeat] * w, s.re_mean = sums[kRe] * w;
   s.momentum_x = sums[kPx], s.momentum_y = sums[kPy], s.kinetic_energy = sums[kKe];
-  s.pending_drag_impulse_x = 0.5 * dem_time_step() * sums[kDragX];
+  s.pending_drag_impulse_x = 0.5 * dem_time_step() * sums[kDrag];
   s.pending_drag_impulse_y = 0.5 * dem_time_step() * sums[kDragY];
-  s.pending_pressure_gradient_impulse_x = 0.5 * dem_time_step() * sums[kPgradX];
+  s.pending_pressure_gradient_impulse_x = 0.5 * dem_time_step() * sums[kPgrad];
   s.pending_pressure_gradient_impulse_y = 0.5 * dem_time_step() * sums[kPgradY];
   return s;
 }

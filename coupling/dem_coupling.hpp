@@ -73,6 +73,9 @@ struct ExchangeTotals {
          pressure_gradient_impulse_x = 0.0, pressure_gradient_impulse_y = 0.0,
          pressure_gradient_work = 0.0;
   static constexpr int kCount = 7;  // reduced over MPI as this many doubles
+
+  /// The sum of every rank's totals (collective over comm).
+  ExchangeTotals summed_over(MPI_Comm comm) const;
 };
 
 /// dem: LIGGGHTS' steps without the gas sampling; coupling: sampling (interpolation to the
@@ -125,7 +128,8 @@ class DemCoupling {
   void stop_if_drag_unstable(int substeps) const;
   void check_decomposition() const;
   void check_box_against_gas_domain() const;
-  void deposit(double dt_cfd);
+  // Deposits what the parcels received over the last `substeps` DEM steps (one gas step).
+  void deposit(int substeps);
   // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).
   bool gas_feels_alpha_g() const { return settings_.two_way && settings_.alpha_g_feedback; }
   // Parcel i's volume and exchange (fx, fy, power: per unit time) into deposits_ with its
@@ -138,7 +142,9 @@ class DemCoupling {
   struct ParcelRow {
     double drag_x, pgrad_x, contact_x, heat, re, T;
   };
-  ParcelRow parcel_row(int i) const;
+  // Local parcel i's row; `temperature` from parcel_temperatures() (nullptr: no heat fix).
+  ParcelRow parcel_row(int i, const double* temperature) const;
+  const double* parcel_temperatures() const;
 
   DemSettings settings_;
   cfd::GasSolver& solver_;

@@ -76,6 +76,11 @@ int main(int argc, char** argv) {
         driver::read_run_settings(file, line.out_dir, gas_case.t_impact, gas_case.solver.grid);
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
+    if (coupled && !gas_case.porosity.empty())
+      file.fail("porosity",
+                "[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the "
+                "parcels");
+    // One LIGGGHTS dump file per interval: 1e5 of them is a unit too small, not a choice.
     if (coupled)
       driver::reject_too_many_files(file, "dem.dump_interval", dem.dump_interval, settings.t_end,
                                     1e5);

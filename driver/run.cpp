@@ -10,6 +10,7 @@
 #include <new>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "cfd/collective.hpp"
 #include "cfd/gas_solver.hpp"
@@ -91,10 +92,6 @@ class Run::Impl {
     });
     const double t0 = MPI_Wtime();
     if (dem != nullptr) {
-      if (!gas_case.porosity.empty())
-        throw cfd::CaseError(
-            "[[porosity]] boxes and [dem] parcels cannot be combined: alpha_g comes from the "
-            "parcels");
       // Sets the gas's alpha_g from the parcels (with dem.alpha_g_feedback).
       dem_ = std::make_unique<coupling::DemCoupling>(
           *dem, solver_, settings_.output_dir,
@@ -138,6 +135,8 @@ class Run::Impl {
     size_t next_field_time = 0;  // into settings_.field_times
     std::string failure;
     bool last_step_moved_clock = true;
+    // An output is due once the clock has reached its time (to round-off).
+    const auto due = [this](double time) { return solver_.time() >= time * (1.0 - 1e-12); };
     try {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
@@ -167,26 +166,25 @@ class Run::Impl {
         last_dt_ = dt;
         last_cfl_dt_ = dt_cfl;
         const double t1 = MPI_Wtime();
-        if (!impact_recorded_ && settings_.t_impact >= 0.0 &&
-            solver_.time() >= settings_.t_impact * (1.0 - 1e-12)) {
+        if (!impact_recorded_ && settings_.t_impact >= 0.0 && due(settings_.t_impact)) {
           inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
           if (dem_) exchange_at_impact_ = dem_->exchange_totals();
           impact_recorded_ = true;
         }
-        if (row_history_ && solver_.time() >= next_row * (1.0 - 1e-12)) {
+        if (row_history_ && due(next_row)) {
           row_history_->record(solver_);
           next_row += settings_.row_history_interval;
         }
-        if (solver_.time() >= next_probe * (1.0 - 1e-12)) {
+        if (due(next_probe)) {
           probes_->record(solver_);
           next_probe += settings_.probe_interval;
         }
-        if (dem_ && solver_.time() >= next_particles * (1.0 - 1e-12)) {
+        if (dem_ && due(next_particles)) {
           record_particles();
           next_particles += particle_interval_;
         }
         bool snapshot = false;
-        if (settings_.field_interval > 0.0 && solver_.time() >= next_field * (1.0 - 1e-12)) {
+        if (settings_.field_interval > 0.0 && due(next_field)) {
           snapshot = true;
           next_field += settings_.field_interval;
         }
@@ -341,13 +339,9 @@ class Run::Impl {
     const cfd::ConservedTotals end = solver_.conserved_totals();
     coupling::ParticleStatistics particles_end;
     if (dem_) particles_end = dem_->statistics();
-    coupling::ExchangeTotals exchange = dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{};
-    constexpr int kCount = coupling::ExchangeTotals::kCount;
-    static_assert(sizeof(coupling::ExchangeTotals) == kCount * sizeof(double),
-                  "reduced as doubles");
-    MPI_Allreduce(MPI_IN_PLACE, &exchange, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
-    coupling::ExchangeTotals before_impact = exchange_at_impact_;
-    MPI_Allreduce(MPI_IN_PLACE, &before_impact, kCount, MPI_DOUBLE, MPI_SUM, solver_.comm());
+    const coupling::ExchangeTotals exchange =
+        (dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{}).summed_over(solver_.comm());
+    const coupling::ExchangeTotals before_impact = exchange_at_impact_.summed_over(solver_.comm());
     const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
     const cfd::ConservedTotals sources = solver_.source_integral();
     if (solver_.rank() != 0) return;
@@ -414,24 +408,19 @@ class Run::Impl {
       summary.add("parcel_steps_per_second", static_cast<double>(particles_end.parcels) *
                                                  static_cast<double>(dem_->dem_steps()) /
                                                  std::max(coupling_timers.dem, 1e-300));
-      summary.add("particle_momentum_x_start", particles_start_.momentum_x);
-      summary.add("particle_momentum_x_end", particles_end.momentum_x);
-      summary.add("particle_momentum_y_start", particles_start_.momentum_y);
-      summary.add("particle_momentum_y_end", particles_end.momentum_y);
-      summary.add("particle_pending_drag_impulse_x_start", particles_start_.pending_drag_impulse_x);
-      summary.add("particle_pending_drag_impulse_x_end", particles_end.pending_drag_impulse_x);
-      summary.add("particle_pending_drag_impulse_y_start", particles_start_.pending_drag_impulse_y);
-      summary.add("particle_pending_drag_impulse_y_end", particles_end.pending_drag_impulse_y);
-      summary.add("particle_pending_pressure_gradient_impulse_x_start",
-                  particles_start_.pending_pressure_gradient_impulse_x);
-      summary.add("particle_pending_pressure_gradient_impulse_x_end",
-                  particles_end.pending_pressure_gradient_impulse_x);
-      summary.add("particle_pending_pressure_gradient_impulse_y_start",
-                  particles_start_.pending_pressure_gradient_impulse_y);
-      summary.add("particle_pending_pressure_gradient_impulse_y_end",
-                  particles_end.pending_pressure_gradient_impulse_y);
-      summary.add("particle_kinetic_energy_start", particles_start_.kinetic_energy);
-      summary.add("particle_kinetic_energy_end", particles_end.kinetic_energy);
+      using Stats = coupling::ParticleStatistics;
+      const std::pair<const char*, double Stats::*> at_start_and_end[] = {
+          {"momentum_x", &Stats::momentum_x},
+          {"momentum_y", &Stats::momentum_y},
+          {"pending_drag_impulse_x", &Stats::pending_drag_impulse_x},
+          {"pending_drag_impulse_y", &Stats::pending_drag_impulse_y},
+          {"pending_pressure_gradient_impulse_x", &Stats::pending_pressure_gradient_impulse_x},
+          {"pending_pressure_gradient_impulse_y", &Stats::pending_pressure_gradient_impulse_y},
+          {"kinetic_energy", &Stats::kinetic_energy}};
+      for (const auto& [name, member] : at_start_and_end) {
+        summary.add(std::string("particle_") + name + "_start", particles_start_.*member);
+        summary.add(std::string("particle_") + name + "_end", particles_end.*member);
+      }
       summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
       summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
       summary.add("exchange_drag_work", exchange.drag_work);

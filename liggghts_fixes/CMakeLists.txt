@@ -3,16 +3,6 @@
 
 get_filename_component(CFDDEM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
-if(NOT LIGGGHTS_INCLUDE_DIR)
-  find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH REQUIRED)
-endif()
-if(NOT LIGGGHTS_LIBRARY)
-  find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
-endif()
-if(NOT TARGET MPI::MPI_CXX)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-endif()
-
 # The correlations run per parcel and DEM step across translation units: let the compiler inline
 # them into the fixes where it can (link-time optimisation, if the toolchain supports it).
 include(CheckIPOSupported)
@@ -56,15 +46,3 @@ endif()
 add_executable(liggghts_cfddem liggghts_cfddem_main.cpp)
 target_link_libraries(liggghts_cfddem PRIVATE cfddem_liggghts_fixes)
 set_target_properties(liggghts_cfddem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-
-# Benchmark: LIGGGHTS with and without the three fixes (bench/bench_fixes.cpp).
-if(EXISTS ${CFDDEM_ROOT}/bench/bench_fixes.cpp)
-  if(NOT TARGET benchmark::benchmark)
-    find_package(benchmark QUIET)
-  endif()
-  if(TARGET benchmark::benchmark)
-    add_executable(bench_fixes ${CFDDEM_ROOT}/bench/bench_fixes.cpp)
-    target_link_libraries(bench_fixes PRIVATE cfddem_liggghts_fixes benchmark::benchmark)
-    set_target_properties(bench_fixes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  endif()
-endif()

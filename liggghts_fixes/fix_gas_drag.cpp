@@ -17,8 +17,6 @@
 namespace cfddem {
 
 namespace {
-// Current (per-real-particle) columns of the per-atom array.
-enum Column { kFx, kFy, kFz, kRe, kMach, kCoefficient, kUgx, kUgy, kUgz };
 // Refresh state (not output): the parcel velocity at the last refresh and that step.
 enum RefreshState { kUpx, kUpy, kUpz, kRefreshedAt, kRefreshStateColumns };
 }  // namespace
@@ -196,8 +194,8 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
   const double cap = phi_cap_, dt = update->dt;
   int beyond_limit = 0;
   for (int j = 0; j < n; ++j) {
-    const double Psi = cap < 0.0 ? 1.0 : models::volume_fraction_factor(1.0 - alpha[j], cap);
-    K[j] = models::stokes_coefficient(mu[j], diameter[j]) * Phi[j] * Psi;
+    K[j] = models::drag_coefficient(mu[j], diameter[j], Phi[j],
+                                    models::volume_fraction_correction(alpha[j], cap));
     beyond_limit |= dt * K[j] >= kStabilityLimit * mass[j];
   }
   if (beyond_limit) record_instability(index, n, K, mass);

@@ -21,11 +21,13 @@ namespace cfddem {
 
 class FixGasDrag : public FixGasExchange {
  public:
+  // This step's per-real-particle columns of the per-atom array (then the exchange columns).
+  enum Column { kFx, kFy, kFz, kRe, kMach, kCoefficient, kUgx, kUgy, kUgz };
+
   FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
 
   void setup(int vflag) override;
 
-  models::DragLaw law() const { return law_; }
   double phi_cap() const { return phi_cap_; }  // < 0: Ψ switched off
 
   // For gas/heat/gunn on the same field and group (it needs the same Re): true if this step's

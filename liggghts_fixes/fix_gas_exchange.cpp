@@ -17,6 +17,7 @@
 
 #include "liggghts_fixes/fix_args.h"
 #include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/models/sphere.h"
 
 namespace cfddem {
 
@@ -342,12 +343,10 @@ void FixGasExchange::check_no_twin_on_the_same_parcels() {
 
 void FixGasExchange::check_sphere_masses() {
   if (!atom->density_flag) return;
-  constexpr double kPi = 3.14159265358979323846;
   int bad = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const double r = atom->radius[i];
-    const double sphere_mass = atom->density[i] * 4.0 / 3.0 * kPi * r * r * r;
+    const double sphere_mass = atom->density[i] * models::sphere_volume(atom->radius[i]);
     if (std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass) bad = 1;
   }
   int any_bad = 0;

@@ -47,9 +47,12 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   ~FixGasExchange() override;
 
   // ---- C++ interface for the coupling ------------------------------------------------------
-  // Number and names of exchange columns (e.g. Fx Fy Fz W, or Q).
+  // The exchange columns of a force fix (gas/drag, gas/pressure_gradient): Σ n_z F and
+  // Σ n_z F·u_p; of gas/heat/gunn: Σ n_z Q.
+  enum ForceExchangeColumn { kSumFx, kSumFy, kSumFz, kSumWork };
+  enum HeatExchangeColumn { kSumQ };
+  // Number of exchange columns (4 for a force fix, 1 for the heat).
   int exchange_columns() const { return static_cast<int>(exchange_names_.size()); }
-  const std::string& exchange_name(int k) const { return exchange_names_[k]; }
   // n_z-weighted sum over DEM steps since the last reset for local parcel i (0 <= i < nlocal).
   double exchange(int i, int k) const { return peratom_[i][n_current_ + k]; }
   // The same for local parcel i as a pointer to its exchange_columns() values.
@@ -59,7 +62,6 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   long long steps_accumulated() const { return steps_accumulated_; }
   // Zero every parcel's exchange sums and the step count (collective-free, local data only).
   void reset_exchange();
-  FixGasField* gas_field() const { return field_; }
   const std::string& gas_field_id() const { return field_id_; }
 
   // The gas exchange fix (any of the three styles) with this ID, or nullptr.
@@ -156,16 +158,14 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // exchange columns e: Σ n_z F and Σ n_z F·u_p (F as scalars: they stay in registers).
   static void accumulate_force(double* e, double nz, double Fx, double Fy, double Fz,
                                const double* u_p) {
-    e[0] += nz * Fx;
-    e[1] += nz * Fy;
-    e[2] += nz * Fz;
-    e[3] += nz * (Fx * u_p[0] + Fy * u_p[1] + Fz * u_p[2]);
+    e[kSumFx] += nz * Fx;
+    e[kSumFy] += nz * Fy;
+    e[kSumFz] += nz * Fz;
+    e[kSumWork] += nz * (Fx * u_p[0] + Fy * u_p[1] + Fz * u_p[2]);
   }
 
   // Helpers for the subclasses.
   double* current_row(int i) { return peratom_[i]; }
-  int n_current() const { return n_current_; }
-  double* exchange_row_mutable(int i) { return peratom_[i] + n_current_; }
   // The refresh_state_columns values of parcel i (zero for a new parcel's slot).
   double* refresh_state(int i) { return refresh_state_[i]; }
   bool evaluated(int i) const;

@@ -92,10 +92,6 @@ void FixGasHeatGunn::init() {
 
 double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
 
-namespace {
-enum Column { kQ, kNu, kConductance, kTg, kDecay };
-}  // namespace
-
 void FixGasHeatGunn::setup(int /*vflag*/) {
   check_sphere_masses();
   update_decay();        // masses or dt may have been set between runs

@@ -19,13 +19,15 @@ class FixGasDrag;
 
 class FixGasHeatGunn : public FixGasExchange {
  public:
+  // This step's per-real-particle columns of the per-atom array (then the exchange column).
+  enum Column { kQ, kNu, kConductance, kTg, kDecay };
+
   FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
 
   void post_create() override;
   void init() override;
   void setup(int vflag) override;
 
-  double heat_capacity_per_mass() const { return cp_particle_; }
   // Per-atom temperature of this step (property/atom Temp).
   double* temperature() const;
 

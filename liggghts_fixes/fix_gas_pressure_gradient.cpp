@@ -8,6 +8,7 @@
 // clang-format on
 
 #include "liggghts_fixes/fix_gas_field.h"
+#include "liggghts_fixes/models/sphere.h"
 
 namespace cfddem {
 
@@ -33,7 +34,7 @@ void FixGasPressureGradient::step_block(int first, int last) {
   for (int i = first; i < last; ++i) {
     if (!a.in_group(i)) continue;
     const double* c = a.row(i);
-    const double Fx = c[0], Fy = c[1], Fz = c[2];
+    const double Fx = c[kFx], Fy = c[kFy], Fz = c[kFz];
     double* f = a.f + 3 * i;
     f[0] += Fx;
     f[1] += Fy;
@@ -46,18 +47,16 @@ void FixGasPressureGradient::evaluate_fresh(const int* index, int n, const Block
   refresh_block(index, n, gas);
   const StepArrays a = step_arrays();
   for (int j = 0; j < n; ++j) {
-    for (int k = 0; k < 3; ++k) a.f[3 * index[j] + k] += a.row(index[j])[k];
+    for (int k = 0; k < 3; ++k) a.f[3 * index[j] + k] += a.row(index[j])[kFx + k];
   }
 }
 
 void FixGasPressureGradient::refresh_block(const int* index, int n, const BlockGas& gas) {
-  constexpr double kPi = 3.14159265358979323846;
   for (int j = 0; j < n; ++j) {
     const int i = index[j];
-    const double r = atom->radius[i];
-    const double volume = 4.0 / 3.0 * kPi * r * r * r;  // real sphere, also in a 2-D run
+    const double volume = models::sphere_volume(atom->radius[i]);  // also in a 2-D run
     double* c = current_row(i);
-    for (int k = 0; k < 3; ++k) c[k] = -volume * gas.at(i).grad_p[k];
+    for (int k = 0; k < 3; ++k) c[kFx + k] = -volume * gas.at(i).grad_p[k];
   }
 }
 

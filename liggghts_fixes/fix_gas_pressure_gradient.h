@@ -13,6 +13,9 @@ namespace cfddem {
 
 class FixGasPressureGradient : public FixGasExchange {
  public:
+  // This step's per-real-particle columns of the per-atom array (then the exchange columns).
+  enum Column { kFx, kFy, kFz };
+
   FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg);
 
   void setup(int vflag) override;

@@ -25,26 +25,20 @@ foreach(name test_solver_conservation test_solver_nozzle test_solver_rest_state 
   set_tests_properties(cfd.${name}.2ranks PROPERTIES LABELS cfd_2ranks PROCESSORS 2 TIMEOUT 300)
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fixes/CMakeLists.txt)
-  add_subdirectory(fixes)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/driver/CMakeLists.txt)
-  add_subdirectory(driver)
-endif()
-if(TARGET coupling)
-  add_subdirectory(coupling)
-endif()
+add_subdirectory(fixes)
+add_subdirectory(driver)
+add_subdirectory(coupling)
 
 # Python tools of the validation scene (Debian's python3 with numpy, matplotlib, h5py).
 add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
 add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
 add_test(NAME scripts.model_sensitivity COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_model_sensitivity.py)
+# The folder layout is the architecture: no #include crosses it the wrong way.
+add_test(NAME scripts.layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_layering.py ${LIGGGHTS_INCLUDE_DIR})
 
 # The reduced shock / particle-curtain scene and the physics it must show (a few seconds), and
 # what each of in.curtain's physics switches changes (fourteen runs of it, about 35 s).
-if(TARGET coupling)
-  add_test(NAME validation.reduced_shock_curtain
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_reduced_scene.py ${CMAKE_BINARY_DIR})
-  add_test(NAME validation.physics_switches
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_physics_switches.py ${CMAKE_BINARY_DIR})
-endif()
+add_test(NAME validation.reduced_shock_curtain
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_reduced_scene.py ${CMAKE_BINARY_DIR})
+add_test(NAME validation.physics_switches
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_physics_switches.py ${CMAKE_BINARY_DIR})

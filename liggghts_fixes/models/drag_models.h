@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "liggghts_fixes/models/sphere.h"
+
 namespace cfddem::models {
 
 // Below this Re every law is Stokes drag to within round-off; it also keeps ln Re finite.
@@ -68,9 +70,12 @@ inline double lagrange_in_log_re(double lnRe, const LagrangeNodes& n, const doub
 }
 }  // namespace detail
 
-// ling_blend by Mach range: below the critical M = 0.6 (linear in M), ...
+// The critical Mach number of Parmar et al. (2010): Φ is linear in M below it.
+inline constexpr double kCriticalMach = 0.6;
+
+// ling_blend by Mach range: below the critical M (linear in M), ...
 inline double ling_blend_subcritical(double M, const LingCurves& c) {
-  return c.standard + (c.critical - c.standard) * (M / 0.6);
+  return c.standard + (c.critical - c.standard) * (M / kCriticalMach);
 }
 
 // ... for 0.6 < M <= 1 (ξ) ...
@@ -96,7 +101,7 @@ inline double ling_blend_supersonic(double M, double lnRe, const LingCurves& c) 
 
 inline double ling_blend(double M, double lnRe, const LingCurves& c) {
   M = std::max(M, 0.0);
-  if (M <= 0.6) return ling_blend_subcritical(M, c);
+  if (M <= kCriticalMach) return ling_blend_subcritical(M, c);
   if (M <= 1.0) return ling_blend_subsonic(M, lnRe, c);
   if (M < 1.75) return ling_blend_supersonic(M, lnRe, c);
   return c.mach175;
@@ -124,8 +129,17 @@ inline double mach_number(double slip_speed, double sound_speed) {
 
 // 3 pi mu_g d: the Stokes drag coefficient, K = 3 pi mu_g d Φ Ψ.
 inline double stokes_coefficient(double mu_g, double diameter) {
-  constexpr double kPi = 3.14159265358979323846;
   return 3.0 * kPi * mu_g * diameter;
+}
+
+// Ψ at the particle volume fraction 1 - alpha_g; 1 with phi_cap < 0 (the correction off).
+inline double volume_fraction_correction(double alpha_g, double phi_cap) {
+  return phi_cap < 0.0 ? 1.0 : volume_fraction_factor(1.0 - alpha_g, phi_cap);
+}
+
+// K = 3 pi mu_g d Φ Ψ, so that F = K (u_g - u_p) [kg/s].
+inline double drag_coefficient(double mu_g, double diameter, double Phi, double Psi) {
+  return stokes_coefficient(mu_g, diameter) * Phi * Psi;
 }
 
 // Φ of the chosen law at (Re, M).
@@ -164,8 +178,8 @@ DragResult drag_force_with(const DragInput& in, double phi_cap, PhiOfReM&& phi) 
   out.Re = reynolds_number(in.rho_g, slip, in.diameter, in.mu_g);
   out.M = mach_number(slip, in.sound_speed);
   out.Phi = phi(out.Re, out.M);
-  out.Psi = phi_cap < 0.0 ? 1.0 : volume_fraction_factor(1.0 - in.alpha_g, phi_cap);
-  out.coefficient = stokes_coefficient(in.mu_g, in.diameter) * out.Phi * out.Psi;
+  out.Psi = volume_fraction_correction(in.alpha_g, phi_cap);
+  out.coefficient = drag_coefficient(in.mu_g, in.diameter, out.Phi, out.Psi);
   for (int k = 0; k < 3; ++k) out.force[k] = out.coefficient * in.u_rel[k];
   return out;
 }

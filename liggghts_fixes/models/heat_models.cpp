@@ -20,9 +20,7 @@ double gunn_nusselt_cbrt_pr(double alpha_g, double Re, double cbrt_Pr) {
 }
 
 double convective_heat_rate(double Nu, double kappa_g, double diameter, double T_g, double T_p) {
-  constexpr double kPi = 3.14159265358979323846;
-  const double h = Nu * kappa_g / diameter;
-  return kPi * diameter * diameter * h * (T_g - T_p);
+  return heat_conductance(Nu, kappa_g, diameter) * (T_g - T_p);
 }
 
 }  // namespace cfddem::models

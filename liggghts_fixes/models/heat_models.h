@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "liggghts_fixes/models/sphere.h"
+
 namespace cfddem::models {
 
 // Nu = (7 - 10α + 5α²)(1 + 0.7 Re^0.2 Pr^(1/3)) + (1.33 - 2.4α + 1.2α²) Re^0.7 Pr^(1/3):
@@ -22,7 +24,6 @@ inline double gunn_nusselt_from_powers(double alpha_g, double re02, double re07,
 // π d² h with h = Nu κ/d: the conductance between gas and sphere [W/K]. Inline: the heat fix
 // evaluates it per parcel.
 inline double heat_conductance(double Nu, double kappa_g, double diameter) {
-  constexpr double kPi = 3.14159265358979323846;
   return kPi * diameter * kappa_g * Nu;
 }
 

@@ -7,6 +7,8 @@ namespace cfddem::models {
 namespace {
 constexpr int kMinExponent = -10;  // 2^-10 ≈ 9.8e-4
 constexpr int kMaxExponent = 20;   // 2^20 ≈ 1.05e6
+// Parcels per pass of a block evaluation: the look-ups' scratch arrays stay in L1.
+constexpr int kChunk = 64;
 }  // namespace
 
 TabulatedDragFactor::TabulatedDragFactor()
@@ -26,7 +28,6 @@ void TabulatedDragFactor::evaluate(DragLaw law, int n, const double* Re, const d
     for (int j = 0; j < n; ++j) Phi[j] = (*this)(law, Re[j], M[j]);
     return;
   }
-  constexpr int kChunk = 64;
   for (int first = 0; first < n; first += kChunk) {
     const int m = std::min(kChunk, n - first);
     const double* Re_chunk = Re + first;
@@ -45,7 +46,7 @@ void TabulatedDragFactor::evaluate(DragLaw law, int n, const double* Re, const d
       const LingCurves c{v[1][j], v[2][j], v[3][j], v[4][j]};
       const double subcritical = ling_blend_subcritical(Mj, c);
       const double subsonic = ling_blend_subsonic(Mj, v[0][j], c);
-      Phi_chunk[j] = Mj <= 0.6 ? subcritical : subsonic;
+      Phi_chunk[j] = Mj <= kCriticalMach ? subcritical : subsonic;
     }
     for (int j = 0; j < m; ++j) {  // M > 1 and outside the table: one parcel at a time
       if (!tabulated[j] || M_chunk[j] > 1.0) Phi_chunk[j] = (*this)(law, Re_chunk[j], M_chunk[j]);
@@ -61,7 +62,6 @@ TabulatedGunnNusselt::TabulatedGunnNusselt()
 
 void TabulatedGunnNusselt::evaluate(int n, const double* alpha_g, const double* Re,
                                     const double* cbrt_Pr, double* Nu) const {
-  constexpr int kChunk = 64;
   for (int first = 0; first < n; first += kChunk) {
     const int m = std::min(kChunk, n - first);
     double re02[kChunk], re07[kChunk];

@@ -41,16 +41,16 @@ SchemeTrial trial(const std::string& problem, const cfd::Numerics& n) {
 }
 
 template <typename Enum, std::size_t N>
-std::string name_of(const cfd_test::Named<Enum> (&names)[N], Enum value) {
+std::string name_of(const cfd::SchemeName<Enum> (&names)[N], Enum value) {
   for (const auto& named : names)
     if (named.value == value) return named.name;
   return "?";
 }
 
 std::string label(const std::string& problem, const cfd::Numerics& n) {
-  return problem + " " + name_of(cfd_test::kFluxes, n.flux) + " " +
-         name_of(cfd_test::kReconstructions, n.reconstruction) + " " +
-         name_of(cfd_test::kIntegrators, n.time_integrator) + " CFL " +
+  return problem + " " + name_of(cfd::kFluxSchemes, n.flux) + " " +
+         name_of(cfd::kReconstructions, n.reconstruction) + " " +
+         name_of(cfd::kTimeIntegrators, n.time_integrator) + " CFL " +
          std::to_string(n.cfl).substr(0, 4);
 }
 

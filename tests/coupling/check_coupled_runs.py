@@ -324,6 +324,17 @@ def bad_inputs(build, out):
     # A 1-D gas (one row, y walls) is uniform in y: the box's periodic y is no contradiction.
     run(build, os.path.join(out, "one_row"), "time.t_end=1e-5", "grid.ny=1", "boundary.y_min.type=wall",
         "boundary.y_max.type=wall")
+    # A gas porosity under parcels that set alpha_g themselves: refused before any output is made.
+    where = os.path.join(out, "porosity_and_parcels")
+    os.makedirs(where, exist_ok=True)
+    case = os.path.join(where, "box_porosity.toml")
+    with open(BOX) as source, open(case, "w") as target:
+        target.write(source.read() + "\n[[porosity]]\nx_min = 0.0\nx_max = 0.01\nalpha_g = 0.5\n")
+    result = run(build, os.path.join(where, "out"), "dem.script=" + os.path.join(HERE, "cases", "in.box"),
+                 case=case, expect_exit=1)
+    check("box_porosity.toml: key 'porosity': [[porosity]] boxes and [dem] parcels cannot be combined"
+          in result.stderr and not os.path.exists(os.path.join(where, "out")),
+          f"porosity with parcels is refused: {result.stderr.strip()[:160]}")
     # Legitimate scripts the input checks must let through: one that inits LIGGGHTS before the
     # coupling attaches its field (write_data; the missing-field check once stopped it), and one
     # that uses a variable only in a file it jumps to (once refused as "never uses variable").

@@ -1,4 +1,4 @@
-# Tests that run the cfddem executable (registered by tests/CMakeLists.txt when this file exists):
+# Tests that run the cfddem executable:
 # identical outputs on 1, 2 and 3 MPI ranks, the table of bad inputs (exit 1), and a run that goes
 # unphysical (exit 3). See docs/verification.md.
 # The system interpreter (DESIGN.md sec. 2), not whatever python3 comes first on PATH.

@@ -7,19 +7,17 @@ add_executable(test_gas_models test_gas_models.cpp)
 target_link_libraries(test_gas_models PRIVATE cfddem_gas_models GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_gas_models DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fixes)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_fixes.cpp)
-  add_executable(test_liggghts_fixes test_liggghts_fixes.cpp)
-  target_link_libraries(test_liggghts_fixes PRIVATE cfddem_liggghts_fixes GTest::gtest)
-  # TwoRanks.* only means something under mpirun: it runs as fixes.mpi_two_ranks below.
-  gtest_discover_tests(test_liggghts_fixes DISCOVERY_TIMEOUT 60 TEST_FILTER "-*TwoRanks.*" NO_PRETTY_VALUES
-                       PROPERTIES LABELS fixes)
+add_executable(test_liggghts_fixes test_liggghts_fixes.cpp)
+target_link_libraries(test_liggghts_fixes PRIVATE cfddem_liggghts_fixes GTest::gtest)
+# TwoRanks.* only means something under mpirun: it runs as fixes.mpi_two_ranks below.
+gtest_discover_tests(test_liggghts_fixes DISCOVERY_TIMEOUT 60 TEST_FILTER "-*TwoRanks.*" NO_PRETTY_VALUES
+                     PROPERTIES LABELS fixes)
 
-  # The same scenarios on 2 ranks, compared inside the test with a 1-rank run of each.
-  add_test(NAME fixes.mpi_two_ranks
-           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root
-                   --oversubscribe $<TARGET_FILE:test_liggghts_fixes> --gtest_filter=*TwoRanks.*)
-  set_tests_properties(fixes.mpi_two_ranks PROPERTIES LABELS fixes TIMEOUT 120)
-endif()
+# The same scenarios on 2 ranks, compared inside the test with a 1-rank run of each.
+add_test(NAME fixes.mpi_two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root
+                 --oversubscribe $<TARGET_FILE:test_liggghts_fixes> --gtest_filter=*TwoRanks.*)
+set_tests_properties(fixes.mpi_two_ranks PROPERTIES LABELS fixes TIMEOUT 120)
 
 # Example scripts of cases/liggghts_examples run by the executable (short runs via -var steps).
 set(EXAMPLES ${CFDDEM_ROOT}/cases/liggghts_examples)

@@ -21,22 +21,6 @@
 
 namespace cfd_test {
 
-// The schemes of the map, with the names the case file gives them.
-template <typename Enum>
-struct Named {
-  const char* name;
-  Enum value;
-};
-constexpr Named<cfd::FluxScheme> kFluxes[] = {{"slau2", cfd::FluxScheme::slau2},
-                                              {"hllc", cfd::FluxScheme::hllc},
-                                              {"rusanov", cfd::FluxScheme::rusanov}};
-constexpr Named<cfd::Reconstruction> kReconstructions[] = {
-    {"first_order", cfd::Reconstruction::first_order},
-    {"muscl_minmod", cfd::Reconstruction::muscl_minmod},
-    {"muscl_van_leer", cfd::Reconstruction::muscl_van_leer}};
-constexpr Named<cfd::TimeIntegrator> kIntegrators[] = {{"rk3", cfd::TimeIntegrator::rk3},
-                                                       {"euler", cfd::TimeIntegrator::euler}};
-
 struct SchemeTrial {
   bool completed = false;
   bool unphysical = false;  // stopped by the solver's unphysical-state check
