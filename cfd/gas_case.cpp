@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
+#include "cfd/grid.hpp"
 #include "cfd/shock_relations.hpp"
 
 namespace cfd {
@@ -207,7 +209,7 @@ BoundaryCondition read_boundary(const CaseFile& file, int side, const GasModel& 
 
 std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& file,
                                                                const GasModel& gas,
-                                                               double& t_impact) {
+                                                               const Grid& grid, double& t_impact) {
   const std::string type =
       file.get_choice("initial.type", {"uniform", "riemann", "shock"}, "uniform");
   if (type == "uniform") {
@@ -235,6 +237,12 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
     const double impact_x = file.get_double("initial.impact_x");
     if (!(impact_x > x_shock))
       file.fail("initial.impact_x", "must lie ahead of (> ) initial.x_shock");
+    // Beyond the domain the shock never arrives: t_impact, and every time after it, would be
+    // that of a shock no longer in the run.
+    if (!(impact_x >= grid.x_min && impact_x <= grid.x_max))
+      file.fail("initial.impact_x", "lies outside the domain [grid.x_min, grid.x_max] = [" +
+                                        (std::ostringstream() << grid.x_min).str() + ", " +
+                                        (std::ostringstream() << grid.x_max).str() + "]");
     t_impact = (impact_x - x_shock) / shock.shock_speed;
   }
   return [=](double x, double) { return x < x_shock ? post : ambient; };
@@ -255,7 +263,7 @@ GasCase read_gas_case(const CaseFile& file) {
         (config.boundary[2 * axis + 1].type == BoundaryType::periodic))
       file.fail(std::string("boundary.") + side_name(2 * axis + 1) + ".type",
                 "periodic must be set on both opposite sides");
-  gas_case.initial_state = read_initial_state(file, config.gas, gas_case.t_impact);
+  gas_case.initial_state = read_initial_state(file, config.gas, config.grid, gas_case.t_impact);
   if (file.has("parallel.x_cuts")) config.x_cuts = file.get_double_array("parallel.x_cuts");
   for (size_t k = 0; k < config.x_cuts.size(); ++k)
     if (!(config.x_cuts[k] > config.grid.x_min && config.x_cuts[k] < config.grid.x_max) ||
@@ -267,6 +275,13 @@ GasCase read_gas_case(const CaseFile& file) {
   if (ranks > 1 && !config.x_cuts.empty() && config.x_cuts.size() != static_cast<size_t>(ranks - 1))
     file.fail("parallel.x_cuts", std::to_string(config.x_cuts.size()) + " cuts for " +
                                      std::to_string(ranks) + " MPI ranks (needs ranks - 1)");
+  // The slabs the solver will cut (identically on every rank): a rank left without room for the
+  // stencil is the case file's error, named with its key.
+  try {
+    decompose(config.grid, ranks, config.x_cuts);
+  } catch (const std::invalid_argument& error) {
+    file.fail(ranks > 1 && !config.x_cuts.empty() ? "parallel.x_cuts" : "grid.nx", error.what());
+  }
   for (size_t k = 0; k < file.array_size("porosity"); ++k) {
     const std::string key = "porosity[" + std::to_string(k) + "]";
     PorosityBox box;

@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
         std::cerr << "cfddem: warning: " << warning << "\n";
     driver::RunSettings settings =
         driver::read_run_settings(file, line.out_dir, gas_case.t_impact, gas_case.solver.grid);
+    if (rank == 0)
+      for (const std::string& warning : settings.warnings)
+        std::cerr << "cfddem: warning: " << warning << "\n";
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
     if (coupled)

@@ -86,6 +86,7 @@ class Run::Impl {
       : settings_(std::move(settings)),
         solver_(allocate_solver(gas_case.solver, comm)),
         warnings_(gas_case.warnings) {
+    warnings_.insert(warnings_.end(), settings_.warnings.begin(), settings_.warnings.end());
     cfd::run_collectively(comm, [&] {
       if (solver_.rank() == 0) prepare_output_directory(settings_.output_dir);
     });
@@ -141,6 +142,7 @@ class Run::Impl {
     try {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
+        stop_if_endless(dt_cfl);
         double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
         if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
         if (next_field_time < settings_.field_times.size())
@@ -228,6 +230,24 @@ class Run::Impl {
 
  private:
   std::string path(const std::string& name) const { return settings_.output_dir + "/" + name; }
+
+  // A CFL step so small that reaching t_end would take more than kMaxSteps gas steps (a domain of
+  // 1e-300 m, gamma = 1e300: each step still moves the clock) is a run that would not end in any
+  // useful time, not one to make. time.max_steps bounds a run on purpose.
+  void stop_if_endless(double dt_cfl) const {
+    constexpr double kMaxSteps = 1e9;
+    if (settings_.max_steps > 0) return;
+    const double steps = (settings_.t_end - solver_.time()) / dt_cfl;
+    if (!(steps > kMaxSteps)) return;
+    char message[400];
+    std::snprintf(message, sizeof message,
+                  "at t = %.6e s the CFL time step is %.3e s: reaching time.t_end = %.6e s would "
+                  "take %.3e more gas steps (more than %.0e); check the cell size (grid.x_min, "
+                  "grid.x_max, grid.nx, ...) and the signal speeds |u| + c of the states and of "
+                  "gas.gamma (time.max_steps bounds a run on purpose)",
+                  solver_.time(), dt_cfl, settings_.t_end, steps, kMaxSteps);
+    throw std::runtime_error(message);
+  }
 
   bool finished() const {
     if (settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps) return true;
@@ -462,7 +482,7 @@ class Run::Impl {
 
   RunSettings settings_;
   cfd::GasSolver solver_;
-  std::vector<std::string> warnings_;  // the case file's (printed by main)
+  std::vector<std::string> warnings_;  // the case file's and the settings' (printed by main)
   std::unique_ptr<coupling::DemCoupling> dem_;
   std::unique_ptr<cfd::ProbeRecorder> probes_;
   std::unique_ptr<cfd::FieldWriter> fields_;

@@ -63,6 +63,14 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
       settings.field_times.push_back(t_impact + t);
     }
     std::sort(settings.field_times.begin(), settings.field_times.end());
+    // Times after the end were dropped without a word (a t_end shortened with --set).
+    const long late = std::count_if(settings.field_times.begin(), settings.field_times.end(),
+                                    [&](double t) { return t > settings.t_end * (1.0 + 1e-12); });
+    if (late > 0)
+      settings.warnings.push_back(
+          file.name() + ": key 'output.field_times_after_impact': " + std::to_string(late) +
+          " of the times lie after the end of the run (t_impact + t > t_end = " +
+          (std::ostringstream() << settings.t_end).str() + " s): no snapshot there");
   }
   if (file.has("output.row_history_y")) {
     settings.row_history_y = file.get_double("output.row_history_y");
@@ -76,13 +84,14 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
   }
 
   for (const auto& name : file.table_keys("probes")) {
-    // The name heads probes.csv's columns and is read back as a dotted key.
+    // The name heads probes.csv's columns and is read back as a dotted key (where '[' starts an
+    // array index: "a[0]" was reported missing).
     const bool has_control_character =
         std::any_of(name.begin(), name.end(), [](unsigned char c) { return std::iscntrl(c) != 0; });
-    if (name.empty() || name.find_first_of(".,\"") != std::string::npos || has_control_character)
+    if (name.empty() || name.find_first_of(".[],\"") != std::string::npos || has_control_character)
       file.fail("probes", "probe name '" + name +
-                              "': a name must be non-empty, without '.', ',', '\"' or control "
-                              "characters (it heads columns of probes.csv)");
+                              "': a name must be non-empty, without '.', '[', ']', ',', '\"' or "
+                              "control characters (it heads columns of probes.csv)");
     const std::string key = "probes." + name;
     const std::vector<double> point = file.get_double_array(key);
     if (point.size() != 2) file.fail(key, "expected [x, y]");

@@ -21,6 +21,7 @@ struct RunSettings {
   double row_history_y = 0.0;          // pressure along the row of cells at this y ...
   double row_history_interval = -1.0;  // ... every this many seconds (< 0: off; 0: every step)
   double t_impact = -1.0;              // from the case, < 0 if none
+  std::vector<std::string> warnings;   // about these settings (printed by main)
 };
 
 /// An output `interval` (of `key`) that would write more than `max_files` files (snapshots,

@@ -202,6 +202,9 @@ BAD_INPUTS = [
      [CASE], 1, ["key 'probes'", "probe name 'mid\ndle'"]),
     ("probe name with a dot", replace("middle = [0.5, 0.0]", '"mid.dle" = [0.5, 0.0]'), [CASE], 1,
      ["key 'probes'", "probe name 'mid.dle'", "without '.'"]),
+    # '[' starts an array index in a dotted key: "a[0]" was reported as missing.
+    ("probe name with a bracket", replace("middle = [0.5, 0.0]", '"a[0]" = [0.5, 0.0]'), [CASE],
+     1, ["key 'probes'", "probe name 'a[0]'", "'['"]),
     ("probe with one coordinate", replace("middle = [0.5, 0.0]", "middle = [0.5]"), [CASE], 1,
      ["key 'probes.middle'", "[x, y]"]),
     ("TOML syntax error", replace("nx = 20", "nx = = 20"), [CASE], 1,
@@ -264,6 +267,18 @@ BAD_INPUTS = [
     # Used to run silently with a height of one dx (the 1-D default).
     ("a 2-D grid without y_max", None, [CASE, "--set", "grid.ny=4"], 1,
      ["key 'grid.y_max'", "missing"]),
+    # Each used to run for ever, in steps of 1e-302 s and 1e-152 s that still moved the clock.
+    ("a domain 1e-300 m long", None,
+     [CASE, "--set", "grid.x_max=1e-300", "--set", "initial.x_split=0.0", "--set",
+      "probes.middle=[0.0, 0.0]"], 1,
+     ["CFL time step is 2.362e-302 s", "time.t_end", "more gas steps (more than 1e+09)"]),
+    ("a sound speed of 1e150 m/s", None, [CASE, "--set", "gas.gamma=1e300"], 1,
+     ["CFL time step is 2.500e-152 s", "gas.gamma"]),
+    # Used to run to t_impact = 21 s of a shock that had left the domain long before.
+    ("impact_x outside the domain", None,
+     [CASE, "--set", "initial={ type = \"shock\", mach = 2.0, x_shock = 0.2, impact_x = 50.0, "
+                     "ambient = { rho = 1.0, p = 1.0 } }"], 1,
+     ["case.toml", "key 'initial.impact_x'", "outside the domain"]),
     # The Rankine-Hugoniot iteration's failure used to name neither file nor key.
     ("a shock the relations cannot be solved for", None,
      [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=1.000001",
@@ -271,8 +286,11 @@ BAD_INPUTS = [
      ["case.toml", "key 'boundary.x_min.mach'", "did not converge"]),
     # Slab split on 2 ranks gives 2 + 1 columns: rank 1 alone cannot hold the stencil. All ranks
     # must agree on the error, or the other one waits forever in the first collective call.
+    # The message named neither file nor key.
     ("grid too small for 2 ranks", replace("nx = 20", "nx = 3"), [CASE], 2,
-     ["grid.nx = 3", "too small for 2 MPI ranks"]),
+     ["case.toml", "key 'grid.nx'", "grid.nx = 3", "too small for 2 MPI ranks"]),
+    ("x_cuts leaving a rank no columns", append("[parallel]\nx_cuts = [0.01]\n"), [CASE], 2,
+     ["case.toml", "key 'parallel.x_cuts'", "leaves rank 0 fewer than 2 columns"]),
     # Named no file; and a misspelt required key was reported only as missing.
     ("two x_cuts for 2 ranks", append("[parallel]\nx_cuts = [0.3, 0.6]\n"), [CASE], 2,
      ["case.toml", "key 'parallel.x_cuts'", "2 cuts for 2 MPI ranks"]),
@@ -296,6 +314,14 @@ WARNED_INPUTS = [
     ("euler with MUSCL at CFL 0.2", replace("cfl = 0.5", 'cfl = 0.2\ntime_integrator = "euler"'), [CASE],
      [], ["warning"]),
     ("rk3 with MUSCL at CFL 1", replace("cfl = 0.5", "cfl = 1.0"), [CASE], [], ["warning"]),
+    # A snapshot time after the end was dropped without a word (t_impact = 0.127 s > t_end).
+    ("field time after the end",
+     lambda text: append("[output]\nfield_times_after_impact = [0.001]\n")(replace(
+         "type = \"riemann\"\nx_split = 0.5\nleft = { rho = 1.0, p = 1.0 }\n"
+         "right = { rho = 0.125, p = 0.1 }",
+         "type = \"shock\"\nmach = 2.0\nx_shock = 0.2\nimpact_x = 0.5\n"
+         "ambient = { rho = 1.0, p = 1.0 }")(text)),
+     [CASE], ["key 'output.field_times_after_impact': 1 of the times lie after the end"], []),
 ]
 
 
