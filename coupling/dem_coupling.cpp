@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -79,6 +80,27 @@ bool script_refers_to(const std::string& script, const std::string& name,
   return false;
 }
 
+// While LIGGGHTS runs the script for cfddem, an exit() from inside it that no ERROR line
+// announced (the script's `quit`) calls *g_silent_exit from an exit handler, so that the run
+// still says what stopped it.
+std::function<void()>* g_silent_exit = nullptr;
+
+void report_silent_exit() {
+  if (g_silent_exit != nullptr) (*g_silent_exit)();
+}
+
+class ExitWatch {
+ public:
+  explicit ExitWatch(std::function<void()>* on_exit) {
+    static const int registered = std::atexit(report_silent_exit);
+    (void)registered;
+    g_silent_exit = on_exit;
+  }
+  ~ExitWatch() { g_silent_exit = nullptr; }
+  ExitWatch(const ExitWatch&) = delete;
+  ExitWatch& operator=(const ExitWatch&) = delete;
+};
+
 }  // namespace
 
 bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
@@ -103,6 +125,14 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   if (settings.dump_interval < 0.0) file.fail("dem.dump_interval", "must be >= 0");
   // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
   for (const auto& name : file.table_keys("dem.variables")) {
+    // LIGGGHTS' own rule; a '.' or '[' would also be read as part of the key ("missing").
+    const bool plain_name = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+    });
+    if (!plain_name)
+      file.fail("dem.variables", "variable name '" + name +
+                                     "': a LIGGGHTS variable name is letters, digits and "
+                                     "underscores");
     settings.variables[name] = file.get_scalar_text("dem.variables." + name);
     // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
     std::set<std::string> seen;
@@ -132,12 +162,32 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
     log_tail = std::make_shared<LiggghtsLogTail>();
     lmp_->logfile = open_liggghts_log(lmp_->logfile, log_tail);
   }
-  screen_ = open_liggghts_screen({lmp_->screen, screen, log_tail, std::move(on_liggghts_error)});
+  auto error_reported = std::make_shared<bool>(false);
+  screen_ = open_liggghts_screen(
+      {lmp_->screen, screen, log_tail, [on_liggghts_error, error_reported](const std::string& e) {
+         *error_reported = true;
+         if (on_liggghts_error) on_liggghts_error(e);
+       }});
   lmp_->screen = screen_;
   register_cfddem_fix_styles(lmp_);
   // Slabs in x, like the gas solver's, so that coupling stays rank-local plus halo.
   if (solver_.ranks() > 1) lmp_->input->one("processors * 1 1");
-  lmp_->input->file(settings_.script.c_str());
+  // The script's `quit` ends the process from inside LIGGGHTS (exit code 1) and says nothing.
+  std::function<void()> on_silent_exit = [&, log_tail, error_reported, on_liggghts_error] {
+    if (*error_reported || solver_.rank() != 0) return;
+    const std::string error = "script '" + settings_.script +
+                              "' ended the process without an ERROR" +
+                              (log_tail && !log_tail->last_line.empty()
+                                   ? " (its log's last line: " + log_tail->last_line + ")"
+                                   : std::string()) +
+                              ": a script cfddem runs must not 'quit'";
+    std::cerr << "cfddem: error: LIGGGHTS " << error << "\n";
+    if (on_liggghts_error) on_liggghts_error(error);
+  };
+  {
+    const ExitWatch watch(&on_silent_exit);
+    lmp_->input->file(settings_.script.c_str());
+  }
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' did not create a simulation box");
@@ -152,6 +202,16 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
             << " s: must be positive";
     throw std::runtime_error(message.str());
   }
+  // LIGGGHTS' own verdict on a run without parcels, "Atom types must start from 1", would come
+  // from cfddem's first `run 0` and name it. A fix that inserts parcels later reports its types.
+  bool inserts_parcels = false;
+  for (int k = 0; k < lmp_->modify->nfix; ++k)
+    inserts_parcels = inserts_parcels || lmp_->modify->fix[k]->min_type() > 0;
+  if (count_parcels() == 0 && !inserts_parcels)
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script +
+                             "' leaves no parcels (none created, or all deleted) and inserts "
+                             "none: a coupled run needs parcels (without [dem] the run is "
+                             "gas-only)");
   check_box_against_gas_domain();
   align_decomposition();
   find_fixes();

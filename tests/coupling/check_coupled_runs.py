@@ -288,11 +288,18 @@ def bad_inputs(build, out):
         (["dem.variables.x_hi=0.03"], "is not the periodic gas domain's [0, 0.04]"),
         # Without a timestep command LIGGGHTS runs at its default 1e-8 s, unannounced.
         (["dem.variables.set_timestep=0"], "sets no timestep"),
+        # LIGGGHTS' "Atom types must start from 1", after cfddem's own `run 0 post no`.
+        (["dem.variables.parcels=0"], "leaves no parcels (none created, or all deleted)"),
+        # `quit` ended the process with exit code 1 and not a word, and no summary.json.
+        (["dem.variables.quit=1"], "ended the process without an ERROR (its log's last line: quit)"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
                      case=SMALL if settings[0].startswith("dem.variables.density") else BOX)
         check(expected in result.stderr, f"{settings} -> '{expected}' in: {result.stderr.strip()[:160]}")
+    where = os.path.join(out, str(abs(hash("ended the process without an ERROR (its log's last line: quit)"))))
+    check(summary(where)["status"].startswith("error: LIGGGHTS: script ") and "must not 'quit'" in summary(where)["status"],
+          f"a script's quit is recorded in summary.json: {summary(where)['status'][:100]}")
     # LIGGGHTS' own errors: one it stops with MPI_Abort (an error of one rank: read_data opens
     # its file on rank 0) printed nothing but Open MPI's banner, and one raised during a run left an earlier
     # run's "completed" summary.json in place. Now the ERROR line and the command before it are

@@ -279,6 +279,13 @@ BAD_INPUTS = [
      [CASE, "--set", "initial={ type = \"shock\", mach = 2.0, x_shock = 0.2, impact_x = 50.0, "
                      "ambient = { rho = 1.0, p = 1.0 } }"], 1,
      ["case.toml", "key 'initial.impact_x'", "outside the domain"]),
+    # Named keys 'dem.variables.den.sity' and '...density[0]' missing, though the file has them.
+    ("dem.variables name with a dot", None,
+     [COUPLED_CASE, "--set", "dem.variables={ \"den.sity\" = 2500 }"], 1,
+     ["coupled_small.toml", "key 'dem.variables'", "variable name 'den.sity'"]),
+    ("dem.variables name with a bracket", None,
+     [COUPLED_CASE, "--set", "dem.variables={ \"density[0]\" = 2500 }"], 1,
+     ["key 'dem.variables'", "variable name 'density[0]'"]),
     # The Rankine-Hugoniot iteration's failure used to name neither file nor key.
     ("a shock the relations cannot be solved for", None,
      [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=1.000001",
