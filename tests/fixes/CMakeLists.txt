@@ -101,6 +101,11 @@ add_test(NAME fixes.bad_argument.external_unattached_two_ranks
                  -log none -echo none)
 set_tests_properties(fixes.bad_argument.external_unattached_two_ranks PROPERTIES LABELS fixes
                      TIMEOUT 30 PASS_REGULAR_EXPRESSION "no gas field attached")
+# LIGGGHTS read a directory given as its input script as an empty one and exited with 0.
+add_test(NAME fixes.bad_argument.input_is_directory
+         COMMAND $<TARGET_FILE:liggghts_cfddem> -in ${CMAKE_CURRENT_SOURCE_DIR}/inputs -log none)
+set_tests_properties(fixes.bad_argument.input_is_directory PROPERTIES LABELS fixes TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "ERROR: -in .*/inputs: is a directory, not an input script")
 # A gas fix redefined between runs and a `run ... pre no` (no set-up): an error naming the fix,
 # whether it leads the fixes' shared pass or follows in it.
 foreach(redefined drag pg)
