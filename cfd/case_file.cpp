@@ -58,11 +58,15 @@ CaseFile::CaseFile(const std::string& path) : name_(path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     throw CaseError(path + ": is a directory, not a case file");
-  std::ifstream file(path);
+  std::ifstream file(path, std::ios::binary);
   if (!file) throw CaseError(path + ": cannot open case file");
-  std::stringstream text;
-  text << file.rdbuf();
-  root_ = parse_or_throw(text.str(), path);
+  // A case file is a few kB; a device that never ends (/dev/zero) must not be read for ever.
+  constexpr std::streamsize kMaxBytes = 16 << 20;
+  std::string text(kMaxBytes + 1, '\0');
+  file.read(text.data(), kMaxBytes + 1);
+  if (file.gcount() > kMaxBytes) throw CaseError(path + ": larger than 16 MiB, not a case file");
+  text.resize(static_cast<size_t>(file.gcount()));
+  root_ = parse_or_throw(text, path);
 }
 
 CaseFile CaseFile::from_string(const std::string& toml_text, const std::string& name) {

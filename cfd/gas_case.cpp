@@ -296,6 +296,15 @@ GasCase read_gas_case(const CaseFile& file) {
     if (!(box.x_max > box.x_min)) file.fail(key + ".x_max", "must be > x_min");
     if (!(box.y_max > box.y_min)) file.fail(key + ".y_max", "must be > y_min");
     if (box.edge_width < 0.0) file.fail(key + ".edge_width", "must be >= 0");
+    // A box beside the domain changes nothing: a typo (a unit, a sign), not a choice.
+    const Grid& grid = config.grid;
+    if (!(box.x_max > grid.x_min && box.x_min < grid.x_max && box.y_max > grid.y_min &&
+          box.y_min < grid.y_max))
+      file.fail(key, "the box lies outside the domain [" +
+                         (std::ostringstream() << grid.x_min).str() + ", " +
+                         (std::ostringstream() << grid.x_max).str() + "] x [" +
+                         (std::ostringstream() << grid.y_min).str() + ", " +
+                         (std::ostringstream() << grid.y_max).str() + "]");
     gas_case.porosity.push_back(box);
   }
   return gas_case;

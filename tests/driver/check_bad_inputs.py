@@ -187,6 +187,10 @@ BAD_INPUTS = [
     ("porosity box with x_max < x_min",
      append("[[porosity]]\nx_min = 0.4\nx_max = 0.2\nalpha_g = 0.5\n"), [CASE], 1,
      ["key 'porosity[0].x_max'"]),
+    # Changed nothing, without a word.
+    ("porosity box outside the domain",
+     append("[[porosity]]\nx_min = 2.0\nx_max = 3.0\nalpha_g = 0.5\n"), [CASE], 1,
+     ["case.toml", "key 'porosity[0]'", "outside the domain"]),
     ("probe outside the domain", replace("middle = [0.5, 0.0]", "middle = [1.5, 0.0]"), [CASE], 1,
      ["case.toml", "key 'probes.middle'", "outside the domain"]),
     ("history row outside the domain", append("[output]\nrow_history_y = 7.0\n"), [CASE], 1,
@@ -211,6 +215,9 @@ BAD_INPUTS = [
      ["case.toml:2:", "TOML syntax error"]),
     ("TOML duplicate key", replace("nx = 20", "nx = 20\nnx = 30"), [CASE], 1,
      ["case.toml:3:", "TOML syntax error"]),
+    # Was read for ever.
+    ("/dev/zero as the case file", None, ["/dev/zero"], 1,
+     ["/dev/zero: larger than 16 MiB, not a case file"]),
     ("missing case file", None, ["does_not_exist.toml"], 1,
      ["does_not_exist.toml", "cannot open case file"]),
     ("no case file on the command line", None, [], 1, ["no case file", "usage"]),
