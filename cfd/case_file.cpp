@@ -61,11 +61,13 @@ CaseFile::CaseFile(const std::string& path) : name_(path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw CaseError(path + ": cannot open case file");
   // A case file is a few kB; a device that never ends (/dev/zero) must not be read for ever.
-  constexpr std::streamsize kMaxBytes = 16 << 20;
-  std::string text(kMaxBytes + 1, '\0');
-  file.read(text.data(), kMaxBytes + 1);
-  if (file.gcount() > kMaxBytes) throw CaseError(path + ": larger than 16 MiB, not a case file");
-  text.resize(static_cast<size_t>(file.gcount()));
+  constexpr size_t kMaxBytes = 16 << 20;
+  std::string text;
+  char chunk[1 << 16];
+  while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(file.gcount()));
+    if (text.size() > kMaxBytes) throw CaseError(path + ": larger than 16 MiB, not a case file");
+  }
   root_ = parse_or_throw(text, path);
 }
 
