@@ -18,6 +18,9 @@ namespace {
 
 constexpr int G = kGhostLayers;
 
+// Row j of a y-periodic grid of ny rows, for j beyond [0, ny) by up to a few periods.
+int wrap_row(int j, int ny) { return ((j % ny) + ny) % ny; }
+
 // A flux function as a type, so that residual_kernel is compiled for each with the flux inlined.
 template <Flux (*flux_function)(const FaceState&, const FaceState&, double, double)>
 struct FluxOf {
@@ -341,14 +344,14 @@ void GasSolver::for_each_boundary_ghost(Fill&& fill) const {
         fill(bc[kXMax], index(nxl + k, j), index(nxl - 1 - k, j), index(nxl - 1, j), Component::u);
   // y sides on every slab, across the x ghost columns too so that corners are defined.
   const bool periodic_y = bc[kYMin].type == BoundaryType::periodic;
-  auto wrap = [ny](int j) { return ((j % ny) + ny) % ny; };
   for (int i = -G; i < nxl + G; ++i)
     for (int k = 0; k < G; ++k) {
       const int inside = std::min(k, ny - 1);  // a 1-D run has a single row to mirror
-      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap(-1 - k) : inside), index(i, 0),
+      fill(bc[kYMin], index(i, -1 - k), index(i, periodic_y ? wrap_row(-1 - k, ny) : inside),
+           index(i, 0), Component::v);
+      fill(bc[kYMax], index(i, ny + k),
+           index(i, periodic_y ? wrap_row(ny + k, ny) : ny - 1 - inside), index(i, ny - 1),
            Component::v);
-      fill(bc[kYMax], index(i, ny + k), index(i, periodic_y ? wrap(ny + k) : ny - 1 - inside),
-           index(i, ny - 1), Component::v);
     }
 }
 
@@ -559,8 +562,8 @@ void GasSolver::fold_ghost_deposits(std::vector<double>& field) const {
     for (int k = 0; k < G; ++k) {
       double& below = field[index(i, -1 - k)];
       double& above = field[index(i, ny + k)];
-      field[index(i, periodic_y ? ((ny - 1 - k) % ny + ny) % ny : 0)] += below;
-      field[index(i, periodic_y ? k % ny : ny - 1)] += above;
+      field[index(i, periodic_y ? wrap_row(ny - 1 - k, ny) : 0)] += below;
+      field[index(i, periodic_y ? wrap_row(k, ny) : ny - 1)] += above;
       below = above = 0.0;
     }
   // x ghosts: to the neighbour's edge columns, or folded onto our own edge at a physical side.

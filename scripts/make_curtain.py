@@ -6,7 +6,7 @@ usage: make_curtain.py --parcels N --out FILE [--seed S]
                         --nz 1447 --alpha-bottom 0.24 --alpha-top 0.58 --g 9.81]
                        [--box XLO XHI YLO YHI ZLO ZHI]
 
-The curtain is a free-falling sheet issued from a slot at y = height (docs/curtain_profiles.md):
+The curtain is a free-falling sheet issued from a slot at y = height (docs/validation/curtain_profiles.md):
 mass flux alpha_p*v is constant along y, v(y)^2 = v_top^2 + 2 g (height - y), and
 alpha_p(top)/alpha_p(bottom) = v_bottom/v_top fixes v_top = sqrt(2 g H / (ratio^2 - 1)).
 The N parcels (discs of diameter d in the x-y plane, z = 0) are placed with a parcel density per

@@ -1,5 +1,5 @@
 """The reduced shock / particle-curtain scene: cases/shock_curtain with a 0.8 m tube and 1000
-parcels carrying the same particle volume as the paper's (docs/curtain_profiles.md). Shared by
+parcels carrying the same particle volume as the paper's (docs/validation/curtain_profiles.md). Shared by
 the checks of tests/validation/."""
 import os
 import subprocess
