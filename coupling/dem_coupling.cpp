@@ -146,7 +146,7 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
 
 DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
                          const std::string& output_dir,
-                         std::function<void(const std::string&)> on_liggghts_error)
+                         const std::function<void(const std::string&)>& on_liggghts_error)
     : settings_(settings), solver_(solver), output_dir_(output_dir) {
   const std::string screen = output_dir_ + "/liggghts.screen", log = output_dir_ + "/liggghts.log";
   std::vector<std::string> args = {"liggghts", "-log", log, "-screen", screen, "-echo", "log"};

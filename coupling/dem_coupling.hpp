@@ -89,7 +89,7 @@ class DemCoupling {
   /// on_liggghts_error: called with LIGGGHTS' ERROR line when a script error is about to stop
   /// the process from inside LIGGGHTS (it exits or aborts the MPI job; see liggghts_screen.hpp).
   DemCoupling(const DemSettings& settings, cfd::GasSolver& solver, const std::string& output_dir,
-              std::function<void(const std::string& error)> on_liggghts_error = {});
+              const std::function<void(const std::string& error)>& on_liggghts_error = {});
   ~DemCoupling();
   DemCoupling(const DemCoupling&) = delete;
   DemCoupling& operator=(const DemCoupling&) = delete;
