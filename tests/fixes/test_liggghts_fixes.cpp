@@ -32,6 +32,7 @@
 #include "liggghts_fixes/models/drag_models.h"
 #include "liggghts_fixes/models/heat_models.h"
 #include "liggghts_fixes/models/prescribed_gas_field.h"
+#include "liggghts_fixes/models/tabulated_models.h"
 #include "liggghts_fixes/register_fixes.h"
 
 namespace {
@@ -1039,6 +1040,107 @@ TEST(ExternalField, SampleOnUpdateResamplesWhenTheParcelsAreReordered) {
   ASSERT_LT(dem.positions()[0], before[3] - 5e-4) << "parcel 1 did not pass parcel 2";
   EXPECT_GT(field.batches, after_setup);      // the re-sort changed the order at least once
   EXPECT_LE(field.batches, after_setup + 2);  // but not every step
+}
+
+// ---- what a refresh stores: the models' values ------------------------------------------------
+
+namespace {
+// The velocity a force fix acted at in the last step of separate parcels (nve/sphere kicks by
+// half the step's force after post_force): v_end - dt/2 F/m_p, F the fixes' forces of the step.
+std::vector<double> half_kicked(const Dem& dem, const std::vector<std::vector<double>>& forces,
+                                double dt) {
+  std::vector<double> u = dem.velocities();
+  for (const auto& F : forces)
+    for (std::size_t k = 0; k < u.size(); ++k) u[k] -= 0.5 * dt * F[k] / kSphereMass;
+  return u;
+}
+// Column `col` and the two after it of a fix, by tag: x, y, z of each parcel.
+std::vector<double> fix_vector(const Dem& dem, const char* id, int col) {
+  std::vector<double> out;
+  const auto x = dem.fix_column(id, col), y = dem.fix_column(id, col + 1),
+             z = dem.fix_column(id, col + 2);
+  for (std::size_t a = 0; a < x.size(); ++a) out.insert(out.end(), {x[a], y[a], z[a]});
+  return out;
+}
+}  // namespace
+
+// The coefficients the fixes store at a refresh are the models of drag_models.h and
+// heat_models.h (in their tabulated forms), to round-off: K = 3 pi mu d Φ(Re, M) Ψ(1 - alpha_g);
+// Nu = Gunn(alpha_g, Re, Pr) with `prandtl gas` (Pr = mu c_p / kappa = 0.9 here, not the default
+// 0.7), G = pi d kappa Nu, the step factor expm1(-dt G / (m c)); and the work column n_z F·u_p
+// counts all three components. Parcel 1 is in the group of gas/drag (every 2), parcel 2 is not:
+// gas/heat/gunn, on another group than gas/drag, computes Re itself, at each parcel's current
+// velocity (parcel 2 has no drag to share). Both parcels move in x, y and z through a gas that
+// flows in x, y and z.
+TEST(Refresh, StoredCoefficientsAreTheModels) {
+  const double dt = 1e-7, nz = 1447.0, alpha_g = 0.8;
+  const double rho = 2.5, mu = 2.4e-5, kappa = 0.03, cp_gas = 1125.0, sound_speed = 410.0;
+  const double u_g[3] = {302.4, 20.0, -15.0};
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 10.0, -5.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.01, 0.0, 0.0, -20.0, 7.0)) dem.cmd(l);
+  dem.cmds({"set atom 1 vz 8", "set atom 2 vz -3", "group dragged id 1",
+            "fix gas all gas/field/prescribed u " + g17(u_g[0]) + " " + g17(u_g[1]) + " " +
+                g17(u_g[2]) + " p 308900 T 419 rho " + g17(rho) + " mu " + g17(mu) + " kappa " +
+                g17(kappa) + " cp " + g17(cp_gas) + " sound_speed " + g17(sound_speed) +
+                " alpha_g " + g17(alpha_g) + " nz " + g17(nz),
+            "fix drag dragged gas/drag gas law ling phi_cap 0.3 every 2",
+            "fix heat all gas/heat/gunn gas cp 840 T0 293 prandtl gas", "fix integr all nve/sphere",
+            "run 0"});
+  const double d = 2.0 * kRadius, cbrt_Pr = std::cbrt(mu * cp_gas / kappa);
+  const auto& nusselt = cfddem::models::tabulated_gunn_nusselt();
+  // Re of a parcel at velocity u (the fixes' formula).
+  const auto reynolds = [&](const double* u) {
+    const double s[3] = {u_g[0] - u[0], u_g[1] - u[1], u_g[2] - u[2]};
+    return rho * std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) * d / mu;
+  };
+  // The heat fix's columns (Q Nu G Tg decay) of parcel a for Re.
+  const auto expect_heat_coefficients = [&](int a, double Re, const char* when) {
+    const double Nu = dem.fix_column("heat", 1)[a], G = dem.fix_column("heat", 2)[a];
+    EXPECT_NEAR(Nu, nusselt(alpha_g, Re, cbrt_Pr), 1e-12 * Nu) << when << ", parcel " << a + 1;
+    EXPECT_NEAR(G, cfddem::models::heat_conductance(Nu, kappa, d), 1e-14 * G) << when;
+    EXPECT_NEAR(dem.fix_column("heat", 4)[a],
+                cfddem::models::relaxation_decay(G, kSphereMass * kCpP, dt),
+                1e-14 * std::fabs(dem.fix_column("heat", 4)[a]))
+        << when;
+  };
+  std::vector<double> v = dem.velocities();
+  for (int a = 0; a < 2; ++a) expect_heat_coefficients(a, reynolds(&v[3 * a]), "set-up");
+
+  for (int step = 1; step <= 3; ++step) {
+    const std::string when = "step " + std::to_string(step);
+    const std::vector<double> work_before = dem.exchange_column("drag", 3);
+    dem.cmd("run 1 pre no post no");
+    const std::vector<double> F = fix_vector(dem, "drag", 0);  // zero for parcel 2
+    const std::vector<double> u_p = half_kicked(dem, {F}, dt);
+    // Parcel 2 feels no force: its velocity is the one it was created with.
+    EXPECT_EQ(u_p[3], -20.0);
+    EXPECT_EQ(u_p[5], -3.0);
+    // The drag's K is the model's at its Re and M; on its refresh steps (even steps, every 2)
+    // Re and M belong to the predicted velocity, so only K's relation to them is checked.
+    const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
+    const double K = dem.fix_column("drag", 5)[0];
+    const double Phi =
+        cfddem::models::tabulated_drag_factor()(cfddem::models::DragLaw::ling, Re, M);
+    const double Psi = cfddem::models::volume_fraction_factor(1.0 - alpha_g, 0.3);
+    ASSERT_GT(Psi, 2.0);
+    EXPECT_NEAR(K, cfddem::models::stokes_coefficient(mu, d) * Phi * Psi, 1e-14 * K) << when;
+    if (step == 1) {  // the set-up's refresh: at the velocity the parcel was created with
+      const double v0[3] = {10.0, -5.0, 8.0};
+      EXPECT_NEAR(Re, reynolds(v0), 1e-13 * Re);
+      const double s[3] = {u_g[0] - v0[0], u_g[1] - v0[1], u_g[2] - v0[2]};
+      EXPECT_NEAR(M, std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) / sound_speed, 1e-14 * M);
+    }
+    // The exchange of this step: n_z F and n_z F·u_p, all three components.
+    const std::vector<double> work = dem.exchange_column("drag", 3);
+    const double Fu = F[0] * u_p[0] + F[1] * u_p[1] + F[2] * u_p[2];
+    ASSERT_GT(std::fabs(F[2] * u_p[2]), 1e-3 * std::fabs(Fu));
+    EXPECT_NEAR(work[0] - work_before[0], nz * Fu, 1e-12 * std::fabs(work[0])) << when;
+    // Gunn's Nu at the parcels' own Re.
+    expect_heat_coefficients(0, reynolds(&u_p[0]), when.c_str());
+    expect_heat_coefficients(1, reynolds(&u_p[3]), when.c_str());
+  }
 }
 
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
