@@ -1143,6 +1143,36 @@ TEST(Refresh, StoredCoefficientsAreTheModels) {
   }
 }
 
+// gas/heat/gunn on the same field and group as a gas/drag defined before it takes Re from
+// gas/drag, but only on gas/drag's refresh steps (its Re then belongs to this step); on the other
+// steps it evaluates Re at the parcel's own current velocity. gas/drag every 2, gas/heat/gunn
+// every step, a parcel released from rest into the post-shock gas: Nu at steps 1 to 4 is Gunn's
+// at gas/drag's Re on steps 2 and 4, at the parcel's own Re on steps 1 and 3.
+TEST(HeatGunn, TakesReFromTheDragOnlyOnItsRefreshSteps) {
+  const double dt = 1e-7;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix drag all gas/drag gas every 2",
+            "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere", "run 0"});
+  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
+                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
+                                   ->state_at_reference();
+  const auto& nusselt = cfddem::models::tabulated_gunn_nusselt();
+  for (int step = 1; step <= 4; ++step) {
+    dem.cmd("run 1 pre no post no");
+    const std::vector<double> u_p = half_kicked(dem, {fix_vector(dem, "drag", 0)}, dt);
+    const double s[3] = {g.u[0] - u_p[0], g.u[1] - u_p[1], g.u[2] - u_p[2]};
+    const double own_Re =
+        g.rho * std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) * 2.0 * kRadius / g.mu;
+    const double drag_Re = dem.fix_column("drag", 3)[0];
+    ASSERT_GT(std::fabs(drag_Re - own_Re), 1e-7 * own_Re) << "step " << step;
+    const double Re = step % 2 == 0 ? drag_Re : own_Re;
+    const double Nu = dem.fix_column("heat", 1)[0];
+    EXPECT_NEAR(Nu, nusselt(g.alpha_g, Re, std::cbrt(0.7)), 1e-12 * Nu) << "step " << step;
+  }
+}
+
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
 
 namespace {
