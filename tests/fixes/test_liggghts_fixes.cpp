@@ -1173,6 +1173,43 @@ TEST(HeatGunn, TakesReFromTheDragOnlyOnItsRefreshSteps) {
   }
 }
 
+// With `every N`, gas/drag evaluates K at the velocity predicted for the middle of the N steps it
+// acts for: u_p + (N - 1)/2 × (u_p - u_p at the previous refresh)/(steps since then), on the steps
+// that are multiples of N (docs/liggghts_fixes.md, "Time stepping"). Checked to round-off through
+// Re and M, at steps 10 and 20 of `every 10`, for a parcel released from rest into the
+// post-shock gas (its first refresh, at the set-up, is at rest: nothing to extrapolate from).
+// The single-parcel test bounds only the error this leaves, which an interval off by one
+// (lead N/2 instead of (N - 1)/2) stays within.
+TEST(RefreshInterval, CoefficientAtThePredictedMidIntervalVelocity) {
+  const double dt = 1e-7;
+  const int every = 10;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix drag all gas/drag gas every " + std::to_string(every),
+            "fix integr all nve/sphere", "run 0"});
+  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
+                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
+                                   ->state_at_reference();
+  std::vector<double> previous = dem.velocities();  // at the set-up's refresh
+  for (const int step : {every, 2 * every}) {
+    dem.cmd("run " + std::to_string(every) + " pre no post no");
+    const std::vector<double> u_p = half_kicked(dem, {fix_vector(dem, "drag", 0)}, dt);
+    double slip[3];
+    for (int k = 0; k < 3; ++k) {
+      const double predicted = u_p[k] + (every - 1) / 2.0 * (u_p[k] - previous[k]) / every;
+      slip[k] = g.u[k] - predicted;
+    }
+    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
+    EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re) << "step " << step;
+    EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M) << "step " << step;
+    // The prediction matters at this tolerance: the refresh's own velocity is off by 6e-5 of Re.
+    EXPECT_GT(std::fabs(u_p[0] - previous[0]), 0.02) << "step " << step;
+    previous = u_p;
+  }
+}
+
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
 
 namespace {
