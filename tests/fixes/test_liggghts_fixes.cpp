@@ -1210,6 +1210,31 @@ TEST(RefreshInterval, CoefficientAtThePredictedMidIntervalVelocity) {
   }
 }
 
+// gas/drag reports a parcel whose explicit drag is unstable, dt K/m_p >= 2 (the coupling stops
+// the run with it), and only then. Stokes drag without Ψ, K = 3 pi mu d, on parcels so light
+// that dt K/m_p is 2.02 or 1.98.
+TEST(DragStability, ReportedFromTwoOn) {
+  for (const double number : {2.02, 1.98}) {
+    const double dt = 1e-7, mu = 1.8e-5, d = 2.0 * kRadius;
+    const double K = 3.0 * kPi * mu * d, volume = kPi / 6.0 * d * d * d;
+    const double density = dt * K / (number * volume);
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, dt));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({"set atom 1 density " + g17(density), "set atom 1 mass " + g17(density * volume),
+              "fix gas all gas/field/prescribed u 10 0 0 p 1e5 T 300 mu " + g17(mu),
+              "fix drag all gas/drag gas law stokes volume_fraction off",
+              "fix integr all nve/sphere", "run 0"});
+    auto* drag = dynamic_cast<cfddem::FixGasDrag*>(cfddem::FixGasExchange::find(dem.lmp(), "drag"));
+    ASSERT_NE(drag, nullptr);
+    EXPECT_EQ(drag->instability().found, number >= 2.0) << "dt K/m_p = " << number;
+    if (number >= 2.0) {
+      EXPECT_NEAR(drag->instability().stability_number, number, 1e-12);
+      EXPECT_EQ(drag->instability().tag, 1);
+    }
+  }
+}
+
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
 
 namespace {
