@@ -398,6 +398,38 @@ TEST(SplitRuns, EqualOneRunBitForBit) {
   for (std::size_t k = 0; k < one.size(); ++k) EXPECT_EQ(one[k], split[k]) << k;
 }
 
+// ... also when the exchange sums are reset between the runs, as the coupling does after each
+// sub-cycle: a reset zeroes the sums, not the record of which parcel each row belongs to, so the
+// next run still re-applies each parcel's last force rather than evaluating it afresh at the
+// kicked velocity (and, with `every N`, keeps the drag's refresh state): motion and temperature
+// as in one run, bit for bit.
+TEST(SplitRuns, ExchangeResetsBetweenRunsLeaveTheMotionUnchanged) {
+  auto run = [](const std::vector<int>& pieces, bool reset) {
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, 1e-7));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({std::string(kPostShock) + " grad_p -1e5 0 0", "fix drag all gas/drag gas every 5",
+              "fix pg all gas/pressure_gradient gas",
+              "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere"});
+    for (int n : pieces) {
+      dem.cmd("run " + std::to_string(n) + " pre no post no");
+      if (reset) {
+        for (const char* id : {"drag", "pg", "heat"})
+          dem.cmd(std::string("fix_modify ") + id + " reset_exchange");
+      }
+    }
+    EXPECT_EQ(cfddem::FixGasExchange::find(dem.lmp(), "drag")->steps_accumulated(),
+              reset ? 0 : 600);
+    auto v = dem.velocities();
+    v.push_back(dem.temperatures("heat")[0]);
+    return v;
+  };
+  const auto one = run({600}, false);
+  const auto split = run({100, 200, 300}, true);
+  ASSERT_EQ(one.size(), split.size());
+  for (std::size_t k = 0; k < one.size(); ++k) EXPECT_EQ(one[k], split[k]) << k;
+}
+
 // ---- pressure-gradient force ------------------------------------------------------------------
 
 class PressureGradient : public ::testing::TestWithParam<int> {};
