@@ -822,6 +822,31 @@ TEST(HeatGunn, StepFactorFollowsATimestepChange) {
   EXPECT_NEAR(heat_capacity * (T - T_before) / 3e-7, c[0], 1e-8 * c[0]);
 }
 
+// ... and when the timestep changes during a run: `fix dt/reset`, defined after the heat fix,
+// sets dt = 3e-7 s in its set-up, after gas/heat/gunn's set-up took dt = 1e-7 s. The heat must
+// then follow the exact step of the new dt, and report the energy the parcel gained (the coupling
+// deposits Σ n_z Q × dt). With the step factor of the old dt the parcel heated three times too
+// slowly while Σ Q dt claimed the full rate.
+TEST(HeatGunn, StepFactorFollowsATimestepChangeDuringARun) {
+  const double dt = 3e-7;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293 every 10",
+            "fix integr all nve/sphere",
+            "fix dtr all dt/reset 1 1e-9 " + g17(dt) + " 1.0 units box", "run 5"});
+  const double T0 = 293.0;
+  ASSERT_EQ(dem.lmp()->update->dt, dt);
+  const double* c = cfddem::FixGasExchange::find(dem.lmp(), "heat")->array_atom[0];
+  const double heat_capacity = kSphereMass * kCpP;
+  EXPECT_EQ(c[4], cfddem::models::relaxation_decay(c[2], heat_capacity, dt));
+  // Five exact steps of dt with G and T_g frozen (no refresh since the set-up, every 10).
+  const double T = dem.temperatures("heat")[0];
+  EXPECT_NEAR(T, c[3] + (T0 - c[3]) * std::exp(-5 * dt * c[2] / heat_capacity), 1e-12 * T);
+  EXPECT_NEAR(dem.exchange_column("heat", 0)[0] * dt, heat_capacity * (T - T0),
+              1e-9 * heat_capacity * (T - T0));
+}
+
 // At dt/τ >= 1e-3 the step factor is expm1, not the series (the refresh's fall-back loop;
 // at dt/τ = 0.1 the two differ).
 TEST(HeatGunn, LargeStepFactorIsTheExactExponential) {
