@@ -5,11 +5,15 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <variant>
+#include <vector>
 
 #include "cfd/gas_solver.hpp"
 #include "coupling/cell_stencil.hpp"
+#include "coupling/cfd_gas_field.hpp"
 #include "coupling/parcel_deposition.hpp"
 
 namespace {
@@ -87,6 +91,83 @@ TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
   stencil.gradient(field.data(), dpdx, dpdy);  // central differences: exact for linear fields
   EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
   EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+}
+
+// A gas of one row (ny = 1) is interpolated linearly along x alone (DESIGN: 1-D as ny = 1):
+// exact for a field linear in x, whatever y, with its slope as the gradient and no y-gradient.
+TEST(CellStencil, OneRowInterpolationIsLinearInX) {
+  cfd::GasSolver solver(box_config(40, 1), MPI_COMM_WORLD);
+  LinearField f;
+  f.b = 0.0;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
+  coupling::CellStencil stencil;
+  for (int n = 0; n < 500; ++n) {
+    const double x = ux(random), y = uy(random);
+    ASSERT_TRUE(builder.build(x, y, stencil));
+    ASSERT_EQ(stencil.count, 2);
+    EXPECT_NEAR(stencil.weight[0] + stencil.weight[1], 1.0, 1e-14);
+    EXPECT_GE(std::min(stencil.weight[0], stencil.weight[1]), -1e-15);
+    EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0) << "x = " << x;
+    double dpdx, dpdy;
+    stencil.gradient(field.data(), dpdx, dpdy);
+    EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a));
+    EXPECT_EQ(dpdy, 0.0);
+  }
+}
+
+// What the parcels see (CfdGasField): rho, u, v, p, grad p and alpha_g interpolated from the
+// cells with the stencil (exact for linear fields, away from the outflow ghosts, which hold the
+// edge cells' values), u_z = grad_z p = 0, T = p/(rho R) of the interpolated rho and p (so the
+// equation of state holds at the parcel), mu and kappa of that T from the air fits, and the gas
+// model's a and c_p there. The sources built from these samples balance whatever they are, so
+// only a check of the samples themselves finds v taken from u, or the gradient's components
+// swapped.
+TEST(CfdGasField, SamplesTheInterpolatedGasState) {
+  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
+  const LinearField rho{2.0, 3.0, -4.0}, u{100.0, 200.0, -50.0}, v{-30.0, 40.0, 60.0}, p;
+  const LinearField alpha{0.7, 0.5, -0.4};
+  solver.set_state([&](double x, double y) {
+    return cfd::GasPrimitive{rho(x, y), u(x, y), v(x, y), p(x, y)};
+  });
+  const std::vector<double> alpha_g = linear_field_with_ghosts(solver, alpha);
+  const coupling::CfdGasField field(solver, coupling::Interpolation::triangle, alpha_g);
+  const cfd::Grid& g = solver.grid();
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> ux(std::max(x_lo, g.x_min + g.dx()),
+                                            std::min(x_hi, g.x_max - g.dx())),
+      uy(g.y_min + g.dy(), g.y_max - g.dy());
+  constexpr int kPoints = 200;
+  std::vector<double> x(3 * kPoints);
+  for (int n = 0; n < kPoints; ++n) x[3 * n] = ux(random), x[3 * n + 1] = uy(random);
+  std::vector<cfddem::GasAtPoint> out(kPoints);
+  field.sample(kPoints, x.data(), out.data());
+  const auto& gas = std::get<cfd::CaloricallyPerfectGas>(solver.gas());
+  const cfd::AirTransportTable transport;
+  for (int n = 0; n < kPoints; ++n) {
+    const double px = x[3 * n], py = x[3 * n + 1];
+    const cfddem::GasAtPoint& s = out[n];
+    EXPECT_NEAR(s.rho, rho(px, py), 1e-13 * rho.p0) << "at (" << px << ", " << py << ")";
+    EXPECT_NEAR(s.u[0], u(px, py), 1e-12 * u.p0);
+    EXPECT_NEAR(s.u[1], v(px, py), 1e-12 * u.p0);
+    EXPECT_EQ(s.u[2], 0.0);
+    EXPECT_NEAR(s.p, p(px, py), 1e-13 * p.p0);
+    EXPECT_NEAR(s.grad_p[0], p.a, 1e-7 * std::abs(p.a));
+    EXPECT_NEAR(s.grad_p[1], p.b, 1e-7 * std::abs(p.b));
+    EXPECT_EQ(s.grad_p[2], 0.0);
+    EXPECT_NEAR(s.alpha_g, alpha(px, py), 1e-13);
+    const double T = s.p / (s.rho * gas.gas_constant());
+    EXPECT_NEAR(s.T, T, 1e-13 * T);
+    const cfd::AirTransport expected = transport(T);
+    EXPECT_NEAR(s.mu, expected.viscosity, 1e-13 * expected.viscosity);
+    EXPECT_NEAR(s.kappa, expected.thermal_conductivity, 1e-13 * expected.thermal_conductivity);
+    EXPECT_NEAR(s.sound_speed, gas.sound_speed(T), 1e-13 * gas.sound_speed(T));
+    EXPECT_NEAR(s.cp, gas.cp(T), 1e-13 * gas.cp(T));
+  }
 }
 
 // Deposits random parcels (some next to walls and slab edges) and checks that the folded cell
