@@ -228,6 +228,25 @@ def dilute_cloud_ode(build, out):
     check(worst < 1e-3, f"parcel velocity vs ODE: worst relative difference {worst:.2e}")
 
 
+def substeps_within_cfl(build, out):
+    """Each gas step is N whole DEM steps, N = floor(dt_CFL / dt_DEM): never longer than the CFL
+    step (rounding N up would take the gas past its stability limit by up to a DEM step, which
+    no budget notices) and no shorter than it need be. A dilute cloud (n_z = 1e-3) leaves the box's
+    gas uniform: dt_CFL = cfl / ((|u| + a)/dx + (|v| + a)/dy) = 2.52e-6 s = 12.6 DEM steps, N = 12
+    (only the step that meets t_end may take fewer)."""
+    run(build, out, "dem.variables.nz=1e-3", "time.t_end=1e-4")
+    s = summary(out)
+    a = math.sqrt(1.4 * 287.05 * 300.0)
+    dt_cfl = 0.5 / ((100.0 + a) / 0.004 + a / 0.004)
+    n = math.floor(dt_cfl / s["dem_time_step"])
+    gas, dem = s["cfd_steps"], s["dem_steps"]
+    check(n == 12 and (n - 1) * gas < dem <= n * gas,
+          f"{dem} DEM steps in {gas} gas steps: {dem / gas:.3f} per gas step, at most "
+          f"floor(dt_CFL / dt_DEM) = floor({dt_cfl / s['dem_time_step']:.3f}) = {n}")
+    check(abs(dem * s["dem_time_step"] - s["t_end"]) <= 1e-12 * s["t_end"],
+          f"gas and DEM clocks agree at t = {s['t_end']:.6e} s")
+
+
 def compare_ranks(build, out, case_settings, tolerance, case=BOX):
     one, two = os.path.join(out, "np1"), os.path.join(out, "np2")
     run(build, one, *case_settings, case=case)
@@ -399,7 +418,7 @@ CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentu
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
                                   bad_inputs, drag_unstable, output_interval_below_dem_step,
-                                  sample_on_update)}
+                                  sample_on_update, substeps_within_cfl)}
 
 if __name__ == "__main__":
     if len(sys.argv) != 3 or sys.argv[2] not in CHECKS:
