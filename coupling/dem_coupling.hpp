@@ -15,14 +15,13 @@
 
 #include <cstdio>
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "cfd/case_file.hpp"
 #include "cfd/gas_solver.hpp"
 #include "coupling/cfd_gas_field.hpp"
+#include "coupling/dem_settings.hpp"
 #include "coupling/parcel_deposition.hpp"
 
 namespace LAMMPS_NS {
@@ -34,22 +33,6 @@ class FixGasField;
 }  // namespace cfddem
 
 namespace coupling {
-
-struct DemSettings {
-  std::string script;  // LIGGGHTS input, path resolved from the case file
-  Interpolation interpolation = Interpolation::triangle;
-  bool two_way = true;                           // false: gas -> parcels only
-  bool alpha_g_feedback = true;                  // false: the gas keeps alpha_g = 1 (parcels
-                                                 // exchange momentum/energy only; their models
-                                                 // still see their volume fraction)
-  double alpha_g_min = 0.36;                     // close-packing floor of alpha_g (alpha_p <= 0.64)
-  double particle_interval = 0.0;                // s between particles.csv lines; 0 = every step
-  double dump_interval = 0.0;                    // s between LIGGGHTS parcel dumps; 0 = none
-  std::map<std::string, std::string> variables;  // passed to the script as -var NAME VALUE
-};
-
-/// Reads [dem]; returns false if the case has none (a gas-only run).
-bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings);
 
 /// Per-real-particle means over all parcels (particles.csv columns).
 struct ParticleStatistics {

@@ -1,0 +1,96 @@
+#include "coupling/dem_settings.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace coupling {
+
+namespace {
+
+// Whether a LIGGGHTS script (or a file it reads on with `include` or `jump`) refers to variable
+// `name` (${name}, v_name, or $n for a one-letter name); true also when such a file cannot be
+// followed (its name has a variable, it cannot be opened), so as not to guess. `seen`: the files
+// read so far (scripts may read each other).
+bool script_refers_to(const std::string& script, const std::string& name,
+                      std::set<std::string>& seen) {
+  if (!seen.insert(script).second) return false;
+  std::ifstream file(script);
+  std::ostringstream text;
+  text << file.rdbuf();
+  const std::string body = text.str();
+  const auto is_name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  };
+  // `form` followed by a character that cannot continue a name (${name} ends by itself).
+  const auto refers = [&](const std::string& form) {
+    for (size_t at = body.find(form); at != std::string::npos; at = body.find(form, at + 1)) {
+      const size_t end = at + form.size();
+      if (form.back() == '}' || end == body.size() || !is_name_char(body[end])) return true;
+    }
+    return false;
+  };
+  if (refers("${" + name + "}") || refers("v_" + name) || (name.size() == 1 && refers("$" + name)))
+    return true;
+  std::istringstream lines(body);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string command, other;
+    if (!(words >> command >> other) || (command != "include" && command != "jump") ||
+        other == "SELF")
+      continue;
+    if (other.find('$') != std::string::npos || !std::ifstream(other)) return true;
+    if (script_refers_to(other, name, seen)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
+  if (!file.has("dem")) return false;
+  const std::string script = file.get_string("dem.script");
+  settings.script =
+      (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
+  if (!std::filesystem::is_regular_file(settings.script) || !std::ifstream(settings.script))
+    file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
+  settings.interpolation =
+      file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell"
+          ? Interpolation::cell
+          : Interpolation::triangle;
+  settings.two_way = file.get_bool("dem.two_way", true);
+  settings.alpha_g_feedback = file.get_bool("dem.alpha_g_feedback", true);
+  settings.alpha_g_min = file.get_double("dem.alpha_g_min", settings.alpha_g_min);
+  if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0))
+    file.fail("dem.alpha_g_min", "must be in (0, 1)");
+  settings.particle_interval = file.get_double("dem.particle_interval", 0.0);
+  settings.dump_interval = file.get_double("dem.dump_interval", 0.0);
+  if (settings.particle_interval < 0.0) file.fail("dem.particle_interval", "must be >= 0");
+  if (settings.dump_interval < 0.0) file.fail("dem.dump_interval", "must be >= 0");
+  // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
+  for (const auto& name : file.table_keys("dem.variables")) {
+    // LIGGGHTS' own rule; a '.' or '[' would also be read as part of the key ("missing").
+    const bool plain_name = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+    });
+    if (!plain_name)
+      file.fail("dem.variables", "variable name '" + name +
+                                     "': a LIGGGHTS variable name is letters, digits and "
+                                     "underscores");
+    settings.variables[name] = file.get_scalar_text("dem.variables." + name);
+    // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
+    std::set<std::string> seen;
+    if (!script_refers_to(settings.script, name, seen))
+      file.fail("dem.variables." + name, "the LIGGGHTS script '" + settings.script +
+                                             "' never uses variable '" + name + "' (no ${" + name +
+                                             "} or v_" + name + " in it)");
+  }
+  return true;
+}
+
+}  // namespace coupling

@@ -1,0 +1,28 @@
+#pragma once
+// The [dem] table of a case file: the LIGGGHTS script a coupled run drives and how it is coupled.
+
+#include <map>
+#include <string>
+
+#include "cfd/case_file.hpp"
+#include "coupling/cell_stencil.hpp"
+
+namespace coupling {
+
+struct DemSettings {
+  std::string script;  // LIGGGHTS input, path resolved from the case file
+  Interpolation interpolation = Interpolation::triangle;
+  bool two_way = true;                           // false: gas -> parcels only
+  bool alpha_g_feedback = true;                  // false: the gas keeps alpha_g = 1 (parcels
+                                                 // exchange momentum/energy only; their models
+                                                 // still see their volume fraction)
+  double alpha_g_min = 0.36;                     // close-packing floor of alpha_g (alpha_p <= 0.64)
+  double particle_interval = 0.0;                // s between particles.csv lines; 0 = every step
+  double dump_interval = 0.0;                    // s between LIGGGHTS parcel dumps; 0 = none
+  std::map<std::string, std::string> variables;  // passed to the script as -var NAME VALUE
+};
+
+/// Reads [dem]; returns false if the case has none (a gas-only run).
+bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings);
+
+}  // namespace coupling
