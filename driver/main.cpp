@@ -24,12 +24,15 @@ constexpr int kExitUnphysical = 3;
 struct CommandLine {
   std::string case_path, out_dir;
   std::vector<std::string> overrides;
+  bool help = false;  // -h / --help: print the usage, run nothing
 };
 
 const char* kUsage =
     "usage: cfddem CASE.toml [--set key=value]... [--out DIR]\n"
     "  --set key=value   override any case-file key, e.g. --set grid.nx=400\n"
-    "  --out DIR         write the outputs to DIR (default: output.dir or results/CASE)\n";
+    "  --out DIR         write the outputs to DIR (default: output.dir or results/CASE)\n"
+    "  -h, --help        print this and exit\n"
+    "Every case-file key is in docs/case_file.md; exit 1: bad input, 3: the gas went unphysical.\n";
 
 CommandLine parse_command_line(int argc, char** argv) {
   CommandLine line;
@@ -43,7 +46,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     else if (arg == "--out")
       line.out_dir = argv[++k];
     else if (arg == "-h" || arg == "--help")
-      throw cfd::CaseError(kUsage);
+      line.help = true;
     else if (!arg.empty() && arg[0] == '-')
       throw cfd::CaseError("command line: unknown option '" + arg + "'\n" + kUsage);
     else if (line.case_path.empty())
@@ -52,7 +55,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw cfd::CaseError("command line: more than one case file ('" + line.case_path + "', '" +
                            arg + "')");
   }
-  if (line.case_path.empty())
+  if (line.case_path.empty() && !line.help)
     throw cfd::CaseError(std::string("command line: no case file\n") + kUsage);
   return line;
 }
@@ -66,6 +69,11 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   try {
     const CommandLine line = parse_command_line(argc, argv);
+    if (line.help) {
+      if (rank == 0) std::cout << kUsage;
+      MPI_Finalize();
+      return 0;
+    }
     cfd::CaseFile file(line.case_path);
     for (const auto& assignment : line.overrides) file.set_override(assignment);
     const cfd::GasCase gas_case = cfd::read_gas_case(file);

@@ -455,6 +455,17 @@ def main():
     if result.returncode != 1 or message not in output:
         failures.append(f"grid beyond the memory: exit code {result.returncode} (expected 1), "
                         f"message must contain {message!r}\n    output: {output.strip()}")
+    # Asking for the usage is no error: it goes to stdout, exit 0, and nothing runs (it used to be
+    # printed as "cfddem: error: usage: ..." with exit 1).
+    directory = os.path.join(args.workdir, "help")
+    os.makedirs(directory)
+    result = subprocess.run([args.cfddem, "--help"], capture_output=True, text=True,
+                            timeout=TIMEOUT_SECONDS, cwd=directory)
+    print(f"{'--help':42} {result.returncode:>4}  {(result.stdout.strip().splitlines() or [''])[0][:150]}")
+    if (result.returncode != 0 or not result.stdout.startswith("usage: cfddem CASE.toml")
+            or result.stderr or os.listdir(directory)):
+        failures.append(f"--help: exit {result.returncode}, stdout {result.stdout[:80]!r}, "
+                        f"stderr {result.stderr[:80]!r}, files {os.listdir(directory)}")
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1
