@@ -47,30 +47,49 @@ std::pair<double, double> slab_x_range(const cfd::GasSolver& solver) {
   return {lo, lo + solver.slab().nx_local * g.dx()};
 }
 
-TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
-  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
-  const LinearField f;
+// Triangle interpolation of the linear field f on an nx x ny grid at random points of this rank's
+// slab: the weights are a partition of unity, value and gradient exact. A gas of one row (ny = 1,
+// DESIGN: 1-D as ny = 1) is interpolated along x alone, between two cells, with no y-gradient.
+void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned seed, int points) {
+  cfd::GasSolver solver(box_config(40, ny), MPI_COMM_WORLD);
   const std::vector<double> field = linear_field_with_ghosts(solver, f);
   const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
   const auto [x_lo, x_hi] = slab_x_range(solver);
-  std::mt19937 random(7);
+  std::mt19937 random(seed);
   std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
   coupling::CellStencil stencil;
-  for (int n = 0; n < 2000; ++n) {
+  for (int n = 0; n < points; ++n) {
     const double x = ux(random), y = uy(random);
     ASSERT_TRUE(builder.build(x, y, stencil));
+    if (ny == 1) {
+      ASSERT_EQ(stencil.count, 2);
+    }
     double weight_sum = 0.0;
     for (int k = 0; k < stencil.count; ++k) {
       EXPECT_GE(stencil.weight[k], -1e-15);
       weight_sum += stencil.weight[k];
     }
     EXPECT_NEAR(weight_sum, 1.0, 1e-14);
-    EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0);
+    EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0) << "x = " << x;
     double dpdx, dpdy;
     stencil.gradient(field.data(), dpdx, dpdy);
     EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a));
-    EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+    if (ny == 1) {
+      EXPECT_EQ(dpdy, 0.0);
+    } else {
+      EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+    }
   }
+}
+
+TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
+  expect_triangle_interpolation_exact(20, LinearField{}, 7, 2000);
+}
+
+TEST(CellStencil, OneRowInterpolationIsLinearInX) {
+  LinearField f;
+  f.b = 0.0;
+  expect_triangle_interpolation_exact(1, f, 3, 500);
 }
 
 TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
@@ -91,32 +110,6 @@ TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
   stencil.gradient(field.data(), dpdx, dpdy);  // central differences: exact for linear fields
   EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
   EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
-}
-
-// A gas of one row (ny = 1) is interpolated linearly along x alone (DESIGN: 1-D as ny = 1):
-// exact for a field linear in x, whatever y, with its slope as the gradient and no y-gradient.
-TEST(CellStencil, OneRowInterpolationIsLinearInX) {
-  cfd::GasSolver solver(box_config(40, 1), MPI_COMM_WORLD);
-  LinearField f;
-  f.b = 0.0;
-  const std::vector<double> field = linear_field_with_ghosts(solver, f);
-  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
-  const auto [x_lo, x_hi] = slab_x_range(solver);
-  std::mt19937 random(3);
-  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
-  coupling::CellStencil stencil;
-  for (int n = 0; n < 500; ++n) {
-    const double x = ux(random), y = uy(random);
-    ASSERT_TRUE(builder.build(x, y, stencil));
-    ASSERT_EQ(stencil.count, 2);
-    EXPECT_NEAR(stencil.weight[0] + stencil.weight[1], 1.0, 1e-14);
-    EXPECT_GE(std::min(stencil.weight[0], stencil.weight[1]), -1e-15);
-    EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0) << "x = " << x;
-    double dpdx, dpdy;
-    stencil.gradient(field.data(), dpdx, dpdy);
-    EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a));
-    EXPECT_EQ(dpdy, 0.0);
-  }
 }
 
 // What the parcels see (CfdGasField): rho, u, v, p, grad p and alpha_g interpolated from the
