@@ -196,6 +196,7 @@ class ThermallyPerfectAir {
     // `&`, not `&&`: no short-circuit jumps in a vectorised loop.
     const bool trusted =
         (T_guess > 0.0) & (T_guess <= kMaxTrustedGuess) & (e >= detail::kAirLow.e0);
+    // An untrusted guess is reported not converged whatever T becomes: 300 K keeps it finite.
     double T = trusted ? T_guess : 300.0;
     // Written out three times (not a loop): an inner loop would keep the cell loop scalar.
     T -= newton_step(e, T);
