@@ -1,6 +1,6 @@
 # Tests that run the cfddem executable:
 # identical outputs on 1, 2 and 3 MPI ranks, the table of bad inputs (exit 1), and a run that goes
-# unphysical (exit 3). See docs/verification.md.
+# unphysical (exit 3), and the times of the outputs of a gas-only run. See docs/verification.md.
 # The system interpreter (DESIGN.md sec. 2), not whatever python3 comes first on PATH.
 find_program(VERIFICATION_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(VERIFICATION_CASES ${CMAKE_SOURCE_DIR}/cases/verification)
@@ -43,6 +43,10 @@ add_test(NAME driver_unphysical_run_2_ranks
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
                  --case ${VERIFICATION_CASES}/vacuum_riemann.toml
                  --workdir ${DRIVER_TEST_WORK}/unphysical_2_ranks --ranks 2)
+add_test(NAME driver_output_times
+         COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_output_times.py
+                 --cfddem $<TARGET_FILE:cfddem> --case ${VERIFICATION_CASES}/vacuum_riemann.toml
+                 --workdir ${DRIVER_TEST_WORK}/output_times)
 set_tests_properties(driver_ranks_identical_shock_over_porous_box driver_ranks_identical_thermally_perfect
                      driver_ranks_identical_periodic driver_bad_inputs driver_unphysical_run
-                     driver_unphysical_run_2_ranks PROPERTIES TIMEOUT 300)
+                     driver_unphysical_run_2_ranks driver_output_times PROPERTIES TIMEOUT 300)
