@@ -19,7 +19,7 @@ endforeach()
 # than one rank; the unit tests of fluxes, models and reconstruction use no solver.
 foreach(name test_solver_conservation test_solver_nozzle test_solver_rest_state test_solver_riemann
              test_solver_shock_reflection test_solver_smooth test_solver_sources
-             test_solver_boundaries test_output)
+             test_solver_boundaries test_solver_budgets test_output)
   add_test(NAME cfd.${name}.2ranks
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --allow-run-as-root
                    --oversubscribe $<TARGET_FILE:${name}>)
