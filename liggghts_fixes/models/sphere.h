@@ -7,8 +7,6 @@ namespace cfddem::models {
 inline constexpr double kPi = 3.14159265358979323846;
 
 // V = 4/3 pi r^3 [m^3].
-constexpr double sphere_volume(double radius) {
-  return 4.0 / 3.0 * kPi * radius * radius * radius;
-}
+constexpr double sphere_volume(double radius) { return 4.0 / 3.0 * kPi * radius * radius * radius; }
 
 }  // namespace cfddem::models
