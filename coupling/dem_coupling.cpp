@@ -468,13 +468,12 @@ void DemCoupling::deposit(int substeps) {
   const cfd::Grid& grid = solver_.grid();
   LAMMPS_NS::Atom* atom = lmp_->atom;
   const double dt_dem = dem_time_step(), dt_cfd = substeps * dt_dem;
-  const double steps = substeps;
   deposits_.clear();
   ExchangeTotals step_totals;
   long unreachable = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     // Sums over the sub-steps of n_z x (per-step force, work, heat): the mean over the gas step
-    // is the sum / steps, the transferred impulse or energy the sum x dt_dem.
+    // is the sum / substeps, the transferred impulse or energy the sum x dt_dem.
     double fx = 0.0, fy = 0.0, power = 0.0;
     if (drag_ != nullptr) {
       const double* e = drag_->exchange_row(i);
@@ -499,7 +498,7 @@ void DemCoupling::deposit(int substeps) {
       step_totals.heat += q * dt_dem;
     }
     // The gas loses what the parcels gained (in one-way coupling the sources are not applied).
-    unreachable += !add_to_deposits(i, -fx / steps, -fy / steps, -power / steps);
+    unreachable += !add_to_deposits(i, -fx / substeps, -fy / substeps, -power / substeps);
   }
   stop_if_unreachable(unreachable);
   stop_if_drag_unstable(substeps);

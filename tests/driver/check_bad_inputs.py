@@ -16,6 +16,8 @@ import shutil
 import subprocess
 import sys
 
+from verdict import verdict
+
 TIMEOUT_SECONDS = 60
 
 BASE_CASE = """\
@@ -466,11 +468,7 @@ def main():
             or result.stderr or os.listdir(directory)):
         failures.append(f"--help: exit {result.returncode}, stdout {result.stdout[:80]!r}, "
                         f"stderr {result.stderr[:80]!r}, files {os.listdir(directory)}")
-    if failures:
-        print("FAIL:\n  " + "\n  ".join(failures))
-        return 1
-    print("PASS")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

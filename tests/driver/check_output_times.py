@@ -21,6 +21,8 @@ import shutil
 import subprocess
 import sys
 
+from verdict import verdict
+
 TIMEOUT_SECONDS = 120
 T_END = 0.1
 FIELD_INTERVAL = 0.013
@@ -100,11 +102,7 @@ def main():
                          ROW_INTERVAL, largest_step, failures)
     print(f"{summary['cfd_steps']} steps, {len(snapshots)} snapshots")
 
-    if failures:
-        print("FAIL:\n  " + "\n  ".join(failures))
-        return 1
-    print("PASS")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,8 @@ import shutil
 import subprocess
 import sys
 
+from verdict import verdict
+
 TIMEOUT_SECONDS = 120
 
 
@@ -81,11 +83,7 @@ def main():
         if not summary["cfd_steps"] > 0:
             failures.append("summary.json reports no steps before the failure")
 
-    if failures:
-        print("FAIL:\n  " + "\n  ".join(failures))
-        return 1
-    print("PASS")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

@@ -24,6 +24,8 @@ import shutil
 import subprocess
 import sys
 
+from verdict import verdict
+
 TIMEOUT_SECONDS = 300
 
 
@@ -139,11 +141,7 @@ def main():
             if abs(summary[key] - ref_summary[key]) > 1e-12 * scale:
                 failures.append(f"{ranks} ranks: {key} = {summary[key]!r}, reference {ref_summary[key]!r}")
 
-    if failures:
-        print("FAIL:\n  " + "\n  ".join(failures))
-        return 1
-    print("PASS")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":
