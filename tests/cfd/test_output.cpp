@@ -26,18 +26,13 @@
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/output.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
 constexpr int kNx = 8, kNy = 4;
 constexpr double kXMin = 1.0, kXMax = 1.8, kYMin = 0.5, kYMax = 0.6;  // dx = 0.1, dy = 0.025
 constexpr double kR = 287.05;
-
-int world_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
 
 // Each rank count writes its own files: ctest may run the 1- and 2-rank tests at once.
 std::string output_path(const std::string& name) {
@@ -103,7 +98,7 @@ TEST(Output, ProbesHoldTheFieldsOfTheCellContainingThePoint) {
     cfd::ProbeRecorder recorder(*solver, probes, path);
     recorder.record(*solver);
   }
-  if (world_rank() != 0) return;
+  if (cfd_test::world_rank() != 0) return;
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), 2u);
   ASSERT_EQ(rows[1].size(), 1 + 6 * probes.size());
@@ -129,7 +124,7 @@ TEST(Output, RowHistoryIsThePressureOfTheRowContainingY) {
     cfd::RowHistory history(*solver, y, path);
     history.record(*solver);
   }
-  if (world_rank() != 0) return;
+  if (cfd_test::world_rank() != 0) return;
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), 2u);
   ASSERT_EQ(rows[0].size(), kNx + 1u);
@@ -147,7 +142,7 @@ TEST(Output, CenterlineIsTheMidHeightRowInTheDocumentedColumns) {
   auto solver = make_solver();
   const std::string path = output_path("centerline.csv");
   cfd::write_centerline(*solver, path);
-  if (world_rank() != 0) return;
+  if (cfd_test::world_rank() != 0) return;
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), kNx + 1u);
   const std::vector<std::string> header = {"x", "rho", "u", "v", "p", "T", "alpha_g"};
@@ -166,11 +161,11 @@ TEST(Output, CenterlineIsTheMidHeightRowInTheDocumentedColumns) {
 TEST(Output, XdmfGeometryAndHdf5LayoutPlaceEveryCell) {
   auto solver = make_solver();
   const std::string directory = output_path("fields");
-  if (world_rank() == 0) std::filesystem::create_directories(directory);
+  if (cfd_test::world_rank() == 0) std::filesystem::create_directories(directory);
   MPI_Barrier(MPI_COMM_WORLD);
   cfd::FieldWriter writer(directory);
   writer.write(*solver);
-  if (world_rank() != 0) return;
+  if (cfd_test::world_rank() != 0) return;
 
   std::ifstream xdmf_file(directory + "/fields.xdmf");
   std::stringstream xdmf;

@@ -25,6 +25,7 @@
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/shock_relations.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
@@ -35,12 +36,6 @@ using cfd::Reconstruction;
 
 constexpr double kPressure = 101325.0;  // Pa
 constexpr double kTemperature = 293.0;  // K
-
-int world_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
 
 cfd::GasSolverConfig box_config(const cfd::GasModel& gas, FluxScheme flux, BoundaryType type) {
   cfd::GasSolverConfig config;
@@ -92,7 +87,7 @@ Drift run_and_track(cfd::GasSolver& solver, int steps, double momentum_scale) {
     drift.momentum_y =
         std::max(drift.momentum_y, std::abs(now.momentum_y - start.momentum_y) / momentum_scale);
   }
-  if (world_rank() == 0)
+  if (cfd_test::world_rank() == 0)
     std::printf(
         "after %d steps (t = %.3e s): relative drift of mass %.2e, energy %.2e, "
         "x-momentum %.2e, y-momentum %.2e\n",
@@ -128,7 +123,7 @@ std::vector<GasAndFlux> all_gases_and_fluxes() {
 TEST(Conservation, ClosedBoxConservesMassAndEnergy) {
   for (const GasAndFlux& c : all_gases_and_fluxes()) {
     SCOPED_TRACE(c.name);
-    if (world_rank() == 0) std::printf("%s, walls: ", c.name.c_str());
+    if (cfd_test::world_rank() == 0) std::printf("%s, walls: ", c.name.c_str());
     cfd::GasSolver solver(box_config(c.gas, c.flux, BoundaryType::wall), MPI_COMM_WORLD);
     solver.set_state(blast(c.gas));
     const Drift d = run_and_track(solver, kSteps, momentum_scale(solver));
@@ -140,7 +135,7 @@ TEST(Conservation, ClosedBoxConservesMassAndEnergy) {
 TEST(Conservation, PeriodicBoxConservesMassMomentumAndEnergy) {
   for (const GasAndFlux& c : all_gases_and_fluxes()) {
     SCOPED_TRACE(c.name);
-    if (world_rank() == 0) std::printf("%s, periodic: ", c.name.c_str());
+    if (cfd_test::world_rank() == 0) std::printf("%s, periodic: ", c.name.c_str());
     cfd::GasSolver solver(box_config(c.gas, c.flux, BoundaryType::periodic), MPI_COMM_WORLD);
     solver.set_state(blast(c.gas, 60.0, -35.0));
     const Drift d = run_and_track(solver, kSteps, momentum_scale(solver));
@@ -164,7 +159,7 @@ TEST(Conservation, ClosedBoxWithStaticAlphaGConservesMassAndEnergy) {
       const std::string name =
           c.name + (field == &porous_box ? ", porous box" : ", random alpha_g");
       SCOPED_TRACE(name);
-      if (world_rank() == 0) std::printf("%s, walls: ", name.c_str());
+      if (cfd_test::world_rank() == 0) std::printf("%s, walls: ", name.c_str());
       cfd::GasSolver solver(box_config(c.gas, c.flux, BoundaryType::wall), MPI_COMM_WORLD);
       solver.set_alpha_g(*field);
       solver.set_state(blast(c.gas));
@@ -180,7 +175,7 @@ TEST(Conservation, ControlMomentumChangesInClosedBox) {
   const cfd::GasModel gas = cfd::CaloricallyPerfectGas{1.4, 287.05};
   cfd::GasSolver solver(box_config(gas, FluxScheme::slau2, BoundaryType::wall), MPI_COMM_WORLD);
   solver.set_state(blast(gas));
-  if (world_rank() == 0) std::printf("control, walls: ");
+  if (cfd_test::world_rank() == 0) std::printf("control, walls: ");
   const Drift d = run_and_track(solver, kSteps, momentum_scale(solver));
   EXPECT_GT(std::max(d.momentum_x, d.momentum_y), 1e-6);
 }
@@ -223,7 +218,7 @@ Asymmetry mirror_asymmetry(const cfd::GasSolver& solver) {
 }
 
 void report_and_check(const std::string& name, const Asymmetry& a, double tolerance) {
-  if (world_rank() == 0)
+  if (cfd_test::world_rank() == 0)
     std::printf(
         "%s: relative mirror asymmetry rho %.2e, u %.2e, v %.2e, p %.2e (max |v| = %.1f "
         "m/s)\n",

@@ -16,6 +16,7 @@
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
@@ -133,8 +134,7 @@ NozzleErrors run_nozzle(int nx) {
 }
 
 void print(int nx, const NozzleErrors& e) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = cfd_test::world_rank();
   if (rank != 0) return;
   std::printf(
       "nx = %d: steady after %d steps (last |dp|/p %.1e); throat M %.5f, exact %.5f; "

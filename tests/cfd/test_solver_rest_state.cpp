@@ -20,6 +20,7 @@
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
@@ -119,8 +120,7 @@ TEST_P(RestState, StaysAtRestOverAlphaG) {
       const std::string name = reconstruction_name(reconstruction) + ", " + field_name(field);
       SCOPED_TRACE(name);
       const RestDeviation d = run_rest_state(model, flux, reconstruction, field);
-      int rank = 0;
-      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      const int rank = cfd_test::world_rank();
       if (rank == 0)
         std::printf(
             "%-30s after %d steps: max |u|,|v| = %.3e m/s, max |dp|/p = %.3e, "

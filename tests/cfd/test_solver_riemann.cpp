@@ -14,6 +14,7 @@
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
 #include "support/exact_riemann.hpp"
+#include "support/mpi_rank.hpp"
 #include "support/riemann_problems.hpp"
 
 namespace {
@@ -119,8 +120,7 @@ struct Study {
 
 Study convergence_study(const RiemannProblem& problem, const Scheme& scheme) {
   Study study;
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = cfd_test::world_rank();
   if (rank == 0)
     std::printf("%s, %s\n%6s %13s %6s %13s %6s %13s %6s\n", problem.name.c_str(),
                 scheme.name.c_str(), "nx", "L1(rho)", "order", "L1(u)", "order", "L1(p)", "order");

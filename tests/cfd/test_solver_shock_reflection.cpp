@@ -19,6 +19,7 @@
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/shock_relations.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
@@ -116,8 +117,7 @@ void check_incident_and_reflected_shock(const std::string& model, const Gas& gas
       cfd::moving_normal_shock(gas, kMach, kAmbientPressure, kAmbientTemperature);
   const cfd::NormalShock reflected = cfd::reflected_shock(gas, incident.post);
   const double dx = kTubeLength / kCells;
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = cfd_test::world_rank();
 
   // (a) Before the reflection: the incident shock has run 0.8 m.
   const double t_incident = 0.8 / incident.shock_speed;

@@ -14,6 +14,7 @@
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
+#include "support/mpi_rank.hpp"
 #include "support/smooth_problems.hpp"
 
 namespace {
@@ -86,8 +87,7 @@ struct Study {
 
 /// Runs the grids and prints the table.
 Study study(const SmoothProblem& problem, const Scheme& scheme, const std::vector<int>& grids) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const int rank = cfd_test::world_rank();
   if (rank == 0)
     std::printf("%s, %s + RK3\n%6s %12s %6s %12s %6s %12s %6s\n", problem.name.c_str(),
                 scheme.name.c_str(), "n x n", "L1(rho)", "order", "Linf(rho)", "order", "L1(p)",

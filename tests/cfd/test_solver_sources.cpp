@@ -19,6 +19,7 @@
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
+#include "support/mpi_rank.hpp"
 
 namespace {
 
@@ -26,12 +27,6 @@ using cfd::BoundaryType;
 
 constexpr double kPressure = 101325.0;  // Pa
 constexpr double kTemperature = 293.0;  // K
-
-int world_rank() {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  return rank;
-}
 
 cfd::GasSolverConfig small_box(const cfd::GasModel& gas, BoundaryType type) {
   cfd::GasSolverConfig config;
@@ -95,7 +90,7 @@ void check_isentropic_compression(const Gas& gas, const char* name) {
   for (int steps : {5, 10, 20, 40}) {
     const CompressionResult r = compress(gas, kAlphaEnd, steps);
     const double error = std::abs(r.p - p_exact) / p_exact;
-    if (world_rank() == 0)
+    if (cfd_test::world_rank() == 0)
       std::printf(
           "%s, %2d steps: alpha_g = %.15f, p = %.6f Pa (exact %.6f), relative error "
           "%.3e%s\n",
@@ -182,7 +177,7 @@ TEST(Sources, UniformSourcesChangeTotalsAtThePrescribedRates) {
     const cfd::ConservedTotals end = solver.conserved_totals();
     const double area =
         (solver.grid().x_max - solver.grid().x_min) * (solver.grid().y_max - solver.grid().y_min);
-    if (world_rank() == 0)
+    if (cfd_test::world_rank() == 0)
       std::printf(
           "t = %.4e s: d(mass) %.3e kg, d(mom_x) %.12e (exact %.12e), d(mom_y) %.12e "
           "(exact %.12e), d(energy) %.12e (exact %.12e)\n",
