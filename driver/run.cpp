@@ -69,12 +69,17 @@ cfd::GasSolver allocate_solver(const cfd::GasSolverConfig& config, MPI_Comm comm
   return std::move(*solver);
 }
 
+// A wall time for the progress line, in the largest unit below 120 of the next smaller one.
 std::string format_seconds(double seconds) {
   char text[32];
   if (seconds < 120.0)
     std::snprintf(text, sizeof text, "%.1f s", seconds);
-  else
+  else if (seconds < 120.0 * 60.0)
     std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  else if (seconds < 48.0 * 3600.0)
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600.0);
+  else
+    std::snprintf(text, sizeof text, "%.3g days", seconds / 86400.0);
   return text;
 }
 

@@ -17,7 +17,9 @@ while [ $# -gt 0 ]; do
       if [ $# -lt 2 ]; then echo "run_shock_curtain: $1 needs a value; $usage" >&2; exit 1; fi
       if [ "$1" = --np ]; then ranks=$2; else out=$2; fi
       shift ;;
-    --set) extra+=("$1" "${2:?run_shock_curtain: --set needs key=value}"); shift ;;
+    --set)
+      if [ $# -lt 2 ]; then echo "run_shock_curtain: --set needs key=value; $usage" >&2; exit 1; fi
+      extra+=("$1" "$2"); shift ;;
     --set=*) extra+=(--set "${1#--set=}") ;;
     --np=*) ranks=${1#--np=} ;;
     -h|--help) echo "$usage"; exit 0 ;;
