@@ -7,6 +7,19 @@
 //   cell:               the containing cell alone (the nearest-cell sums of the paper's eqs.
 //   24-27).
 //
+// The pressure gradient at a point (`dem.grad_p`), with alpha_g feedback the reaction of the
+// gas's alpha_g grad p and -p d(alpha_g)/dt terms, can be exact for one of the two
+// (docs/coupling.md):
+//   interpolant (default, triangle only): the gradient of the triangle's linear interpolant. The
+//       gas's -p_c d(alpha_c)/dt, with alpha_c from these weights, is then exactly the work
+//       sum n_z F.u_p; the momentum only to discretisation level (up to 8 % of the exchanged
+//       momentum with 2 mm cells, docs/validation/shock_curtain.md).
+//   central: the weighted sum of the stencil cells' central differences (p_{i+1} - p_{i-1}) / 2h.
+//       The gas's alpha_g grad p term takes face values alpha_f = (alpha_L + alpha_R) / 2, so the
+//       momentum it removes is sum_faces phi_f (p_R - p_L) A, which is what the parcels receive
+//       (up to the boundary faces and the time stepping); the work then only to discretisation
+//       level. `cell` always takes these (its interpolant is piecewise constant).
+//
 // Near the domain edge the stencil uses the first ghost layer, whose values the boundary
 // conditions set (a mirror image at walls); deposits there are folded back by
 // GasSolver::fold_ghost_deposits.
@@ -20,16 +33,17 @@
 namespace coupling {
 
 enum class Interpolation { triangle, cell };
+enum class PressureGradient { interpolant, central };
 
-/// Up to three cells with weights (summing to 1) for values, and up to four with weights for the
-/// gradient of the interpolated field (d/dx, d/dy).
+/// Up to three cells with weights (summing to 1) for values, and up to twelve with weights for the
+/// gradient (d/dx, d/dy): the weighted central differences of those cells.
 struct CellStencil {
   int count = 0;
   std::array<int, 3> cell{};
   std::array<double, 3> weight{};
   int gradient_count = 0;
-  std::array<int, 4> gradient_cell{};
-  std::array<double, 4> d_dx{}, d_dy{};
+  std::array<int, 12> gradient_cell{};
+  std::array<double, 12> d_dx{}, d_dy{};
 
   double value(const double* field) const {
     double sum = 0.0;
@@ -47,15 +61,19 @@ struct CellStencil {
 
 class StencilBuilder {
  public:
-  StencilBuilder(const cfd::GasSolver& solver, Interpolation method)
-      : solver_(solver), method_(method) {}
+  StencilBuilder(const cfd::GasSolver& solver, Interpolation method,
+                 PressureGradient grad_p = PressureGradient::interpolant)
+      : solver_(solver), method_(method), grad_p_(grad_p) {}
   /// Stencil of point (x, y); returns false if the point is outside this rank's reach (its slab
   /// plus one ghost column) or outside the domain in y.
   bool build(double x, double y, CellStencil& stencil) const;
 
  private:
+  void set_central_gradient(CellStencil& s) const;
+
   const cfd::GasSolver& solver_;
   Interpolation method_;
+  PressureGradient grad_p_;
 };
 
 // Inline: it runs per parcel in the sampling and the deposition loops.
@@ -73,15 +91,7 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
     s.count = 1;
     s.cell[0] = solver_.index(i, j);
     s.weight[0] = 1.0;
-    // Central differences of the cell values, through the ghosts at the sides (at a wall, whose
-    // ghost mirrors the cell, (p_1 - p_0) / (2 dy)). Not the gradient of the piecewise-constant
-    // field this stencil deposits into, so with alpha_g feedback -p d(alpha_g)/dt matches the
-    // pressure-gradient work only to discretisation level (docs/coupling.md).
-    s.gradient_count = grid.is_1d() ? 2 : 4;
-    s.gradient_cell = {solver_.index(i + 1, j), solver_.index(i - 1, j), solver_.index(i, j + 1),
-                       solver_.index(i, j - 1)};
-    s.d_dx = {0.5 / dx, -0.5 / dx, 0.0, 0.0};
-    s.d_dy = {0.0, 0.0, 0.5 / dy, -0.5 / dy};
+    set_central_gradient(s);
     return true;
   }
 
@@ -94,30 +104,70 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
     s.count = 2;
     s.cell = {solver_.index(i, 0), solver_.index(i + 1, 0), 0};
     s.weight = {1.0 - xi, xi, 0.0};
-    s.gradient_count = 2;
-    s.gradient_cell = {solver_.index(i, 0), solver_.index(i + 1, 0), 0, 0};
-    s.d_dx = {-1.0 / dx, 1.0 / dx, 0.0, 0.0};
-    s.d_dy = {0.0, 0.0, 0.0, 0.0};
+    if (grad_p_ == PressureGradient::central) {
+      set_central_gradient(s);
+    } else {
+      s.gradient_count = 2;
+      s.gradient_cell[0] = s.cell[0], s.gradient_cell[1] = s.cell[1];
+      s.d_dx[0] = -1.0 / dx, s.d_dx[1] = 1.0 / dx;
+      s.d_dy[0] = s.d_dy[1] = 0.0;
+    }
     return true;
   }
   const double eta = cy - j;
   const int c00 = solver_.index(i, j), c10 = solver_.index(i + 1, j), c01 = solver_.index(i, j + 1),
             c11 = solver_.index(i + 1, j + 1);
   s.count = 3;
-  s.gradient_count = 3;
-  if (xi >= eta) {  // lower-right triangle (00, 10, 11)
+  const bool lower_right = xi >= eta;
+  if (lower_right) {  // triangle (00, 10, 11)
     s.cell = {c00, c10, c11};
     s.weight = {1.0 - xi, xi - eta, eta};
-    s.d_dx = {-1.0 / dx, 1.0 / dx, 0.0, 0.0};
-    s.d_dy = {0.0, -1.0 / dy, 1.0 / dy, 0.0};
-  } else {  // upper-left triangle (00, 01, 11)
+  } else {  // triangle (00, 01, 11)
     s.cell = {c00, c01, c11};
     s.weight = {1.0 - eta, eta - xi, xi};
-    s.d_dx = {0.0, -1.0 / dx, 1.0 / dx, 0.0};
-    s.d_dy = {-1.0 / dy, 1.0 / dy, 0.0, 0.0};
   }
-  s.gradient_cell = {s.cell[0], s.cell[1], s.cell[2], 0};
+  if (grad_p_ == PressureGradient::central) {
+    set_central_gradient(s);
+    return true;
+  }
+  // The interpolant's gradient: the differences along the triangle's two legs.
+  s.gradient_count = 3;
+  const double d_dx[3] = {lower_right ? -1.0 / dx : 0.0, lower_right ? 1.0 / dx : -1.0 / dx,
+                          lower_right ? 0.0 : 1.0 / dx};
+  const double d_dy[3] = {lower_right ? 0.0 : -1.0 / dy, lower_right ? -1.0 / dy : 1.0 / dy,
+                          lower_right ? 1.0 / dy : 0.0};
+  for (int k = 0; k < 3; ++k) {
+    s.gradient_cell[k] = s.cell[k];
+    s.d_dx[k] = d_dx[k];
+    s.d_dy[k] = d_dy[k];
+  }
   return true;
+}
+
+// Each stencil cell's central differences, through the ghosts next to it (the first ghost layer's
+// use the second), times its weight; in one row, d/dx only.
+inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
+  const cfd::Grid& grid = solver_.grid();
+  const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
+  const int row = solver_.index(0, 1) - solver_.index(0, 0);
+  int n = 0;
+  auto add = [&](int cell, double d_dx, double d_dy) {
+    s.gradient_cell[n] = cell;
+    s.d_dx[n] = d_dx;
+    s.d_dy[n] = d_dy;
+    ++n;
+  };
+  for (int k = 0; k < s.count; ++k) {
+    const int c = s.cell[k];
+    const double w = s.weight[k];
+    add(c + 1, w * half_inv_dx, 0.0);
+    add(c - 1, -w * half_inv_dx, 0.0);
+    if (!grid.is_1d()) {
+      add(c + row, 0.0, w * half_inv_dy);
+      add(c - row, 0.0, -w * half_inv_dy);
+    }
+  }
+  s.gradient_count = n;
 }
 
 }  // namespace coupling

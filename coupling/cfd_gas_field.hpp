@@ -14,9 +14,9 @@ class CfdGasField : public cfddem::GasField {
  public:
   /// alpha_g: the cell field (indexed like the solver's, ghosts filled) the parcels see as
   /// alpha_g; it must outlive this object.
-  CfdGasField(const cfd::GasSolver& solver, Interpolation method,
+  CfdGasField(const cfd::GasSolver& solver, Interpolation method, PressureGradient grad_p,
               const std::vector<double>& alpha_g)
-      : solver_(solver), stencils_(solver, method), alpha_g_(alpha_g) {}
+      : solver_(solver), stencils_(solver, method, grad_p), alpha_g_(alpha_g) {}
   /// Points outside the domain are clamped onto it (a parcel that has just left still sees the
   /// gas at the edge); a point beyond this rank's slab and halo is an error (std::runtime_error).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;

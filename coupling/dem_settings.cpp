@@ -63,8 +63,20 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
       file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell"
           ? Interpolation::cell
           : Interpolation::triangle;
+  // The cell stencil's interpolant is piecewise constant: its gradient is the central one.
+  const bool cell = settings.interpolation == Interpolation::cell;
+  const std::string grad_p =
+      file.get_choice("dem.grad_p", {"interpolant", "central"}, cell ? "central" : "interpolant");
+  if (cell && grad_p == "interpolant")
+    file.fail("dem.grad_p",
+              "'interpolant' needs dem.interpolation = \"triangle\" (the cell stencil's "
+              "interpolant is piecewise constant; it takes 'central')");
+  settings.grad_p = grad_p == "central" ? PressureGradient::central : PressureGradient::interpolant;
   settings.two_way = file.get_bool("dem.two_way", true);
   settings.alpha_g_feedback = file.get_bool("dem.alpha_g_feedback", true);
+  settings.deposit_pressure_gradient =
+      file.get_choice("dem.pressure_gradient_reaction", {"alpha_g_term", "deposited"},
+                      "alpha_g_term") == "deposited";
   settings.alpha_g_min = file.get_double("dem.alpha_g_min", settings.alpha_g_min);
   if (!(settings.alpha_g_min > 0.0 && settings.alpha_g_min < 1.0))
     file.fail("dem.alpha_g_min", "must be in (0, 1)");

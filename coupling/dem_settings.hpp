@@ -12,10 +12,16 @@ namespace coupling {
 struct DemSettings {
   std::string script;  // LIGGGHTS input, path resolved from the case file
   Interpolation interpolation = Interpolation::triangle;
-  bool two_way = true;                           // false: gas -> parcels only
-  bool alpha_g_feedback = true;                  // false: the gas keeps alpha_g = 1 (parcels
-                                                 // exchange momentum/energy only; their models
-                                                 // still see their volume fraction)
+  PressureGradient grad_p = PressureGradient::interpolant;  // cell_stencil.hpp: which budget
+                                                            // the parcels' grad p closes exactly
+  bool two_way = true;                                      // false: gas -> parcels only
+  bool alpha_g_feedback = true;  // false: the gas keeps alpha_g = 1 (parcels
+                                 // exchange momentum/energy only; their models
+                                 // still see their volume fraction)
+  // With alpha_g feedback, what stands in for the reaction of the parcels' pressure-gradient
+  // force: the gas's alpha_g grad p term (the paper's eq. 2), or the force deposited like the
+  // drag, with the share phi grad p of that term taken back out of the gas (docs/coupling.md).
+  bool deposit_pressure_gradient = false;
   double alpha_g_min = 0.36;                     // close-packing floor of alpha_g (alpha_p <= 0.64)
   double particle_interval = 0.0;                // s between particles.csv lines; 0 = every step
   double dump_interval = 0.0;                    // s between LIGGGHTS parcel dumps; 0 = none

@@ -119,6 +119,83 @@ def drag_momentum_with_alpha(build, out):
           f"= {abs(energy) / work:.1e} of the pressure-gradient work (bound 1e-3)")
 
 
+def interphase_pressure_impulse(s, axis):
+    """What the gas loses through its alpha_g grad p term (its momentum source less the drag
+    deposit) and what the parcels received from gas/pressure_gradient."""
+    return (-(s[f"gas_source_momentum_{axis}"] + s[f"exchange_drag_impulse_{axis}"]),
+            s[f"exchange_pressure_gradient_impulse_{axis}"])
+
+
+def pressure_gradient_momentum_central(build, out):
+    """With alpha_g feedback and dem.grad_p = central the parcels' pressure-gradient impulse is the
+    reaction of the gas's alpha_g grad p term (face alpha_g the mean of its two cells): in a
+    periodic box of 2 mm cells, a parcel every 5 mm in a 100 m/s stream, they agree to the time
+    stepping (measured 2.5e-4). With the default `interpolant` they do not (72 % apart), and the
+    curtain's energy closes instead (drag_momentum_with_alpha); through the small curtain
+    `central` closes the momentum to 1e-3 of the exchange."""
+    box = ["grid.nx=20", "grid.ny=10", "dem.variables.spacing=0.005", "dem.variables.pgrad=1",
+           "time.t_end=2e-3", "dem.grad_p=central"]
+    run(build, out, *box)
+    gas, parcels = interphase_pressure_impulse(summary(out), "x")
+    check(abs(parcels) > 1e-4, f"pressure-gradient impulse {parcels:.4e} N s/m")
+    check(abs(gas - parcels) <= 1e-3 * abs(parcels),
+          f"gas alpha_g grad p {gas:.6e} vs parcels {parcels:.6e} N s/m: "
+          f"{abs(gas - parcels) / abs(parcels):.1e} apart (bound 1e-3)")
+    curtain = os.path.join(out, "curtain")
+    run(build, curtain, "dem.grad_p=central", case=SMALL)
+    s = summary(curtain)
+    gas, parcels = interphase_pressure_impulse(s, "x")
+    exchanged = abs(s["exchange_drag_impulse_x"]) + abs(parcels)
+    check(abs(gas - parcels) <= 3e-3 * exchanged,
+          f"curtain: gas alpha_g grad p {gas:.4e} vs parcels {parcels:.4e} N s/m: "
+          f"{abs(gas - parcels) / exchanged:.1e} of the exchange (bound 3e-3)")
+
+
+def gas_loss_beyond_exchange(s, axis):
+    """What the gas's momentum sources removed beyond the drag and pressure-gradient impulses the
+    parcels received (walls and gravity act on the parcels alone, so this is the measure of the
+    coupling, not gas + parcel momentum)."""
+    return -s[f"gas_source_momentum_{axis}"] - (s[f"exchange_drag_impulse_{axis}"]
+                                                + s[f"exchange_pressure_gradient_impulse_{axis}"])
+
+
+def pressure_gradient_deposited(build, out):
+    """dem.pressure_gradient_reaction = deposited: the parcels' pressure-gradient force deposited
+    like the drag, and the share phi grad p of the gas's alpha_g grad p term taken back out face by
+    face, so that momentum and (through -p d(alpha_g)/dt, with the interpolant's grad p) energy
+    both close to the time stepping: in the periodic box of pressure_gradient_momentum_central
+    (measured 6e-5 of the pressure-gradient impulse, 1e-4 of its work) and through the small
+    curtain (1e-3 of the x exchange, 6e-5 of the work)."""
+    box = ["grid.nx=20", "grid.ny=10", "dem.variables.spacing=0.005", "dem.variables.pgrad=1",
+           "time.t_end=2e-3", "dem.pressure_gradient_reaction=deposited"]
+    run(build, out, *box)
+    s = summary(out)
+    for axis in "xy":
+        missing = gas_loss_beyond_exchange(s, axis)
+        pgrad = abs(s[f"exchange_pressure_gradient_impulse_{axis}"])
+        check(abs(missing) <= 1e-3 * pgrad,
+              f"box, {axis}: the gas lost {missing:.3e} N s/m beyond the exchange, "
+              f"{abs(missing) / pgrad:.1e} of the pressure-gradient impulse (bound 1e-3)")
+    work = s["exchange_pressure_gradient_work"]
+    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
+    check(abs(energy) <= 1e-3 * abs(work),
+          f"box: gas energy source + exchanged work {energy:.3e} J/m = "
+          f"{abs(energy) / abs(work):.1e} of the pressure-gradient work (bound 1e-3)")
+    curtain = os.path.join(out, "curtain")
+    run(build, curtain, "dem.pressure_gradient_reaction=deposited", case=SMALL)
+    s = summary(curtain)
+    missing = gas_loss_beyond_exchange(s, "x")
+    exchanged = abs(s["exchange_drag_impulse_x"]) + abs(s["exchange_pressure_gradient_impulse_x"])
+    check(abs(missing) <= 3e-3 * exchanged,
+          f"curtain: the gas lost {missing:.3e} N s/m beyond the exchange, "
+          f"{abs(missing) / exchanged:.1e} of it (bound 3e-3)")
+    work = s["exchange_pressure_gradient_work"]
+    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
+    check(work > 0.0 and abs(energy) <= 1e-3 * work,
+          f"curtain: gas energy source + exchanged work {energy:.3e} J/m = "
+          f"{abs(energy) / work:.1e} of the pressure-gradient work (bound 1e-3)")
+
+
 def heat_exact(build, out):
     """Heat only (gas and parcels at rest): the gas loses exactly the heat the parcels got."""
     run(build, out, "initial.state.u=0.0", "initial.state.T=400.0", "dem.variables.heat=1")
@@ -311,6 +388,10 @@ def bad_inputs(build, out):
         (["dem.variables.parcels=0"], "leaves no parcels (none created, or all deleted)"),
         # `quit` ended the process with exit code 1 and not a word, and no summary.json.
         (["dem.variables.quit=1"], "ended the process without an ERROR (its log's last line: quit)"),
+        (["dem.interpolation=cell", "dem.grad_p=interpolant"],
+         "'interpolant' needs dem.interpolation = \"triangle\""),
+        (["dem.grad_p=upwind"], "dem.grad_p"),
+        (["dem.pressure_gradient_reaction=none"], "dem.pressure_gradient_reaction"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
@@ -433,6 +514,7 @@ def sample_on_update(build, out):
 
 
 CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentum_exact,
+                                  pressure_gradient_momentum_central, pressure_gradient_deposited,
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
                                   bad_inputs, drag_unstable, output_interval_below_dem_step,

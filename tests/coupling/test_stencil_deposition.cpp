@@ -48,12 +48,14 @@ std::pair<double, double> slab_x_range(const cfd::GasSolver& solver) {
 }
 
 // Triangle interpolation of the linear field f on an nx x ny grid at random points of this rank's
-// slab: the weights are a partition of unity, value and gradient exact. A gas of one row (ny = 1,
-// DESIGN: 1-D as ny = 1) is interpolated along x alone, between two cells, with no y-gradient.
-void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned seed, int points) {
+// slab: the weights are a partition of unity, value and gradient (either form) exact. A gas of one
+// row (ny = 1, DESIGN: 1-D as ny = 1) is interpolated along x alone, between two cells, with no
+// y-gradient.
+void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned seed, int points,
+                                         coupling::PressureGradient grad_p) {
   cfd::GasSolver solver(box_config(40, ny), MPI_COMM_WORLD);
   const std::vector<double> field = linear_field_with_ghosts(solver, f);
-  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
   const auto [x_lo, x_hi] = slab_x_range(solver);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
@@ -83,13 +85,47 @@ void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned 
 }
 
 TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
-  expect_triangle_interpolation_exact(20, LinearField{}, 7, 2000);
+  for (auto grad_p : {coupling::PressureGradient::interpolant, coupling::PressureGradient::central})
+    expect_triangle_interpolation_exact(20, LinearField{}, 7, 2000, grad_p);
 }
 
 TEST(CellStencil, OneRowInterpolationIsLinearInX) {
   LinearField f;
   f.b = 0.0;
-  expect_triangle_interpolation_exact(1, f, 3, 500);
+  for (auto grad_p : {coupling::PressureGradient::interpolant, coupling::PressureGradient::central})
+    expect_triangle_interpolation_exact(1, f, 3, 500, grad_p);
+}
+
+// The central form is the stencil weights times each cell's central differences, whatever the
+// field: on a field that is not linear it differs from the interpolant's gradient.
+TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
+  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
+  std::vector<double> field(solver.p().size());
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  for (double& p : field) p = value(random);
+  const coupling::StencilBuilder central(solver, coupling::Interpolation::triangle,
+                                         coupling::PressureGradient::central);
+  const coupling::StencilBuilder interpolant(solver, coupling::Interpolation::triangle);
+  const cfd::Grid& g = solver.grid();
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  const double x = 0.5 * (x_lo + x_hi) + 0.3 * g.dx(), y = 0.1 + 0.2 * g.dy();
+  coupling::CellStencil s, t;
+  ASSERT_TRUE(central.build(x, y, s));
+  ASSERT_TRUE(interpolant.build(x, y, t));
+  const int row = solver.index(0, 1) - solver.index(0, 0);
+  double expect_x = 0.0, expect_y = 0.0;
+  for (int k = 0; k < s.count; ++k) {
+    const int c = s.cell[k];
+    expect_x += s.weight[k] * (field[c + 1] - field[c - 1]) / (2.0 * g.dx());
+    expect_y += s.weight[k] * (field[c + row] - field[c - row]) / (2.0 * g.dy());
+  }
+  double dpdx, dpdy, tx, ty;
+  s.gradient(field.data(), dpdx, dpdy);
+  t.gradient(field.data(), tx, ty);
+  EXPECT_NEAR(dpdx, expect_x, 1e-12 * std::abs(expect_x));
+  EXPECT_NEAR(dpdy, expect_y, 1e-12 * std::abs(expect_y));
+  EXPECT_GT(std::abs(dpdx - tx) + std::abs(dpdy - ty), 1e-3 * (std::abs(tx) + std::abs(ty)));
 }
 
 TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
@@ -114,11 +150,11 @@ TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
 
 // What the parcels see (CfdGasField): rho, u, v, p, grad p and alpha_g interpolated from the
 // cells with the stencil (exact for linear fields, away from the outflow ghosts, which hold the
-// edge cells' values), u_z = grad_z p = 0, T = p/(rho R) of the interpolated rho and p (so the
-// equation of state holds at the parcel), mu and kappa of that T from the air fits, and the gas
-// model's a and c_p there. The sources built from these samples balance whatever they are, so
-// only a check of the samples themselves finds v taken from u, or the gradient's components
-// swapped.
+// edge cells' values; grad p as the weighted central differences of the cells), u_z = grad_z p = 0,
+// T = p/(rho R) of the interpolated rho and p (so the equation of state holds at the parcel), mu
+// and kappa of that T from the air fits, and the gas model's a and c_p there. The sources built
+// from these samples balance whatever they are, so only a check of the samples themselves finds v
+// taken from u, or the gradient's components swapped.
 TEST(CfdGasField, SamplesTheInterpolatedGasState) {
   cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
   const LinearField rho{2.0, 3.0, -4.0}, u{100.0, 200.0, -50.0}, v{-30.0, 40.0, 60.0}, p;
@@ -127,39 +163,44 @@ TEST(CfdGasField, SamplesTheInterpolatedGasState) {
     return cfd::GasPrimitive{rho(x, y), u(x, y), v(x, y), p(x, y)};
   });
   const std::vector<double> alpha_g = linear_field_with_ghosts(solver, alpha);
-  const coupling::CfdGasField field(solver, coupling::Interpolation::triangle, alpha_g);
-  const cfd::Grid& g = solver.grid();
-  const auto [x_lo, x_hi] = slab_x_range(solver);
-  std::mt19937 random(17);
-  std::uniform_real_distribution<double> ux(std::max(x_lo, g.x_min + g.dx()),
-                                            std::min(x_hi, g.x_max - g.dx())),
-      uy(g.y_min + g.dy(), g.y_max - g.dy());
-  constexpr int kPoints = 200;
-  std::vector<double> x(3 * kPoints);
-  for (int n = 0; n < kPoints; ++n) x[3 * n] = ux(random), x[3 * n + 1] = uy(random);
-  std::vector<cfddem::GasAtPoint> out(kPoints);
-  field.sample(kPoints, x.data(), out.data());
-  const auto& gas = std::get<cfd::CaloricallyPerfectGas>(solver.gas());
-  const cfd::AirTransportTable transport;
-  for (int n = 0; n < kPoints; ++n) {
-    const double px = x[3 * n], py = x[3 * n + 1];
-    const cfddem::GasAtPoint& s = out[n];
-    EXPECT_NEAR(s.rho, rho(px, py), 1e-13 * rho.p0) << "at (" << px << ", " << py << ")";
-    EXPECT_NEAR(s.u[0], u(px, py), 1e-12 * u.p0);
-    EXPECT_NEAR(s.u[1], v(px, py), 1e-12 * u.p0);
-    EXPECT_EQ(s.u[2], 0.0);
-    EXPECT_NEAR(s.p, p(px, py), 1e-13 * p.p0);
-    EXPECT_NEAR(s.grad_p[0], p.a, 1e-7 * std::abs(p.a));
-    EXPECT_NEAR(s.grad_p[1], p.b, 1e-7 * std::abs(p.b));
-    EXPECT_EQ(s.grad_p[2], 0.0);
-    EXPECT_NEAR(s.alpha_g, alpha(px, py), 1e-13);
-    const double T = s.p / (s.rho * gas.gas_constant());
-    EXPECT_NEAR(s.T, T, 1e-13 * T);
-    const cfd::AirTransport expected = transport(T);
-    EXPECT_NEAR(s.mu, expected.viscosity, 1e-13 * expected.viscosity);
-    EXPECT_NEAR(s.kappa, expected.thermal_conductivity, 1e-13 * expected.thermal_conductivity);
-    EXPECT_NEAR(s.sound_speed, gas.sound_speed(T), 1e-13 * gas.sound_speed(T));
-    EXPECT_NEAR(s.cp, gas.cp(T), 1e-13 * gas.cp(T));
+  for (auto grad_p :
+       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
+    const coupling::CfdGasField field(solver, coupling::Interpolation::triangle, grad_p, alpha_g);
+    const cfd::Grid& g = solver.grid();
+    const auto [x_lo, x_hi] = slab_x_range(solver);
+    std::mt19937 random(17);
+    // 1.5 cells from the edges: the central differences of the cells around the point then use
+    // no outflow ghost.
+    std::uniform_real_distribution<double> ux(std::max(x_lo, g.x_min + 1.5 * g.dx()),
+                                              std::min(x_hi, g.x_max - 1.5 * g.dx())),
+        uy(g.y_min + 1.5 * g.dy(), g.y_max - 1.5 * g.dy());
+    constexpr int kPoints = 200;
+    std::vector<double> x(3 * kPoints);
+    for (int n = 0; n < kPoints; ++n) x[3 * n] = ux(random), x[3 * n + 1] = uy(random);
+    std::vector<cfddem::GasAtPoint> out(kPoints);
+    field.sample(kPoints, x.data(), out.data());
+    const auto& gas = std::get<cfd::CaloricallyPerfectGas>(solver.gas());
+    const cfd::AirTransportTable transport;
+    for (int n = 0; n < kPoints; ++n) {
+      const double px = x[3 * n], py = x[3 * n + 1];
+      const cfddem::GasAtPoint& s = out[n];
+      EXPECT_NEAR(s.rho, rho(px, py), 1e-13 * rho.p0) << "at (" << px << ", " << py << ")";
+      EXPECT_NEAR(s.u[0], u(px, py), 1e-12 * u.p0);
+      EXPECT_NEAR(s.u[1], v(px, py), 1e-12 * u.p0);
+      EXPECT_EQ(s.u[2], 0.0);
+      EXPECT_NEAR(s.p, p(px, py), 1e-13 * p.p0);
+      EXPECT_NEAR(s.grad_p[0], p.a, 1e-7 * std::abs(p.a));
+      EXPECT_NEAR(s.grad_p[1], p.b, 1e-7 * std::abs(p.b));
+      EXPECT_EQ(s.grad_p[2], 0.0);
+      EXPECT_NEAR(s.alpha_g, alpha(px, py), 1e-13);
+      const double T = s.p / (s.rho * gas.gas_constant());
+      EXPECT_NEAR(s.T, T, 1e-13 * T);
+      const cfd::AirTransport expected = transport(T);
+      EXPECT_NEAR(s.mu, expected.viscosity, 1e-13 * expected.viscosity);
+      EXPECT_NEAR(s.kappa, expected.thermal_conductivity, 1e-13 * expected.thermal_conductivity);
+      EXPECT_NEAR(s.sound_speed, gas.sound_speed(T), 1e-13 * gas.sound_speed(T));
+      EXPECT_NEAR(s.cp, gas.cp(T), 1e-13 * gas.cp(T));
+    }
   }
 }
 
