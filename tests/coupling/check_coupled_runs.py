@@ -353,6 +353,14 @@ def ranks_colliding(build, out):
     compare_ranks(build, out, [], 1e-9, case=os.path.abspath(case))
 
 
+def ranks_pressure_gradient_forms(build, out):
+    """The central gradient (which reads the second ghost layer at slab edges) and the deposited
+    reaction (which reads the ghosts of p and alpha_g): 1 and 2 ranks agree as in
+    ranks_colliding."""
+    compare_ranks(build, out, ["dem.grad_p=central", "dem.pressure_gradient_reaction=deposited"],
+                  1e-9, case=SMALL)
+
+
 def bad_inputs(build, out):
     """Clear messages and a non-zero exit for bad coupled inputs."""
     cases = [
@@ -517,6 +525,7 @@ CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentu
                                   pressure_gradient_momentum_central, pressure_gradient_deposited,
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
+                                  ranks_pressure_gradient_forms,
                                   bad_inputs, drag_unstable, output_interval_below_dem_step,
                                   sample_on_update, substeps_within_cfl)}
 
