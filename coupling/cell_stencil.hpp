@@ -145,11 +145,15 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
 }
 
 // Each stencil cell's central differences, through the ghosts next to it (the first ghost layer's
-// use the second), times its weight; in one row, d/dx only.
+// use the second), times its weight; in one row, d/dx only. A point up to a cell beyond the slab
+// (a parcel LIGGGHTS has not yet migrated) has stencil cells in the outer ghost column, which has
+// no neighbour outward: there the one-sided difference (exact for linear fields too).
 inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
   const cfd::Grid& grid = solver_.grid();
   const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
   const int row = solver_.index(0, 1) - solver_.index(0, 0);
+  const int first_column = solver_.index(-cfd::kGhostLayers, 0) % row,
+            last_column = solver_.index(solver_.slab().nx_local + cfd::kGhostLayers - 1, 0) % row;
   int n = 0;
   auto add = [&](int cell, double d_dx, double d_dy) {
     s.gradient_cell[n] = cell;
@@ -160,8 +164,11 @@ inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
   for (int k = 0; k < s.count; ++k) {
     const int c = s.cell[k];
     const double w = s.weight[k];
-    add(c + 1, w * half_inv_dx, 0.0);
-    add(c - 1, -w * half_inv_dx, 0.0);
+    const int column = c % row;
+    const int right = column == last_column ? c : c + 1, left = column == first_column ? c : c - 1;
+    const double x_weight = (right - left == 2 ? half_inv_dx : 2.0 * half_inv_dx) * w;
+    add(right, x_weight, 0.0);
+    add(left, -x_weight, 0.0);
     if (!grid.is_1d()) {
       add(c + row, 0.0, w * half_inv_dy);
       add(c - row, 0.0, -w * half_inv_dy);

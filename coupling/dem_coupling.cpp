@@ -531,30 +531,10 @@ void DemCoupling::deposit(int substeps) {
         energy[c] = deposits_.power[c] * inv_volume;
         alpha_rate[c] = gas_feels_alpha_g() ? (alpha_g_[c] - alpha_now[c]) / dt_cfd : 0.0;
       }
-    if (settings_.deposit_pressure_gradient && gas_feels_alpha_g()) subtract_phi_grad_p(mx, my);
+    if (settings_.deposit_pressure_gradient && gas_feels_alpha_g())
+      subtract_phi_grad_p(solver_, mx, my);
   }
   timers_.coupling += MPI_Wtime() - t0;
-}
-
-// The share phi grad p of the gas's alpha_g grad p term (= grad p - phi grad p), face by face as
-// that term has it (phi_f = 1 - (alpha_L + alpha_R) / 2), from the state the parcels were given
-// (the start of the gas step): summed over the cells it is sum_faces phi_f (p_R - p_L) A, what the
-// term gives the gas on the parcels' account; with the deposited force in its place the gas loses
-// exactly what the parcels gained, up to the change of p and alpha_g during the gas step.
-void DemCoupling::subtract_phi_grad_p(std::vector<double>& mx, std::vector<double>& my) const {
-  const cfd::Grid& grid = solver_.grid();
-  const double* p = solver_.p().data();
-  const double* alpha = solver_.alpha_g().data();
-  const int row = solver_.index(0, 1) - solver_.index(0, 0);
-  const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
-  // phi_f (p_nb - p_c) over the face between c and its neighbour nb (both directions of a face).
-  auto face = [&](int c, int nb) { return (1.0 - 0.5 * (alpha[c] + alpha[nb])) * (p[nb] - p[c]); };
-  for (int j = 0; j < grid.ny; ++j)
-    for (int i = 0; i < solver_.slab().nx_local; ++i) {
-      const int c = solver_.index(i, j);
-      mx[c] -= (face(c, c + 1) - face(c, c - 1)) * half_inv_dx;
-      if (!grid.is_1d()) my[c] -= (face(c, c + row) - face(c, c - row)) * half_inv_dy;
-    }
 }
 
 const double* DemCoupling::parcel_temperatures() const {

@@ -120,7 +120,6 @@ class DemCoupling {
   bool add_to_deposits(int i, double fx, double fy, double power);
   void compute_alpha_g();
   void alpha_g_from_parcel_volume();
-  void subtract_phi_grad_p(std::vector<double>& mx, std::vector<double>& my) const;
   void record_initial_heights();
   /// Per-parcel columns of the snapshot and statistics (per real particle).
   struct ParcelRow {

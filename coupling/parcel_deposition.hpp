@@ -23,4 +23,11 @@ struct CellDeposits {
   void fold(const cfd::GasSolver& solver);
 };
 
+/// With dem.pressure_gradient_reaction = deposited: subtracts from the per-volume momentum
+/// sources mx, my (owned cells) the share phi grad p of the gas's alpha_g grad p term, face by
+/// face as that term has it, phi_f = 1 - (alpha_L + alpha_R) / 2, from the solver's p and alpha_g
+/// (ghosts filled).
+void subtract_phi_grad_p(const cfd::GasSolver& solver, std::vector<double>& mx,
+                         std::vector<double>& my);
+
 }  // namespace coupling

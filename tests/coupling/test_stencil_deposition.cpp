@@ -96,6 +96,31 @@ TEST(CellStencil, OneRowInterpolationIsLinearInX) {
     expect_triangle_interpolation_exact(1, f, 3, 500, grad_p);
 }
 
+// Up to a cell beyond the slab edge (a parcel not yet migrated), both forms stay exact for a
+// linear field: the central form's outer ghost column takes the one-sided difference (it used to
+// read a cell of the next row there).
+TEST(CellStencil, GradientExactUpToACellBeyondTheSlab) {
+  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const cfd::Grid& g = solver.grid();
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  for (auto grad_p :
+       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
+    const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
+    for (double beyond : {0.1, 0.49, 0.51, 0.75, 0.99}) {
+      for (double x : {x_lo - beyond * g.dx(), x_hi + beyond * g.dx()}) {
+        coupling::CellStencil stencil;
+        ASSERT_TRUE(builder.build(x, 0.1 + 0.3 * g.dy(), stencil));
+        double dpdx, dpdy;
+        stencil.gradient(field.data(), dpdx, dpdy);
+        EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a)) << "x = " << x;
+        EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b)) << "x = " << x;
+      }
+    }
+  }
+}
+
 // The central form is the stencil weights times each cell's central differences, whatever the
 // field: on a field that is not linear it differs from the interpolant's gradient.
 TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
@@ -202,6 +227,51 @@ TEST(CfdGasField, SamplesTheInterpolatedGasState) {
       EXPECT_NEAR(s.cp, gas.cp(T), 1e-13 * gas.cp(T));
     }
   }
+}
+
+// The share phi grad p taken out of the gas with dem.pressure_gradient_reaction = deposited is,
+// in each cell, the faces' phi_f = 1 - (alpha_L + alpha_R)/2 times half the pressure difference
+// across them, over h: on rough p and alpha_g fields that is not what phi of the cell alone would
+// give (a mutant with phi_c kept every run's totals), and summed over a periodic box it is the
+// sum over the faces of phi_f (p_R - p_L) / h.
+TEST(PhiGradP, FaceByFaceAsTheAlphaTermHasIt) {
+  cfd::GasSolverConfig config = box_config(16, 8);
+  for (auto& bc : config.boundary) bc.type = cfd::BoundaryType::periodic;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  // Rough but smooth-free fields: a different value in every cell.
+  auto rough = [](double x, double y) { return std::sin(1e3 * x + 37.0 * std::cos(2e3 * y)); };
+  solver.set_alpha_g([&](double x, double y) { return 0.7 + 0.2 * rough(y, x); });
+  solver.set_state([&](double x, double y) {
+    return cfd::GasPrimitive{1.2, 0.0, 0.0, 1.0e5 * (1.0 + 0.1 * rough(x, y))};
+  });
+  std::vector<double> mx(solver.p().size(), 0.0), my(solver.p().size(), 0.0);
+  coupling::subtract_phi_grad_p(solver, mx, my);
+  const std::vector<double>& p = solver.p();
+  const std::vector<double>& alpha = solver.alpha_g();
+  const cfd::Grid& g = solver.grid();
+  auto phi_face = [&](int a, int b) { return 1.0 - 0.5 * (alpha[a] + alpha[b]); };
+  double sum_x = 0.0, faces_x = 0.0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i) {
+      const int c = solver.index(i, j), e = solver.index(i + 1, j), w = solver.index(i - 1, j),
+                n = solver.index(i, j + 1), s = solver.index(i, j - 1);
+      const double expect_x =
+          -(phi_face(c, e) * (p[e] - p[c]) + phi_face(w, c) * (p[c] - p[w])) / (2.0 * g.dx());
+      const double expect_y =
+          -(phi_face(c, n) * (p[n] - p[c]) + phi_face(s, c) * (p[c] - p[s])) / (2.0 * g.dy());
+      EXPECT_NEAR(mx[c], expect_x, 1e-9 * std::abs(1e5 / g.dx()));
+      EXPECT_NEAR(my[c], expect_y, 1e-9 * std::abs(1e5 / g.dy()));
+      // What phi of the cell alone would give differs on these fields.
+      const double cell_alone = -(1.0 - alpha[c]) * (p[e] - p[w]) / (2.0 * g.dx());
+      if (i == 3 && j == 3) {
+        EXPECT_GT(std::abs(mx[c] - cell_alone), 1e-3 * std::abs(cell_alone));
+      }
+      sum_x += mx[c];
+      faces_x -= phi_face(c, e) * (p[e] - p[c]) / g.dx();
+    }
+  MPI_Allreduce(MPI_IN_PLACE, &sum_x, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &faces_x, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_NEAR(sum_x, faces_x, 1e-9 * std::abs(faces_x));
 }
 
 // Deposits random parcels (some next to walls and slab edges) and checks that the folded cell
