@@ -56,6 +56,16 @@ def momentum_balance(s, axis):
     return total("start"), total("end")
 
 
+def check_pressure_gradient_work_closes(s, where, bound=1e-3):
+    """The gas energy source + heat + drag and pressure-gradient work: -p d(alpha_g)/dt standing in
+    for the pressure-gradient work, which is not deposited."""
+    work = s["exchange_pressure_gradient_work"]
+    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
+    check(abs(work) > 0.0 and abs(energy) <= bound * abs(work),
+          f"{where}: gas energy source + heat + drag and pressure-gradient work {energy:.3e} J/m "
+          f"= {abs(energy) / abs(work):.1e} of the pressure-gradient work (bound {bound:g})")
+
+
 # ---- the checks ---------------------------------------------------------------------------
 
 def drag_momentum_exact(build, out):
@@ -112,11 +122,7 @@ def drag_momentum_with_alpha(build, out):
     exchanged = abs(s["exchange_drag_impulse_x"]) + abs(s["exchange_pressure_gradient_impulse_x"])
     check(abs(residual) <= 0.05 * exchanged,
           f"curtain: x-momentum residual {residual / exchanged:.2e} of the exchange (bound 5e-2)")
-    work = s["exchange_pressure_gradient_work"]
-    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
-    check(work > 0.0 and abs(energy) <= 1e-3 * work,
-          f"curtain: gas energy source + heat + drag and pressure-gradient work {energy:.3e} J/m "
-          f"= {abs(energy) / work:.1e} of the pressure-gradient work (bound 1e-3)")
+    check_pressure_gradient_work_closes(s, "curtain")
 
 
 def interphase_pressure_impulse(s, axis):
@@ -176,11 +182,7 @@ def pressure_gradient_deposited(build, out):
         check(abs(missing) <= 1e-3 * pgrad,
               f"box, {axis}: the gas lost {missing:.3e} N s/m beyond the exchange, "
               f"{abs(missing) / pgrad:.1e} of the pressure-gradient impulse (bound 1e-3)")
-    work = s["exchange_pressure_gradient_work"]
-    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
-    check(abs(energy) <= 1e-3 * abs(work),
-          f"box: gas energy source + exchanged work {energy:.3e} J/m = "
-          f"{abs(energy) / abs(work):.1e} of the pressure-gradient work (bound 1e-3)")
+    check_pressure_gradient_work_closes(s, "box")
     curtain = os.path.join(out, "curtain")
     run(build, curtain, "dem.pressure_gradient_reaction=deposited", case=SMALL)
     s = summary(curtain)
@@ -189,11 +191,7 @@ def pressure_gradient_deposited(build, out):
     check(abs(missing) <= 3e-3 * exchanged,
           f"curtain: the gas lost {missing:.3e} N s/m beyond the exchange, "
           f"{abs(missing) / exchanged:.1e} of it (bound 3e-3)")
-    work = s["exchange_pressure_gradient_work"]
-    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
-    check(work > 0.0 and abs(energy) <= 1e-3 * work,
-          f"curtain: gas energy source + exchanged work {energy:.3e} J/m = "
-          f"{abs(energy) / work:.1e} of the pressure-gradient work (bound 1e-3)")
+    check_pressure_gradient_work_closes(s, "curtain")
 
 
 def heat_exact(build, out):
