@@ -406,7 +406,8 @@ def energy_budget(run, nz):
             "kinetic_energy_in_left_boundary_J_per_m": "summary.json "
                 "kinetic_energy_flux_in_left_boundary: mass through x_min since t_impact times "
                 "|u_inflow|^2/2, J per metre of depth (reference-free; the paper's 7238 kW/m "
-                "matches this rate, 1/2 rho u^3 H)",
+                "is within 0.6 % of this rate, 1/2 rho u^3 H, and within 0.15 % of a tenth of "
+                "the total enthalpy flux rho u (c_p T + u^2/2) H; docs/validation/shock_curtain.md)",
             "exchange_heat_J_per_m": "summary.json exchange_heat: heat the gas gave to the "
                 "particles, sum over parcels of n_z Q dt, from t_impact to t_end (exchange_heat_after_impact), J/m",
             "exchange_drag_work_J_per_m": "summary.json exchange_drag_work_after_impact: sum n_z F_drag . u_p dt"
@@ -414,8 +415,8 @@ def energy_budget(run, nz):
             "exchange_pressure_gradient_work_J_per_m": "summary.json "
                 "exchange_pressure_gradient_work_after_impact: sum n_z F_pgrad . u_p dt from t_impact, J/m",
             "fraction_*_of_total": "exchange / energy_in_left_boundary",
-            "fraction_*_of_kinetic": "exchange / kinetic energy in (the paper's 12 % is heat rate "
-                                     "over this rate)",
+            "fraction_*_of_kinetic": "exchange / kinetic energy in (the paper's 12 % read, with "
+                                     "DESIGN.md section 4, as heat rate over this rate)",
             "mean_rate_*_W_per_m": "value / (t_end - t_impact)",
             "heat_from_particles_csv_J_per_m": "cross-check: integral over time (t >= t_impact) of "
                 "n * n_z * heat_mean from particles.csv (n = parcels, n_z from --nz)",
