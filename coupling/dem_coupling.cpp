@@ -203,8 +203,10 @@ void DemCoupling::find_fixes() {
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "': more than one gas/field/external fix (the coupling has one gas)");
   // With alpha_g in the gas equations the gas already feels -alpha_g grad p, the rest of -grad p
-  // being the parcels' -V_p grad p: without the fix that share is lost (docs/coupling.md).
-  if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback)
+  // being the parcels' -V_p grad p: without the fix that share is lost (docs/coupling.md). With
+  // the reaction deposited the share is taken back out of the gas, which then feels grad p whole.
+  if (pressure_gradient_ == nullptr && settings_.two_way && settings_.alpha_g_feedback &&
+      !settings_.deposit_pressure_gradient)
     warn("LIGGGHTS script '" + settings_.script +
          "' has no gas/pressure_gradient fix while dem.alpha_g_feedback = true: the gas feels "
          "alpha_g grad p, the parcels not their share V_p grad p, so gas + parcel momentum is not "

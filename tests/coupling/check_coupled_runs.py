@@ -183,6 +183,19 @@ def pressure_gradient_deposited(build, out):
               f"box, {axis}: the gas lost {missing:.3e} N s/m beyond the exchange, "
               f"{abs(missing) / pgrad:.1e} of the pressure-gradient impulse (bound 1e-3)")
     check_pressure_gradient_work_closes(s, "box")
+    # Without the pressure-gradient fix the share taken out leaves the gas feeling grad p whole:
+    # momentum closes (measured 2e-6 of the drag exchange, against 4.2e-4 with the alpha_g term)
+    # and the run is not warned about the missing fix.
+    bare = os.path.join(out, "no_pressure_gradient_fix")
+    result = run(build, bare, "dem.pressure_gradient_reaction=deposited")
+    s = summary(bare)
+    start, end = momentum_balance(s, "x")
+    drag = abs(s["exchange_drag_impulse_x"])
+    check(abs(end - start) <= 2e-5 * drag,
+          f"box without gas/pressure_gradient: momentum change {abs(end - start) / drag:.1e} of the "
+          f"drag exchange (bound 2e-5)")
+    check("no gas/pressure_gradient fix" not in result.stderr,
+          "box without gas/pressure_gradient: no warning of a missing share")
     curtain = os.path.join(out, "curtain")
     run(build, curtain, "dem.pressure_gradient_reaction=deposited", case=SMALL)
     s = summary(curtain)
