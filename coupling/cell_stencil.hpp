@@ -11,9 +11,9 @@
 // gas's alpha_g grad p and -p d(alpha_g)/dt terms, can be exact for one of the two
 // (docs/coupling.md):
 //   interpolant (default, triangle only): the gradient of the triangle's linear interpolant. The
-//       gas's -p_c d(alpha_c)/dt, with alpha_c from these weights, is then exactly the work
-//       sum n_z F.u_p; the momentum only to discretisation level (up to 8 % of the exchanged
-//       momentum with 2 mm cells, docs/validation/shock_curtain.md).
+//       gas's -p_c d(alpha_c)/dt, with alpha_c from these weights, is then the work sum n_z F.u_p
+//       (up to the time stepping and the alpha_g floor); the momentum only to discretisation
+//       level (8 % of the exchanged momentum with 2 mm cells, docs/validation/shock_curtain.md).
 //   central: the weighted sum of the stencil cells' central differences (p_{i+1} - p_{i-1}) / 2h.
 //       The gas's alpha_g grad p term takes face values alpha_f = (alpha_L + alpha_R) / 2, so the
 //       momentum it removes is sum_faces phi_f (p_R - p_L) A, which is what the parcels receive
@@ -36,7 +36,7 @@ enum class Interpolation { triangle, cell };
 enum class PressureGradient { interpolant, central };
 
 /// Up to three cells with weights (summing to 1) for values, and up to twelve with weights for the
-/// gradient (d/dx, d/dy): the weighted central differences of those cells.
+/// gradient (d/dx, d/dy): the interpolant's, or the weighted central differences of those cells.
 struct CellStencil {
   int count = 0;
   std::array<int, 3> cell{};

@@ -12,12 +12,12 @@ namespace coupling {
 struct DemSettings {
   std::string script;  // LIGGGHTS input, path resolved from the case file
   Interpolation interpolation = Interpolation::triangle;
-  PressureGradient grad_p = PressureGradient::interpolant;  // cell_stencil.hpp: which budget
-                                                            // the parcels' grad p closes exactly
-  bool two_way = true;                                      // false: gas -> parcels only
-  bool alpha_g_feedback = true;  // false: the gas keeps alpha_g = 1 (parcels
-                                 // exchange momentum/energy only; their models
-                                 // still see their volume fraction)
+  // The parcels' grad p (cell_stencil.hpp): which of momentum and work it closes exactly.
+  PressureGradient grad_p = PressureGradient::interpolant;
+  bool two_way = true;  // false: gas -> parcels only
+  // false: the gas keeps alpha_g = 1 (parcels exchange momentum/energy only; their models still
+  // see their volume fraction)
+  bool alpha_g_feedback = true;
   // With alpha_g feedback, what stands in for the reaction of the parcels' pressure-gradient
   // force: the gas's alpha_g grad p term (the paper's eq. 2), or the force deposited like the
   // drag, with the share phi grad p of that term taken back out of the gas (docs/coupling.md).
