@@ -12,10 +12,10 @@ import json
 import os
 import re
 import resource
-import shutil
 import subprocess
 import sys
 
+from cfddem_run import fresh_directory, on_ranks, run_with_limit
 from verdict import verdict
 
 TIMEOUT_SECONDS = 60
@@ -347,8 +347,7 @@ def main():
     parser.add_argument("--mpiexec", required=True)
     parser.add_argument("--workdir", required=True)
     args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
+    fresh_directory(args.workdir)
 
     def directory_of(number, name):
         return os.path.join(args.workdir, f"{number:02d}_" + re.sub(r"[^A-Za-z0-9]+", "_", name).strip("_"))
@@ -362,12 +361,8 @@ def main():
         command = [args.cfddem] + [a.replace(CASE, case_path) for a in arguments]
         if arguments == [CASE]:
             command += ["--out", os.path.join(directory, "out")]
-        if ranks > 1:
-            command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
-        try:
-            result = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS,
-                                    cwd=directory)
-        except subprocess.TimeoutExpired:
+        result = run_with_limit(on_ranks(command, ranks, args.mpiexec), TIMEOUT_SECONDS, directory)
+        if result is None:
             return None, f"(no exit within {TIMEOUT_SECONDS} s: hang)"
         return result.returncode, result.stdout + result.stderr
 

@@ -17,10 +17,9 @@ import json
 import math
 import os
 import re
-import shutil
-import subprocess
 import sys
 
+from cfddem_run import fresh_directory, run_to_success
 from verdict import verdict
 
 TIMEOUT_SECONDS = 120
@@ -57,8 +56,7 @@ def main():
     parser.add_argument("--case", required=True)
     parser.add_argument("--workdir", required=True)
     args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
+    fresh_directory(args.workdir)
     out_dir = os.path.join(args.workdir, "run")
     command = [args.cfddem, args.case, "--out", out_dir,
                "--set", "initial.left.u=-2.0", "--set", "initial.right.u=2.0",
@@ -67,13 +65,7 @@ def main():
                "--set", f"output.probe_interval={PROBE_INTERVAL}",
                "--set", "output.row_history_y=0.005",
                "--set", f"output.row_history_interval={ROW_INTERVAL}"]
-    print("running:", " ".join(command), flush=True)
-    try:
-        result = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS)
-    except subprocess.TimeoutExpired:
-        sys.exit(f"FAIL: no exit within {TIMEOUT_SECONDS} s (hang?)")
-    if result.returncode != 0:
-        sys.exit(f"FAIL: exit code {result.returncode}\n{result.stdout}{result.stderr}")
+    run_to_success(command, TIMEOUT_SECONDS, "the run")
 
     failures = []
     with open(os.path.join(out_dir, "summary.json")) as f:

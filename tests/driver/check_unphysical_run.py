@@ -15,10 +15,9 @@ usage: check_unphysical_run.py --cfddem EXE --mpiexec MPIEXEC --case CASE.toml -
 import argparse
 import json
 import os
-import shutil
-import subprocess
 import sys
 
+from cfddem_run import fresh_directory, on_ranks, run_with_limit
 from verdict import verdict
 
 TIMEOUT_SECONDS = 120
@@ -32,20 +31,17 @@ def main():
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--ranks", type=int, default=1)
     args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
+    fresh_directory(args.workdir)
 
     def run(out_dir, speed):
         command = [args.cfddem, args.case, "--out", out_dir, "--set", f"initial.left.u=-{speed}",
                    "--set", f"initial.right.u={speed}"]
-        if args.ranks > 1:
-            command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np",
-                       str(args.ranks)] + command
+        command = on_ranks(command, args.ranks, args.mpiexec)
         print("running:", " ".join(command), flush=True)
-        try:
-            return subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS)
-        except subprocess.TimeoutExpired:
+        result = run_with_limit(command, TIMEOUT_SECONDS)
+        if result is None:
             sys.exit(f"FAIL: no exit within {TIMEOUT_SECONDS} s (hang?)")
+        return result
 
     failures = []
     control = run(os.path.join(args.workdir, "no_vacuum"), 2.0)

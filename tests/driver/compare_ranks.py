@@ -20,10 +20,9 @@ usage: compare_ranks.py --cfddem EXE --mpiexec MPIEXEC --case CASE.toml --workdi
 import argparse
 import json
 import os
-import shutil
-import subprocess
 import sys
 
+from cfddem_run import fresh_directory, on_ranks, run_to_success
 from verdict import verdict
 
 TIMEOUT_SECONDS = 300
@@ -33,15 +32,7 @@ def run(args, ranks, out_dir):
     command = [args.cfddem, args.case, "--out", out_dir]
     for assignment in args.set or []:
         command += ["--set", assignment]
-    if ranks > 1:
-        command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + command
-    print("running:", " ".join(command), flush=True)
-    try:
-        result = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS)
-    except subprocess.TimeoutExpired:
-        sys.exit(f"FAIL: {ranks} rank(s) did not finish within {TIMEOUT_SECONDS} s (hang?)")
-    if result.returncode != 0:
-        sys.exit(f"FAIL: {ranks} rank(s) exited with {result.returncode}\n{result.stdout}\n{result.stderr}")
+    run_to_success(on_ranks(command, ranks, args.mpiexec), TIMEOUT_SECONDS, f"{ranks} rank(s)")
 
 
 def read_csv(path):
@@ -73,8 +64,7 @@ def main():
     parser.add_argument("--bitwise", action="store_true")
     args = parser.parse_args()
 
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
+    fresh_directory(args.workdir)
     outputs = {}
     for ranks in args.ranks:
         out_dir = os.path.join(args.workdir, f"ranks_{ranks}")
