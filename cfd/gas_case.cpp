@@ -20,7 +20,10 @@ double PorosityBox::alpha_at(double x, double y) const {
     return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) *
            (1.0 + std::tanh((hi - s) / edge_width));
   };
-  return 1.0 - (1.0 - alpha_g) * inside(x, x_min, x_max) * inside(y, y_min, y_max);
+  // alpha_g s + (1 - s), not 1 - (1 - alpha_g) s: inside the box (s = 1) exactly alpha_g, also
+  // for an alpha_g below the round-off of 1.
+  const double s = inside(x, x_min, x_max) * inside(y, y_min, y_max);
+  return alpha_g * s + (1.0 - s);
 }
 
 double GasCase::alpha_g_at(double x, double y) const {
@@ -77,6 +80,16 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
   const double T = has_T ? file.get_positive(key + ".T") : 0.0;
   state.rho = has_rho ? rho : p / (R * T);
   state.p = has_p ? p : rho * R * T;
+  // The third of rho, p and T follows from the two given; it may still over- or underflow.
+  const auto derived = [&](const char* name, double value) {
+    if (!(value > 0.0 && std::isfinite(value)))
+      file.fail(key, std::string("the ") + name + " the state's other two values give, " +
+                         (std::ostringstream() << value).str() +
+                         ", is not a finite positive number");
+  };
+  if (!has_rho) derived("rho = p / (R T)", state.rho);
+  if (!has_p) derived("p = rho R T", state.p);
+  if (!has_T) derived("T = p / (rho R)", state.p / (state.rho * R));
   check_temperature_range(file, key, gas, "the state's", has_T ? T : state.p / (state.rho * R));
   state.u = file.get_double(key + ".u", 0.0);
   state.v = file.get_double(key + ".v", 0.0);
@@ -234,11 +247,22 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
     const GasPrimitive left = read_gas_state(file, "initial.left", gas);
     const GasPrimitive right = read_gas_state(file, "initial.right", gas);
     const double x_split = file.get_double("initial.x_split");
+    // Outside the domain one of the two states is in no cell: not a Riemann problem.
+    if (!(x_split > grid.x_min && x_split < grid.x_max))
+      file.fail("initial.x_split", "lies outside the domain (grid.x_min, grid.x_max) = (" +
+                                       (std::ostringstream() << grid.x_min).str() + ", " +
+                                       (std::ostringstream() << grid.x_max).str() + ")");
     return [=](double x, double) { return x < x_split ? left : right; };
   }
   // A shock moving towards +x through gas at rest: post-shock state behind it (x < x_shock).
   const double mach = read_mach(file, "initial.mach");
   const double x_shock = file.get_double("initial.x_shock");
+  // Outside the domain the shock is in no cell, and t_impact, measured from x_shock, would be
+  // that of a shock the run does not have.
+  if (!(x_shock >= grid.x_min && x_shock <= grid.x_max))
+    file.fail("initial.x_shock", "lies outside the domain [grid.x_min, grid.x_max] = [" +
+                                     (std::ostringstream() << grid.x_min).str() + ", " +
+                                     (std::ostringstream() << grid.x_max).str() + "]");
   const GasPrimitive ambient = read_gas_state(file, "initial.ambient", gas);
   if (ambient.u != 0.0 || ambient.v != 0.0)
     file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
@@ -272,6 +296,13 @@ GasCase read_gas_case(const CaseFile& file) {
   config.numerics = read_numerics(file, gas_case.warnings);
   for (int side = 0; side < 4; ++side)
     config.boundary[side] = read_boundary(file, side, config.gas);
+  // A single row has no y faces (GasSolver skips them): an inflow there would be ignored.
+  if (config.grid.is_1d())
+    for (int side : {kYMin, kYMax})
+      if (config.boundary[side].type == BoundaryType::inflow)
+        file.fail(std::string("boundary.") + side_name(side) + ".type",
+                  "a 1-D run (grid.ny = 1) has no flux through its y sides: an inflow there "
+                  "would be ignored");
   for (int axis = 0; axis < 2; ++axis)
     if ((config.boundary[2 * axis].type == BoundaryType::periodic) !=
         (config.boundary[2 * axis + 1].type == BoundaryType::periodic))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "cfd/collective.hpp"
 #include "cfd/flux/face_state.hpp"
@@ -225,7 +226,7 @@ void GasSolver::update_primitives(double stage_time) {
   const Grid& grid = config_.grid;
   const int nxl = slab_.nx_local;
   const double since_start = stage_time - step_start_time_;
-  std::string failure;
+  std::string failure, out_of_range;
   std::visit(
       [&](const auto& gas) {
         const double R = gas.gas_constant();
@@ -270,6 +271,9 @@ void GasSolver::update_primitives(double stage_time) {
           for (int c = row; c < row + nxl; ++c)
             unphysical += !physical_state(rho[c], u[c], v[c], p[c]);
           if (unphysical > 0 && failure.empty()) failure = describe_unphysical_row(j, stage_time);
+          if constexpr (std::is_same_v<std::decay_t<decltype(gas)>, ThermallyPerfectAir>)
+            if (!temperature_range_warned_ && out_of_range.empty())
+              out_of_range = describe_temperature_out_of_range(j, stage_time);
         }
       },
       config_.gas);
@@ -278,8 +282,42 @@ void GasSolver::update_primitives(double stage_time) {
   run_collectively<UnphysicalState>(comm_, [&] {
     if (!failure.empty()) throw std::runtime_error(failure);
   });
+  if (std::holds_alternative<ThermallyPerfectAir>(config_.gas) && !temperature_range_warned_) {
+    // The lowest rank's cell, on every rank; then no more checks this run.
+    try {
+      run_collectively(comm_, [&] {
+        if (!out_of_range.empty()) throw std::runtime_error(out_of_range);
+      });
+    } catch (const std::runtime_error& warning) {
+      warnings_.emplace_back(warning.what());
+      temperature_range_warned_ = true;
+    }
+  }
   exchange_halos({&rho_, &u_, &v_, &p_, &alpha_g_});
   fill_physical_boundaries();
+}
+
+std::string GasSolver::describe_temperature_out_of_range(int j, double stage_time) const {
+  constexpr double T_min = ThermallyPerfectAir::kMinFittedTemperature;
+  constexpr double T_max = ThermallyPerfectAir::kMaxFittedTemperature;
+  const int row = index(0, j);
+  int outside = 0;
+#pragma omp simd reduction(+ : outside)
+  for (int c = row; c < row + slab_.nx_local; ++c) outside += !(T_[c] >= T_min && T_[c] <= T_max);
+  if (outside == 0) return {};
+  for (int i = 0; i < slab_.nx_local; ++i) {
+    const double T = T_[index(i, j)];
+    if (T >= T_min && T <= T_max) continue;
+    std::ostringstream message;
+    message << "at t = " << stage_time << " s the gas in cell (i = " << slab_.i_begin + i
+            << ", j = " << j << ") at x = " << config_.grid.x_centre(slab_.i_begin + i)
+            << " m, y = " << config_.grid.y_centre(j) << " m has T = " << T
+            << " K, outside thermally perfect air's range " << T_min << "-" << T_max
+            << " K: its NASA-7 polynomials are extrapolated there (first such cell; not "
+               "reported again)";
+    return message.str();
+  }
+  return {};
 }
 
 std::string GasSolver::describe_unphysical_row(int j, double stage_time) const {

@@ -172,6 +172,9 @@ class GasSolver {
   ConservedTotals source_integral() const;
   const GasTimers& timers() const { return timers_; }
   const GasModel& gas() const { return config_.gas; }
+  /// What the run should be told but need not stop for, in the order found (the same on every
+  /// rank): thermally perfect air leaving its fitted range, once per run, with time and cell.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   using ResidualKernel = void (GasSolver::*)();
@@ -182,6 +185,9 @@ class GasSolver {
   void update_primitives(double stage_time);
   // The message naming the first unphysical cell of local row j.
   std::string describe_unphysical_row(int j, double stage_time) const;
+  // The message naming the first cell of local row j outside thermally perfect air's range
+  // (empty if none).
+  std::string describe_temperature_out_of_range(int j, double stage_time) const;
   // Sends the owned columns next to each slab edge of `fields` to the neighbours' ghost columns.
   void exchange_halos(std::initializer_list<std::vector<double>*> fields);
   enum class Component { u, v };  // the velocity component normal to a boundary
@@ -198,6 +204,8 @@ class GasSolver {
   int row_stride_ = 0, cells_with_ghosts_ = 0;
   double time_ = 0.0, step_start_time_ = 0.0;
   bool state_set_ = false;  // set_state was called: alpha_g is fixed but through alpha_g_rate
+  std::vector<std::string> warnings_;
+  bool temperature_range_warned_ = false;
   long steps_ = 0;
   ResidualKernel kernel_;
 

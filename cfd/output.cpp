@@ -1,8 +1,12 @@
 #include "cfd/output.hpp"
 
 #include <hdf5.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -29,11 +33,47 @@ std::FILE* open_on_root(const GasSolver& solver, const std::string& path) {
   return file;
 }
 
+// HDF5 (1.10) crashes when it is closed after a file whose own close failed, as on a full disk
+// or beyond the file-size limit (`ulimit -f`): a snapshot that cannot fit is refused before
+// HDF5 creates it. `bytes` is its size with a margin for HDF5's metadata.
+void require_room_for(const std::string& path, const std::string& directory, double bytes) {
+  struct statvfs disk {};
+  if (statvfs(directory.c_str(), &disk) == 0) {
+    const double free_bytes =
+        static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize);
+    if (free_bytes < bytes)
+      throw std::runtime_error(path + ": cannot write: it needs " + std::to_string(bytes / 1e6) +
+                               " MB and the disk has " + std::to_string(free_bytes / 1e6) +
+                               " MB free");
+  }
+  struct rlimit limit {};
+  if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      static_cast<double>(limit.rlim_cur) < bytes)
+    throw std::runtime_error(path + ": cannot write: it needs " + std::to_string(bytes / 1e6) +
+                             " MB, beyond the file-size limit (ulimit -f) of " +
+                             std::to_string(static_cast<double>(limit.rlim_cur) / 1e6) + " MB");
+}
+
+std::runtime_error write_error(const std::string& path) {
+  return std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
+}
+
 }  // namespace
+
+void flush_or_throw(std::FILE* file, const std::string& path) {
+  if (std::fflush(file) != 0 || std::ferror(file)) throw write_error(path);
+}
+
+void close_or_throw(std::FILE* file, const std::string& path) {
+  const bool failed = std::ferror(file) != 0;
+  if (std::fclose(file) != 0 || failed) throw write_error(path);
+}
+
+void release_output_library() { H5close(); }
 
 ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
                              const std::string& path)
-    : probes_(std::move(probes)) {
+    : probes_(std::move(probes)), path_(path) {
   const Grid& grid = solver.grid();
   for (const auto& probe : probes_) {
     if (probe.x < grid.x_min || probe.x > grid.x_max || probe.y < grid.y_min ||
@@ -47,13 +87,15 @@ ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
   }
   values_.resize(6 * probes_.size());
   file_ = open_on_root(solver, path);
-  if (file_ != nullptr) {
+  run_collectively(solver.comm(), [&] {
+    if (file_ == nullptr) return;
     std::fprintf(file_, "t");
     for (const auto& probe : probes_)
       for (const char* field : {"p", "T", "u", "v", "rho", "alpha_g"})
         std::fprintf(file_, ",%s_%s", probe.name.c_str(), field);
     std::fprintf(file_, "\n");
-  }
+    flush_or_throw(file_, path_);
+  });
 }
 
 ProbeRecorder::~ProbeRecorder() {
@@ -70,11 +112,13 @@ void ProbeRecorder::record(const GasSolver& solver) {
   // Exactly one rank owns each probe, so a sum gathers them.
   MPI_Reduce(solver.rank() == 0 ? MPI_IN_PLACE : values_.data(), values_.data(),
              static_cast<int>(values_.size()), MPI_DOUBLE, MPI_SUM, 0, solver.comm());
-  if (file_ == nullptr) return;
-  std::fprintf(file_, "%.10e", solver.time());
-  for (double value : values_) std::fprintf(file_, ",%.10e", value);
-  std::fprintf(file_, "\n");
-  std::fflush(file_);
+  run_collectively(solver.comm(), [&] {
+    if (file_ == nullptr) return;
+    std::fprintf(file_, "%.10e", solver.time());
+    for (double value : values_) std::fprintf(file_, ",%.10e", value);
+    std::fprintf(file_, "\n");
+    flush_or_throw(file_, path_);
+  });
 }
 
 namespace {
@@ -100,17 +144,20 @@ std::vector<double> gather_row(const GasSolver& solver, int columns, Fill fill) 
 
 }  // namespace
 
-RowHistory::RowHistory(const GasSolver& solver, double y, const std::string& path) {
+RowHistory::RowHistory(const GasSolver& solver, double y, const std::string& path) : path_(path) {
   const Grid& grid = solver.grid();
   if (y < grid.y_min || y > grid.y_max)
     throw std::invalid_argument("output.row_history_y = " + std::to_string(y) +
                                 " lies outside the domain");
   row_ = std::min(grid.ny - 1, static_cast<int>((y - grid.y_min) / grid.dy()));
   file_ = open_on_root(solver, path);
-  if (file_ == nullptr) return;
-  std::fprintf(file_, "x");
-  for (int i = 0; i < grid.nx; ++i) std::fprintf(file_, ",%.8e", grid.x_centre(i));
-  std::fprintf(file_, "\n");
+  run_collectively(solver.comm(), [&] {
+    if (file_ == nullptr) return;
+    std::fprintf(file_, "x");
+    for (int i = 0; i < grid.nx; ++i) std::fprintf(file_, ",%.8e", grid.x_centre(i));
+    std::fprintf(file_, "\n");
+    flush_or_throw(file_, path_);
+  });
 }
 
 RowHistory::~RowHistory() {
@@ -120,11 +167,13 @@ RowHistory::~RowHistory() {
 void RowHistory::record(const GasSolver& solver) {
   const std::vector<double> p = gather_row(
       solver, 1, [&](int i, double* out) { out[0] = solver.p()[solver.index(i, row_)]; });
-  if (file_ == nullptr) return;
-  std::fprintf(file_, "%.10e", solver.time());
-  for (double value : p) std::fprintf(file_, ",%.7e", value);
-  std::fprintf(file_, "\n");
-  std::fflush(file_);
+  run_collectively(solver.comm(), [&] {
+    if (file_ == nullptr) return;
+    std::fprintf(file_, "%.10e", solver.time());
+    for (double value : p) std::fprintf(file_, ",%.7e", value);
+    std::fprintf(file_, "\n");
+    flush_or_throw(file_, path_);
+  });
 }
 
 void write_centerline(const GasSolver& solver, const std::string& path) {
@@ -137,15 +186,17 @@ void write_centerline(const GasSolver& solver, const std::string& path) {
     for (int f = 0; f < 6; ++f) out[1 + f] = (*fields[f])[solver.index(i, j)];
   });
   std::FILE* file = open_on_root(solver, path);
-  if (file == nullptr) return;
-  // Columns are (x, rho, u, v, p, T, alpha_g) as stored above.
-  std::fprintf(file, "x,rho,u,v,p,T,alpha_g\n");
-  for (int i = 0; i < grid.nx; ++i) {
-    for (int k = 0; k < kColumns; ++k)
-      std::fprintf(file, k == 0 ? "%.10e" : ",%.10e", all[kColumns * i + k]);
-    std::fprintf(file, "\n");
-  }
-  std::fclose(file);
+  run_collectively(solver.comm(), [&] {
+    if (file == nullptr) return;
+    // Columns are (x, rho, u, v, p, T, alpha_g) as stored above.
+    std::fprintf(file, "x,rho,u,v,p,T,alpha_g\n");
+    for (int i = 0; i < grid.nx; ++i) {
+      for (int k = 0; k < kColumns; ++k)
+        std::fprintf(file, k == 0 ? "%.10e" : ",%.10e", all[kColumns * i + k]);
+      std::fprintf(file, "\n");
+    }
+    close_or_throw(file, path);
+  });
 }
 
 void FieldWriter::write(const GasSolver& solver) {
@@ -154,14 +205,26 @@ void FieldWriter::write(const GasSolver& solver) {
   char name[64];
   std::snprintf(name, sizeof name, "fields_%04d.h5", snapshots());
   const std::string path = directory_ + "/" + name;
+  constexpr double kMetadataBytes = 65536.0;
+  const double bytes = 6.0 * sizeof(double) * grid.nx * grid.ny + kMetadataBytes;
+  run_collectively(solver.comm(), [&] {
+    if (solver.rank() == 0) require_room_for(path, directory_, bytes);
+  });
+  // HDF5's own error stack would be printed by every rank; the run's message names the file.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 
   hid_t access = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_fapl_mpio(access, solver.comm(), MPI_INFO_NULL);
   hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
   H5Pclose(access);
-  if (file < 0) throw std::runtime_error(path + ": cannot create HDF5 file");
+  run_collectively(solver.comm(), [&] {
+    if (file < 0) throw std::runtime_error(path + ": cannot create HDF5 file");
+  });
 
-  // Datasets are [ny][nx], x fastest; each rank writes its slab of columns.
+  // Datasets are [ny][nx], x fastest; each rank writes its slab of columns. The calls are
+  // collective: a rank whose write fails goes on with the others' calls, and the failure is
+  // raised on every rank once the file is closed.
+  bool written = true;
   const hsize_t global[2] = {static_cast<hsize_t>(grid.ny), static_cast<hsize_t>(grid.nx)};
   const hsize_t count[2] = {static_cast<hsize_t>(grid.ny), static_cast<hsize_t>(slab.nx_local)};
   const hsize_t start[2] = {0, static_cast<hsize_t>(slab.i_begin)};
@@ -178,19 +241,23 @@ void FieldWriter::write(const GasSolver& solver) {
         buffer[static_cast<size_t>(j) * slab.nx_local + i] = (*fields[f])[solver.index(i, j)];
     hid_t dataset = H5Dcreate2(file, kFieldNames[f], H5T_NATIVE_DOUBLE, file_space, H5P_DEFAULT,
                                H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space, transfer, buffer.data());
-    H5Dclose(dataset);
+    written &= dataset >= 0 && H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space,
+                                        transfer, buffer.data()) >= 0;
+    written &= H5Dclose(dataset) >= 0;
   }
   const double time = solver.time();
   hid_t scalar = H5Screate(H5S_SCALAR);
   hid_t attribute = H5Acreate2(file, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attribute, H5T_NATIVE_DOUBLE, &time);
-  H5Aclose(attribute);
+  written &= attribute >= 0 && H5Awrite(attribute, H5T_NATIVE_DOUBLE, &time) >= 0;
+  written &= H5Aclose(attribute) >= 0;
   H5Sclose(scalar);
   H5Pclose(transfer);
   H5Sclose(memory_space);
   H5Sclose(file_space);
-  H5Fclose(file);
+  written &= H5Fclose(file) >= 0;
+  run_collectively(solver.comm(), [&] {
+    if (!written) throw std::runtime_error(path + ": cannot write the HDF5 file (disk full?)");
+  });
 
   times_.push_back(time);
   run_collectively(solver.comm(), [&] {
@@ -201,7 +268,7 @@ void FieldWriter::write(const GasSolver& solver) {
     if (index == nullptr) throw std::runtime_error(index_path + ": cannot open for writing");
     if (times_.size() == 1) std::fprintf(index, "index,t\n");
     std::fprintf(index, "%d,%.10e\n", snapshots() - 1, time);
-    std::fclose(index);
+    close_or_throw(index, index_path);
   });
 }
 
@@ -228,6 +295,8 @@ void FieldWriter::write_xdmf(const Grid& grid) const {
     xdmf << "</Grid>\n";
   }
   xdmf << "</Grid>\n</Domain>\n</Xdmf>\n";
+  xdmf.close();
+  if (!xdmf) throw write_error(path);
 }
 
 }  // namespace cfd

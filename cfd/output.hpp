@@ -13,6 +13,16 @@
 
 namespace cfd {
 
+/// A write that failed (full disk, file-size limit) shows only in the stream's error flag or when
+/// the buffered bytes reach the file: these throw "PATH: cannot write (reason)" then, so that a
+/// run stops instead of leaving a truncated file behind a summary that says "completed".
+void flush_or_throw(std::FILE* file, const std::string& path);
+void close_or_throw(std::FILE* file, const std::string& path);  // closes the file in any case
+
+/// Closes what HDF5 still holds (a snapshot whose close failed) while MPI is running: call before
+/// MPI_Finalize, or HDF5's exit handler touches a finalised MPI.
+void release_output_library();
+
 struct Probe {
   std::string name;
   double x, y;
@@ -31,6 +41,7 @@ class ProbeRecorder {
   std::vector<Probe> probes_;
   std::vector<int> local_cell_;  // index into the solver's fields, -1 if another rank owns it
   std::vector<double> values_;
+  std::string path_;
   std::FILE* file_ = nullptr;
 };
 
@@ -48,6 +59,7 @@ class RowHistory {
 
  private:
   int row_ = 0;
+  std::string path_;
   std::FILE* file_ = nullptr;
 };
 

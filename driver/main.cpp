@@ -6,12 +6,14 @@
 
 #include <mpi.h>
 
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cfd/case_file.hpp"
 #include "cfd/gas_case.hpp"
+#include "cfd/output.hpp"
 #include "coupling/dem_coupling.hpp"
 #include "driver/run.hpp"
 #include "driver/run_settings.hpp"
@@ -43,6 +45,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw cfd::CaseError(std::string("command line: ") + arg + " needs a value\n" + kUsage);
     if (arg == "--set")
       line.overrides.emplace_back(argv[++k]);
+    else if (arg == "--out" && !line.out_dir.empty())
+      throw cfd::CaseError("command line: --out given twice ('" + line.out_dir + "', '" +
+                           argv[k + 1] + "')");
     else if (arg == "--out")
       line.out_dir = argv[++k];
     else if (arg == "-h" || arg == "--help")
@@ -63,6 +68,9 @@ CommandLine parse_command_line(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Beyond the file-size limit a write then fails (EFBIG) and the output's check stops the run
+  // with the file's name, instead of the signal killing the process mid-line.
+  std::signal(SIGXFSZ, SIG_IGN);
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -110,6 +118,7 @@ int main(int argc, char** argv) {
     if (rank == 0) std::cerr << "cfddem: error: " << error.what() << "\n";
     exit_code = kExitError;
   }
+  cfd::release_output_library();
   MPI_Finalize();
   return exit_code;
 }

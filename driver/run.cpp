@@ -7,8 +7,10 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <new>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -36,14 +38,41 @@ double load_average_1min() {  // -1 where /proc/loadavg is not there
   return (file >> load) ? load : -1.0;
 }
 
+// An earlier run's outputs in the same directory must not stand beside this run's as if they
+// were its own (a summary that says "completed", snapshots beyond this run's last, a centerline
+// of a run that stopped before writing its own). Only the files cfddem and the coupled
+// LIGGGHTS write (docs/outputs.md) are removed.
+void remove_earlier_outputs(const std::string& dir) {
+  static const std::set<std::string> kNames = {
+      "summary.json",    "probes.csv",    "final_centerline.csv", "fields.xdmf",    "snapshots.csv",
+      "row_history.csv", "particles.csv", "liggghts.log",         "liggghts.screen"};
+  // fields_NNNN.h5, parcels_NNNN.csv and parcels_*.dump
+  const auto numbered = [](const std::string& name, const std::string& stem,
+                           const std::string& extension) {
+    if (name.size() <= stem.size() + extension.size() || name.rfind(stem, 0) != 0 ||
+        name.compare(name.size() - extension.size(), extension.size(), extension) != 0)
+      return false;
+    const std::string middle =
+        name.substr(stem.size(), name.size() - stem.size() - extension.size());
+    return std::all_of(middle.begin(), middle.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    if (!entry.is_regular_file(error)) continue;
+    const std::string name = entry.path().filename().string();
+    if (kNames.count(name) || numbered(name, "fields_", ".h5") ||
+        numbered(name, "parcels_", ".csv") || numbered(name, "parcels_", ".dump"))
+      std::filesystem::remove(entry.path(), error);
+  }
+}
+
 // Creates `dir` and checks that files can be written in it, before LIGGGHTS opens its log there
 // (LIGGGHTS aborts the MPI job without a message when it cannot).
 void prepare_output_directory(const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw std::runtime_error("output directory " + dir + ": " + error.message());
-  // An earlier run's summary must not stand for this one if this one is stopped on the way.
-  std::filesystem::remove(std::filesystem::path(dir) / "summary.json", error);
+  remove_earlier_outputs(dir);
   const std::filesystem::path probe = std::filesystem::path(dir) / ".cfddem_write_test";
   std::FILE* file = std::fopen(probe.c_str(), "w");
   if (file == nullptr) throw std::runtime_error("output directory " + dir + ": cannot write in it");
@@ -111,11 +140,15 @@ class Run::Impl {
         std::fprintf(particles_,
                      "t,n,upf,dpf,u_mean,T_mean,drag_x_mean,pgrad_x_mean,contact_x_mean,heat_mean,"
                      "re_mean\n");
+        cfd::flush_or_throw(particles_, path("particles.csv"));
       });
     } else {
-      solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
+      // Collective: a cell the check refuses lies on one rank only.
+      cfd::run_collectively(comm, [&] {
+        solver_.set_alpha_g([&](double x, double y) { return gas_case.alpha_g_at(x, y); });
+      });
     }
-    solver_.set_state(gas_case.initial_state);
+    cfd::run_collectively(comm, [&] { solver_.set_state(gas_case.initial_state); });
     if (dem_) dem_->start();
     probes_ = std::make_unique<cfd::ProbeRecorder>(solver_, settings_.probes, path("probes.csv"));
     fields_ = std::make_unique<cfd::FieldWriter>(settings_.output_dir);
@@ -134,7 +167,6 @@ class Run::Impl {
   /// Runs to t_end; returns the failure message if the gas went unphysical (empty if not).
   std::string run() {
     const double wall_start = MPI_Wtime();
-    write_outputs(true);
     double last_progress = wall_start, next_probe = settings_.probe_interval,
            next_field = settings_.field_interval, next_particles = particle_interval_,
            next_row = settings_.row_history_interval;
@@ -144,6 +176,8 @@ class Run::Impl {
     // An output is due once the clock has reached its time (to round-off).
     const auto due = [this](double time) { return solver_.time() >= time * (1.0 - 1e-12); };
     try {
+      require_a_coupled_step();
+      write_outputs(true);
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
         stop_if_endless(dt_cfl);
@@ -169,6 +203,7 @@ class Run::Impl {
         last_step_moved_clock = moves_clock;
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
+        print_new_solver_warnings();
         gas_seconds_ += MPI_Wtime() - t0;
         last_dt_ = dt;
         last_cfl_dt_ = dt_cfl;
@@ -209,8 +244,12 @@ class Run::Impl {
           last_progress = MPI_Wtime();
         }
       }
+      wall_seconds_ = MPI_Wtime() - wall_start;
+      write_outputs(false);
+      print_progress(wall_seconds_);
     } catch (const cfd::UnphysicalState& error) {
       failure = error.what();
+      wall_seconds_ = MPI_Wtime() - wall_start;
     } catch (const std::exception& error) {
       // Any other error on the way (a LIGGGHTS timestep the gas step no longer allows, a file
       // that cannot be written): the summary records it and how far the run got, then main
@@ -221,11 +260,6 @@ class Run::Impl {
       } catch (const std::exception&) {  // the original error is the one to report
       }
       throw;
-    }
-    wall_seconds_ = MPI_Wtime() - wall_start;
-    if (failure.empty()) {
-      write_outputs(false);
-      print_progress(wall_seconds_);
     }
     write_summary(failure.empty() ? std::string("completed") : "unphysical: " + failure);
     return failure;
@@ -262,7 +296,7 @@ class Run::Impl {
   // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_target / dt_dem)
   // (at least 1), and returns the gas step N dt_dem that keeps both clocks together. dt_target
   // is the CFL step, shortened to meet output times; those are then met to within one DEM step.
-  double advance_parcels(double dt_cfl, double dt_target) {
+  void require_dem_step_within(double dt_cfl) const {
     const double dt_dem = dem_->dem_time_step();
     if (dt_dem > dt_cfl * (1.0 + 1e-12)) {
       char message[256];
@@ -272,6 +306,27 @@ class Run::Impl {
                     solver_.time(), dt_dem, dt_cfl);
       throw std::runtime_error(message);
     }
+  }
+
+  // Before the first step: a coupled run whose end lies within half a DEM step of its start
+  // would count as done at once and "complete" without a step (also when that step is far
+  // beyond the gas step, which the first step would have refused).
+  void require_a_coupled_step() const {
+    if (!dem_) return;
+    require_dem_step_within(solver_.stable_time_step());
+    if (finished() && !(settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps)) {
+      char message[256];
+      std::snprintf(message, sizeof message,
+                    "time.t_end = %.6e s is within half a LIGGGHTS timestep (%.3e s) of the "
+                    "start: the run would make no step",
+                    settings_.t_end, dem_->dem_time_step());
+      throw std::runtime_error(message);
+    }
+  }
+
+  double advance_parcels(double dt_cfl, double dt_target) {
+    require_dem_step_within(dt_cfl);
+    const double dt_dem = dem_->dem_time_step();
     // A DEM step far below the gas step would make the run crawl (and N overflow an int).
     constexpr double kMaxSubsteps = 1e6;
     if (dt_target / dt_dem > kMaxSubsteps) {
@@ -290,11 +345,13 @@ class Run::Impl {
 
   void record_particles() {
     const coupling::ParticleStatistics s = dem_->statistics();
-    if (particles_ == nullptr) return;
-    std::fprintf(particles_, "%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n",
-                 solver_.time(), s.parcels, s.upf, s.dpf, s.u_mean, s.T_mean, s.drag_x_mean,
-                 s.pgrad_x_mean, s.contact_x_mean, s.heat_mean, s.re_mean);
-    std::fflush(particles_);
+    cfd::run_collectively(solver_.comm(), [&] {
+      if (particles_ == nullptr) return;
+      std::fprintf(particles_, "%.10e,%ld,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e\n",
+                   solver_.time(), s.parcels, s.upf, s.dpf, s.u_mean, s.T_mean, s.drag_x_mean,
+                   s.pgrad_x_mean, s.contact_x_mean, s.heat_mean, s.re_mean);
+      cfd::flush_or_throw(particles_, path("particles.csv"));
+    });
   }
 
   void write_snapshot() {
@@ -333,9 +390,18 @@ class Run::Impl {
     std::fflush(stdout);
   }
 
-  // The case file's warnings, then the coupling's.
+  // The gas solver's warnings as they arise (rank 0 prints them; they are the same on all).
+  void print_new_solver_warnings() {
+    const std::vector<std::string>& found = solver_.warnings();
+    for (; solver_warnings_printed_ < found.size(); ++solver_warnings_printed_)
+      if (solver_.rank() == 0)
+        std::cerr << "cfddem: warning: " << found[solver_warnings_printed_] << "\n";
+  }
+
+  // The case file's warnings, then the gas solver's, then the coupling's.
   std::vector<std::string> all_warnings() const {
     std::vector<std::string> warnings = warnings_;
+    warnings.insert(warnings.end(), solver_.warnings().begin(), solver_.warnings().end());
     if (dem_) warnings.insert(warnings.end(), dem_->warnings().begin(), dem_->warnings().end());
     return warnings;
   }
@@ -477,6 +543,7 @@ class Run::Impl {
   RunSettings settings_;
   cfd::GasSolver solver_;
   std::vector<std::string> warnings_;  // the case file's and the settings' (printed by main)
+  size_t solver_warnings_printed_ = 0;
   std::unique_ptr<coupling::DemCoupling> dem_;
   std::unique_ptr<cfd::ProbeRecorder> probes_;
   std::unique_ptr<cfd::FieldWriter> fields_;

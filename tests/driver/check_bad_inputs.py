@@ -278,9 +278,9 @@ BAD_INPUTS = [
      ["key 'grid.y_max'", "missing"]),
     # Each used to run for ever, in steps of 1e-302 s and 1e-152 s that still moved the clock.
     ("a domain 1e-300 m long", None,
-     [CASE, "--set", "grid.x_max=1e-300", "--set", "initial.x_split=0.0", "--set",
+     [CASE, "--set", "grid.x_max=1e-300", "--set", "initial.x_split=5e-301", "--set",
       "probes.middle=[0.0, 0.0]"], 1,
-     ["CFL time step is 2.362e-302 s", "time.t_end", "more gas steps (more than 1e+09)"]),
+     ["CFL time step is 2.113e-302 s", "time.t_end", "more gas steps (more than 1e+09)"]),
     ("a sound speed of 1e150 m/s", None, [CASE, "--set", "gas.gamma=1e300"], 1,
      ["CFL time step is 2.500e-152 s", "gas.gamma"]),
     # Used to run to t_impact = 21 s of a shock that had left the domain long before.
@@ -316,6 +316,28 @@ BAD_INPUTS = [
     # failure (it used to wait for it in a barrier forever).
     ("output directory below a file, 2 ranks", None, [CASE, "--out", CASE + "/out"], 2,
      ["output directory", "case.toml/out", "Not a directory"]),
+    # Used to run, with a t_impact measured from a shock outside the domain (the probe saw it 5x
+    # earlier), and a Riemann problem with one of its states in no cell.
+    ("x_shock outside the domain", None,
+     [CASE, "--set", "initial={ type = \"shock\", mach = 2.0, x_shock = -2.0, impact_x = 0.5, "
+                     "ambient = { rho = 1.0, p = 1.0 } }"], 1,
+     ["case.toml", "key 'initial.x_shock'", "outside the domain"]),
+    ("x_split outside the domain", None, [CASE, "--set", "initial.x_split=5"], 1,
+     ["case.toml", "key 'initial.x_split'", "outside the domain"]),
+    # A single row has no y faces: the inflow was ignored, the result that of no inflow.
+    ("y inflow in a 1-D run", None,
+     [CASE, "--set", "boundary.y_min={ type = \"inflow\", state = { rho = 5, p = 5, v = 3 } }"], 1,
+     ["case.toml", "key 'boundary.y_min.type'", "1-D run"]),
+    # p = rho R T overflows: the inflow state went unphysical at t = 8 ms (exit 3) ...
+    ("inflow state whose p overflows", None,
+     [CASE, "--set", "boundary.x_min={ type = \"inflow\", state = { T = 1e300, rho = 1e10 } }"], 1,
+     ["case.toml", "key 'boundary.x_min.state'", "p = rho R T", "not a finite positive number"]),
+    # ... and the initial one stopped rank 0 alone, with no key, while rank 1 waited for ever.
+    ("initial state whose p overflows, 2 ranks", None,
+     [CASE, "--set", "initial.left={ T = 1e300, rho = 1e10 }"], 2,
+     ["case.toml", "key 'initial.left'", "not a finite positive number"]),
+    # The second --out silently won.
+    ("--out twice", None, [CASE, "--out", "a", "--out", "b"], 1, ["--out given twice ('a', 'b')"]),
 ]
 
 
@@ -330,6 +352,16 @@ WARNED_INPUTS = [
     ("euler with MUSCL at CFL 0.2", replace("cfl = 0.5", 'cfl = 0.2\ntime_integrator = "euler"'), [CASE],
      [], ["warning"]),
     ("rk3 with MUSCL at CFL 1", replace("cfl = 0.5", "cfl = 1.0"), [CASE], [], ["warning"]),
+    # A Mach 8 shock reflected at a wall heats the air beyond 6000 K, where the NASA-7
+    # polynomials are extrapolated: the run went on without a word.
+    ("thermally perfect air beyond its range",
+     lambda text: thermally_perfect(text).replace(
+         "[boundary.x_max]\ntype = \"outflow\"", "[boundary.x_max]\ntype = \"wall\"").replace(
+         "type = \"riemann\"\nx_split = 0.5\nleft = { p = 1.0e5, T = 300.0 }\n"
+         "right = { p = 1.0e4, T = 300.0 }",
+         "type = \"shock\"\nmach = 8.0\nx_shock = 0.5\nambient = { p = 1.0e4, T = 300.0 }").replace(
+         "nx = 20", "nx = 200").replace("t_end = 0.01", "t_end = 1e-3"),
+     [CASE], ["K, outside thermally perfect air's range 200-6000 K", "in cell (i = 199, j = 0)"], []),
     # A snapshot time after the end was dropped without a word (t_impact = 0.127 s > t_end).
     ("field time after the end",
      lambda text: append("[output]\nfield_times_after_impact = [0.001]\n")(replace(
@@ -452,6 +484,66 @@ def main():
     if result.returncode != 1 or message not in output:
         failures.append(f"grid beyond the memory: exit code {result.returncode} (expected 1), "
                         f"message must contain {message!r}\n    output: {output.strip()}")
+    # A write that fails (here beyond a 4 MiB file-size limit; a full disk is the same) used to
+    # crash in HDF5 at the exit (1 rank) or hang (2 ranks) with summary.json saying "completed",
+    # and a text file cut off mid-number went unnoticed. The snapshot (4.9 MB at 10^5 cells)
+    # is refused before HDF5 writes it; the centerline (6.8 MB at 4·10^4 cells) fails on writing.
+    four_mebibytes = 4 << 20
+    for cells, file_name in ((100000, "fields_0000.h5"), (40000, "final_centerline.csv")):
+        for ranks in (1, 2):
+            name = f"write beyond the file-size limit: {file_name}, {ranks} rank(s)"
+            directory = os.path.join(args.workdir, f"file_size_limit_{cells}_{ranks}")
+            os.makedirs(directory)
+            with open(os.path.join(directory, "case.toml"), "w") as f:
+                f.write(BASE_CASE)
+            out = os.path.join(directory, "out")
+            command = on_ranks([args.cfddem, os.path.join(directory, "case.toml"), "--set",
+                                f"grid.nx={cells}", "--set", "time.t_end=1e-5", "--out", out],
+                               ranks, args.mpiexec)
+            try:
+                result = subprocess.run(
+                    command, capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory,
+                    preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE,
+                                                          (four_mebibytes, four_mebibytes)))
+                code, output = result.returncode, result.stdout + result.stderr
+            except subprocess.TimeoutExpired:
+                code, output = None, "(no exit: hang)"
+            try:
+                with open(os.path.join(out, "summary.json")) as f:
+                    status = json.load(f)["status"]
+            except (OSError, ValueError, KeyError):
+                status = "(no readable summary.json)"
+            expected = f"{out}/{file_name}: cannot write"
+            print(f"{name[:42]:42} {str(code):>4}  {status[:150]}")
+            if code != 1 or expected not in output or not status.startswith("error: " + expected):
+                failures.append(f"{name}: exit {code} (expected 1), status {status!r}; message must "
+                                f"contain {expected!r}\n    output: {output.strip()[-600:]}")
+    # An earlier run's outputs in the same directory used to stay beside a later run's: a
+    # longer run's snapshots beyond the shorter one's, its centerline and row history after a
+    # run that stopped before writing its own. Files that are not cfddem's stay.
+    directory = os.path.join(args.workdir, "earlier_outputs")
+    os.makedirs(directory)
+    case = os.path.join(directory, "case.toml")
+    with open(case, "w") as f:
+        f.write(BASE_CASE)
+    out = os.path.join(directory, "out")
+    first = subprocess.run([args.cfddem, case, "--set", "output.field_interval=0.002", "--set",
+                            "output.row_history_y=0.0", "--out", out], capture_output=True,
+                           text=True, timeout=TIMEOUT_SECONDS, cwd=directory)
+    earlier = sorted(os.listdir(out))
+    with open(os.path.join(out, "notes.txt"), "w") as f:
+        f.write("the user's own file\n")
+    second = subprocess.run([args.cfddem, case, "--set", "time.t_end=0.001", "--out", out],
+                            capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory)
+    later = sorted(os.listdir(out))
+    expected = sorted(["fields.xdmf", "fields_0000.h5", "fields_0001.h5", "final_centerline.csv",
+                       "notes.txt", "probes.csv", "snapshots.csv", "summary.json"])
+    print(f"{'earlier outputs in the output directory':42} {second.returncode:>4}  "
+          f"{len(earlier)} files before, {later}")
+    if first.returncode != 0 or "fields_0005.h5" not in earlier or second.returncode != 0 \
+            or later != expected:
+        failures.append(f"earlier outputs: first run exit {first.returncode} with {earlier}; "
+                        f"second exit {second.returncode} left {later}, expected {expected}")
     # Asking for the usage is no error: it goes to stdout, exit 0, and nothing runs (it used to be
     # printed as "cfddem: error: usage: ..." with exit 1).
     directory = os.path.join(args.workdir, "help")
