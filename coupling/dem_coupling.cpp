@@ -23,6 +23,7 @@
 // clang-format on
 
 #include "cfd/collective.hpp"
+#include "cfd/output.hpp"
 #include "coupling/liggghts_screen.hpp"
 #include "liggghts_fixes/fix_gas_drag.h"
 #include "liggghts_fixes/fix_gas_exchange.h"
@@ -614,7 +615,7 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
       for (int c = 1; c < kColumns; ++c) std::fprintf(file, ",%.8e", all[k + c]);
       std::fprintf(file, "\n");
     }
-    std::fclose(file);
+    cfd::close_or_throw(file, path);
   });
 }
 

@@ -12,17 +12,40 @@ namespace coupling {
 
 namespace {
 
+// The script without its comments: as LIGGGHTS reads it, a '#' outside quotes ends the line.
+std::string without_comments(const std::string& text) {
+  std::string kept;
+  kept.reserve(text.size());
+  char quote = 0;  // the open quote, if any
+  bool comment = false;
+  for (const char c : text) {
+    if (c == '\n') {
+      kept += c;
+      quote = 0, comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote == 0 && c == '#') {
+      comment = true;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = quote == 0 ? c : (quote == c ? 0 : quote);
+    kept += c;
+  }
+  return kept;
+}
+
 // Whether a LIGGGHTS script (or a file it reads on with `include` or `jump`) refers to variable
-// `name` (${name}, v_name, or $n for a one-letter name); true also when such a file cannot be
-// followed (its name has a variable, it cannot be opened), so as not to guess. `seen`: the files
-// read so far (scripts may read each other).
+// `name` (${name}, v_name, or $n for a one-letter name) outside comments; true also when such a
+// file cannot be followed (its name has a variable, it cannot be opened), so as not to guess.
+// `seen`: the files read so far (scripts may read each other).
 bool script_refers_to(const std::string& script, const std::string& name,
                       std::set<std::string>& seen) {
   if (!seen.insert(script).second) return false;
   std::ifstream file(script);
   std::ostringstream text;
   text << file.rdbuf();
-  const std::string body = text.str();
+  const std::string body = without_comments(text.str());
   const auto is_name_char = [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
   };

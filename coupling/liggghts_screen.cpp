@@ -57,6 +57,10 @@ std::FILE* open_line_stream(LineStream* stream) {
 
 }  // namespace
 
+bool is_echoed_command(const std::string& line) {
+  return !line.empty() && line[0] >= 'a' && line[0] <= 'z';
+}
+
 std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
   auto* stream = new LineStream{screen.file, nullptr, nullptr, {}};
   auto reported = std::make_shared<bool>(false);
@@ -65,9 +69,13 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
     std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
     if (*reported) return;
     *reported = true;
-    if (screen.log && screen.log->open && !screen.log->last_line.empty())
-      std::cerr << "cfddem: LIGGGHTS: its log's line before the error: " << screen.log->last_line
-                << "\n";
+    if (screen.log && screen.log->open) {
+      const LiggghtsLogTail& log = *screen.log;
+      if (!log.last_command.empty())
+        std::cerr << "cfddem: LIGGGHTS: its command before the error: " << log.last_command << "\n";
+      if (!log.last_line.empty() && log.last_line != log.last_command)
+        std::cerr << "cfddem: LIGGGHTS: its log's last line: " << log.last_line << "\n";
+    }
     if (screen.file != nullptr)
       std::cerr << "cfddem: (LIGGGHTS output is in " << screen.file_name << ")\n";
     std::cerr.flush();
@@ -79,7 +87,9 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
 std::FILE* open_liggghts_log(std::FILE* file, std::shared_ptr<LiggghtsLogTail> tail) {
   auto* stream = new LineStream{file, nullptr, nullptr, {}};
   stream->on_line = [tail](const std::string& line) {
-    if (!line.empty() && !is_error(line)) tail->last_line = line;
+    if (line.empty() || is_error(line)) return;
+    tail->last_line = line;
+    if (is_echoed_command(line)) tail->last_command = line;
   };
   stream->on_close = [tail] { tail->open = false; };
   return open_line_stream(stream);

@@ -6,10 +6,11 @@
 // and leaves buffered files unwritten, and ranks other than 0 have no screen at all, so the user
 // would see nothing but Open MPI's banner. The replacement screen passes everything on to the
 // screen file (rank 0, line by line) and, on every rank, copies each ERROR line to stderr as it
-// is written, with the last line of the log before it (the log echoes each command before
+// is written, with the last command the log echoed before it (the log echoes each command before
 // LIGGGHTS runs it: many of LIGGGHTS' messages do not name the command, e.g. "Label wasn't
-// found" after a `jump`). The log is followed only while it is the stream given here: after a
-// `log` command in the script the line before an error is not known.
+// found" after a `jump`), and the log's last line if that is the command's own output. The log is
+// followed only while it is the stream given here: after a `log` command in the script the
+// command before an error is not known.
 
 #include <cstdio>
 #include <functional>
@@ -20,8 +21,9 @@ namespace coupling {
 
 /// What the log stream has written last, for the screen stream's report.
 struct LiggghtsLogTail {
-  std::string last_line;  // the last complete non-empty line
-  bool open = true;       // false once LIGGGHTS has closed the stream (`log` command, end)
+  std::string last_line;     // the last complete non-empty line
+  std::string last_command;  // the last line that is an echoed command (see is_echoed_command)
+  bool open = true;          // false once LIGGGHTS has closed the stream (`log` command, end)
 };
 
 struct LiggghtsScreen {
@@ -32,6 +34,10 @@ struct LiggghtsScreen {
   // fprintf: it must not throw).
   std::function<void(const std::string& error)> on_error;
 };
+
+/// Whether a log line is a command LIGGGHTS echoed: command names are lower-case words, while
+/// its output lines start with a capital ("Created 136 atoms", "WARNING: ..."), a digit or a blank.
+bool is_echoed_command(const std::string& line);
 
 /// A stream for LIGGGHTS' screen. LIGGGHTS does not close its screen: the owner closes it with
 /// std::fclose (which closes `screen.file`) after deleting the LAMMPS instance.

@@ -294,6 +294,7 @@ void FixGasExchange::set_up_parcels(bool forces) {
   // attaches its field): a rank without parcels of the group never samples the field, and an
   // error found only on the others would leave it waiting.
   field_->require_field();
+  field_->require_positive_nz(groupbit);
   check_no_twin_on_the_same_parcels();
   field_->begin_setup();
   const bool keep = !field_replaced_ && (!forces || stored_values_are_current());

@@ -1,6 +1,8 @@
 #include "liggghts_fixes/fix_gas_field.h"
 
+#include <cmath>
 #include <cstring>
+#include <string>
 
 // clang-format off
 #include "atom.h"
@@ -70,6 +72,23 @@ void FixGasField::init() {
       error->fix_error(FLERR, this, msg.c_str());
     }
   }
+}
+
+void FixGasField::require_positive_nz(int parcels_groupbit) {
+  if (!nz_fix_) return;
+  const double* nz = nz_fix_->vector_atom;
+  const int* mask = atom->mask;
+  long bad_parcel = -1;  // the ID of one parcel with a bad n_z
+  for (int i = 0; i < atom->nlocal && bad_parcel < 0; ++i)
+    if ((mask[i] & parcels_groupbit) && !(nz[i] > 0.0 && std::isfinite(nz[i])))
+      bad_parcel = static_cast<long>(atom->tag[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &bad_parcel, 1, MPI_LONG, MPI_MAX, world);
+  if (bad_parcel < 0) return;
+  const std::string msg = "nz property '" + nz_property_ +
+                          "' must be a finite number > 0 for every parcel, and parcel " +
+                          std::to_string(bad_parcel) +
+                          "'s is not (it would give the gas the opposite of its exchange)";
+  error->fix_error(FLERR, this, msg.c_str());
 }
 
 void FixGasField::attach(const GasField* field) {

@@ -44,6 +44,10 @@ class FixGasField : public LAMMPS_NS::Fix {
   void begin_setup() {
     if (setup_pending_) invalidate_cache(), setup_pending_ = false;
   }
+  // Called by each exchange fix's setup(), on every rank: stops with an error naming the
+  // property unless n_z > 0 (and finite) for every parcel of the group `parcels_groupbit`. The
+  // constant `nz` is checked when parsed; a property/atom value may be anything.
+  void require_positive_nz(int parcels_groupbit);
   // The gas has changed (the coupling calls it after each gas step): re-sample, and count it
   // for the exchange fixes' `on_update yes`.
   void gas_updated() {

@@ -411,6 +411,12 @@ def bad_inputs(build, out):
          "'interpolant' needs dem.interpolation = \"triangle\""),
         (["dem.grad_p=upwind"], "dem.grad_p"),
         (["dem.pressure_gradient_reaction=none"], "dem.pressure_gradient_reaction"),
+        # A DEM step of at least twice t_end "completed" at t = 0 without a step.
+        (["dem.variables.dt=1e-3"], "the LIGGGHTS timestep 1.000e-03 s exceeds the gas step"),
+        # A variable named only in a comment was taken as used, and the value had no effect.
+        (["dem.variables.commented_out=1"], "never uses variable 'commented_out'"),
+        # The error quoted the output line of the command before it, not the command.
+        (["dem.variables.density=-2460"], "its command before the error: set"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
@@ -428,7 +434,7 @@ def bad_inputs(build, out):
         result = run(build, where, "dem.variables.data_file=/nonexistent/curtain.data", ranks=ranks,
                      case=SCENE, expect_exit=1)
         check("cfddem: LIGGGHTS: ERROR on proc 0: Cannot open file /nonexistent/curtain.data" in result.stderr
-              and "its log's line before the error: read_data" in result.stderr
+              and "its command before the error: read_data" in result.stderr
               and summary(where)["status"].startswith("error: LIGGGHTS: ERROR on proc 0"),
               f"{ranks} rank(s): an error LIGGGHTS aborts on is reported: {result.stderr.strip()[:160]}")
     where = os.path.join(out, "liggghts_error_in_run")

@@ -85,6 +85,9 @@ bad_argument_test(heat_twice "if \"1 > 0\" then \"fix h1 all gas/heat/gunn gas c
 # ... while two on disjoint groups (e.g. two drag laws for two particle types) run.
 bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"create_atoms 1 single 0.005 0 0 units box\" \"set atom 2 diameter 0.0009 density 2460\" \"group first id 1\" \"group second id 2\" \"fix d1 first gas/drag gas\" \"fix d2 second gas/drag gas law stokes\""
                   "Loop time of")
+# A per-parcel n_z <= 0 ran, giving the gas the opposite of the parcels' exchange.
+bad_argument_test(nz_property_negative "if \"1 > 0\" then \"fix nzp all property/atom nzp scalar yes no no -5\" \"fix gas3 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz property nzp\" \"fix d3 all gas/drag gas3\""
+                  "Fix gas/field/prescribed \\(id gas3\\): nz property 'nzp' must be a finite number > 0 for every parcel, and parcel 1's is not")
 # Other units were read as SI without a word.
 bad_argument_test(units_cgs "fix d1 all gas/drag gas"
                   "Fix gas/field/prescribed \\(id gas\\): needs 'units si' \\(the script has 'units cgs'\\)"
