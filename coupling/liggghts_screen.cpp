@@ -84,7 +84,7 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
   return open_line_stream(stream);
 }
 
-std::FILE* open_liggghts_log(std::FILE* file, std::shared_ptr<LiggghtsLogTail> tail) {
+std::FILE* open_liggghts_log(std::FILE* file, const std::shared_ptr<LiggghtsLogTail>& tail) {
   auto* stream = new LineStream{file, nullptr, nullptr, {}};
   stream->on_line = [tail](const std::string& line) {
     if (line.empty() || is_error(line)) return;

@@ -45,6 +45,6 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen);
 
 /// A stream for LIGGGHTS' log that passes everything on to `file` and keeps its last line in
 /// `tail`. LIGGGHTS closes it (which closes `file`).
-std::FILE* open_liggghts_log(std::FILE* file, std::shared_ptr<LiggghtsLogTail> tail);
+std::FILE* open_liggghts_log(std::FILE* file, const std::shared_ptr<LiggghtsLogTail>& tail);
 
 }  // namespace coupling
