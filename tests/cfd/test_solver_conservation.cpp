@@ -8,6 +8,10 @@
 //    symmetric about the mid-height line, to round-off: not bitwise, because a cell sums the
 //    fluxes of its lower and upper faces in a fixed order (lower first), which its mirror cell
 //    does the other way round, so the two sums round differently.
+//  - A problem and its transpose (x and y, u and v, dx and dy swapped) on cells twice as long as
+//    high, with a shock coming in through one side, walls, an outflow and a porous patch: the
+//    solutions are each other's transpose, to round-off. Nothing else compares the y sweep and
+//    the y boundaries with the x ones on cells with dx != dy.
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -269,6 +273,111 @@ TEST(Symmetry, ShockOverPorousBoxCentredInYStaysMirrorSymmetric) {
     for (int step = 0; step < kSteps; ++step) solver.advance(solver.stable_time_step());
     // Measured up to 1.1e-13 (Rusanov) after 300 steps; the shocks amplify round-off somewhat.
     report_and_check("shock over porous box, " + c.name, mirror_asymmetry(solver), 1e-12);
+  }
+}
+
+/// A field of owned cells gathered from all ranks into one nx * ny array (index i + nx j).
+std::vector<double> gather_global(const cfd::GasSolver& solver, const std::vector<double>& field) {
+  const cfd::Grid& grid = solver.grid();
+  std::vector<double> local;
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i) local.push_back(field[solver.index(i, j)]);
+  std::vector<int> counts(solver.ranks()), offsets(solver.ranks());
+  int total = 0;
+  for (int r = 0; r < solver.ranks(); ++r) {
+    counts[r] = solver.slab_of(r).nx_local * grid.ny;
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(total), global(static_cast<size_t>(grid.nx) * grid.ny);
+  MPI_Allgatherv(local.data(), static_cast<int>(local.size()), MPI_DOUBLE, all.data(),
+                 counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  for (int r = 0; r < solver.ranks(); ++r) {
+    const cfd::Slab slab = solver.slab_of(r);
+    for (int j = 0; j < grid.ny; ++j)
+      for (int i = 0; i < slab.nx_local; ++i)
+        global[slab.i_begin + i + static_cast<size_t>(grid.nx) * j] =
+            all[offsets[r] + j * slab.nx_local + i];
+  }
+  return global;
+}
+
+TEST(Symmetry, TransposedProblemGivesTheTransposedSolution) {
+  for (const GasAndFlux& c : all_gases_and_fluxes()) {
+    SCOPED_TRACE(c.name);
+    // Problem A: 30 x 15 cells of 20 mm x 10 mm; the shock comes in at x_min, leaves at x_max,
+    // slip walls at y_min and y_max. B is A with x and y swapped.
+    cfd::GasSolverConfig a = box_config(c.gas, c.flux, BoundaryType::wall);
+    a.grid = {30, 15, 0.0, 0.6, 0.0, 0.15};
+    const cfd::NormalShock shock = std::visit(
+        [](const auto& g) { return cfd::moving_normal_shock(g, 1.66, kPressure, kTemperature); },
+        c.gas);
+    const double R = gas_constant(c.gas);
+    const GasPrimitive post{shock.post.rho, shock.post.u, 0.0, shock.post.p};
+    a.boundary[cfd::kXMin] = {BoundaryType::inflow, post};
+    a.boundary[cfd::kXMax] = {BoundaryType::outflow, {}};
+    cfd::GasSolverConfig b = a;
+    b.grid = {15, 30, 0.0, 0.15, 0.0, 0.6};
+    b.boundary[cfd::kXMin] = {BoundaryType::wall, {}};
+    b.boundary[cfd::kXMax] = {BoundaryType::wall, {}};
+    b.boundary[cfd::kYMin] = {BoundaryType::inflow, {post.rho, 0.0, post.u, post.p}};
+    b.boundary[cfd::kYMax] = {BoundaryType::outflow, {}};
+    // A's state: post-shock gas for x < 0.1 m, a hot high-pressure disc off the mid-line, and a
+    // porous patch (alpha_g = 0.6) the shock runs into, also off the mid-line.
+    auto state_a = [&](double x, double y) {
+      const bool disc = (x - 0.3) * (x - 0.3) + (y - 0.05) * (y - 0.05) < 0.03 * 0.03;
+      if (x < 0.1) return post;
+      const double p = disc ? 5.0 * kPressure : kPressure;
+      const double T = disc ? 1.5 * kTemperature : kTemperature;
+      return GasPrimitive{p / (R * T), 0.0, 0.0, p};
+    };
+    auto alpha_a = [](double x, double y) {
+      return (x > 0.4 && x < 0.5 && y > 0.02 && y < 0.08) ? 0.6 : 1.0;
+    };
+    cfd::GasSolver solver_a(a, MPI_COMM_WORLD), solver_b(b, MPI_COMM_WORLD);
+    solver_a.set_alpha_g(alpha_a);
+    solver_a.set_state(state_a);
+    solver_b.set_alpha_g([&](double x, double y) { return alpha_a(y, x); });
+    solver_b.set_state([&](double x, double y) {
+      const GasPrimitive s = state_a(y, x);
+      return GasPrimitive{s.rho, s.v, s.u, s.p};
+    });
+    for (int step = 0; step < 150; ++step) {
+      const double dt = solver_a.stable_time_step();  // B's is the same but for round-off
+      solver_a.advance(dt);
+      solver_b.advance(dt);
+    }
+    const auto rho_a = gather_global(solver_a, solver_a.rho()),
+               rho_b = gather_global(solver_b, solver_b.rho());
+    const auto u_a = gather_global(solver_a, solver_a.u()),
+               u_b = gather_global(solver_b, solver_b.u());
+    const auto v_a = gather_global(solver_a, solver_a.v()),
+               v_b = gather_global(solver_b, solver_b.v());
+    const auto p_a = gather_global(solver_a, solver_a.p()),
+               p_b = gather_global(solver_b, solver_b.p());
+    double d_rho = 0.0, d_speed = 0.0, d_p = 0.0, rho_max = 0.0, p_max = 0.0, speed_max = 0.0,
+           v_max = 0.0;
+    for (int j = 0; j < a.grid.ny; ++j)
+      for (int i = 0; i < a.grid.nx; ++i) {
+        const size_t ca = i + static_cast<size_t>(a.grid.nx) * j;
+        const size_t cb = j + static_cast<size_t>(b.grid.nx) * i;
+        d_rho = std::max(d_rho, std::abs(rho_a[ca] - rho_b[cb]));
+        d_p = std::max(d_p, std::abs(p_a[ca] - p_b[cb]));
+        d_speed = std::max({d_speed, std::abs(u_a[ca] - v_b[cb]), std::abs(v_a[ca] - u_b[cb])});
+        rho_max = std::max(rho_max, rho_a[ca]);
+        p_max = std::max(p_max, p_a[ca]);
+        speed_max = std::max({speed_max, std::abs(u_a[ca]), std::abs(v_a[ca])});
+        v_max = std::max(v_max, std::abs(v_a[ca]));
+      }
+    if (cfd_test::world_rank() == 0)
+      std::printf(
+          "transpose, %s: relative difference rho %.2e, velocity %.2e, p %.2e (max |v| = "
+          "%.1f m/s)\n",
+          c.name.c_str(), d_rho / rho_max, d_speed / speed_max, d_p / p_max, v_max);
+    EXPECT_GT(v_max, 10.0);  // the y sweep and the y walls did work
+    EXPECT_LT(d_rho / rho_max, 1e-12);
+    EXPECT_LT(d_speed / speed_max, 1e-12);
+    EXPECT_LT(d_p / p_max, 1e-12);
   }
 }
 
