@@ -386,6 +386,32 @@ TEST(Flux, Slau2HandEvaluatedUnequalSoundSpeeds) {
   EXPECT_DOUBLE_EQ(F.energy, 1.0625 * 3.0);
 }
 
+// The speed scale of SLAU2 is the whole velocity, sqrt((|V_L|^2 + |V_R|^2)/2) (Kitamura & Shima
+// 2013), tangential components included: the cases above have v = 0, where the normal
+// speeds alone would give the same. Here |V_L| = |V_R| = 0.5 with normal speeds of 0.3 only.
+TEST(Flux, Slau2HandEvaluatedWithTangentialVelocity) {
+  // Compression: M_hat = 0.5, chi = 0.25 (normal speeds alone: 0.3, 0.49), |Vn_bar| = 0.3:
+  // mdot = (1 (0.3 + 0.3) + 1 (0.3 - 0.3) - 0.25 (0.5 - 1))/2 = 0.3625; equal m, so
+  // beta+ + beta- = 1 and p~ = 0.75 + 0.5 (0.71825 - 0.28175) 0.5 = 0.859125.
+  const FaceState L{1.0, 0.3, 0.4, 1.0, 1.0, 3.0};
+  const FaceState R{1.0, 0.3, 0.4, 0.5, 1.0, 2.0};
+  const Flux F = cfd::slau2_flux(L, R, 1.0, 0.0);
+  EXPECT_NEAR(F.mass, 0.3625, 1e-15);
+  EXPECT_NEAR(F.mom_x, 0.3625 * 0.3 + 0.859125, 1e-15);
+  EXPECT_NEAR(F.mom_y, 0.3625 * 0.4, 1e-15);
+  EXPECT_NEAR(F.energy, 0.3625 * 3.0, 1e-15);
+  // Symmetric expansion at equal p: m_L = -0.3, m_R = 0.3, so mdot = 0, and
+  // beta+(-0.3) = beta-(0.3) = 0.28175: p~ = 1 + 0.5 (0.5635 - 1) 1 1 = 0.78175 (the normal
+  // speeds alone would give 1 - 0.3 * 0.4365 = 0.86905).
+  const FaceState E_L{1.0, -0.3, 0.4, 1.0, 1.0, 3.0};
+  const FaceState E_R{1.0, 0.3, -0.4, 1.0, 1.0, 3.0};
+  const Flux G = cfd::slau2_flux(E_L, E_R, 1.0, 0.0);
+  EXPECT_NEAR(G.mass, 0.0, 1e-15);
+  EXPECT_NEAR(G.mom_x, 0.78175, 1e-15);
+  EXPECT_NEAR(G.mom_y, 0.0, 1e-15);
+  EXPECT_NEAR(G.energy, 0.0, 1e-15);
+}
+
 // --- HLLC and Rusanov evaluated by hand -------------------------------------------------------
 
 // Left: rho = 1, at rest normally, v = 2, p = 1, c = 1, E = H - p/rho = 4.
