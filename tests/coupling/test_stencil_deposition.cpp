@@ -18,9 +18,11 @@
 
 namespace {
 
-cfd::GasSolverConfig box_config(int nx, int ny) {
+// The box x in [-0.1, 0.3], y in [0, y_max] m: with y_max = 0.2 and nx = 2 ny its cells are
+// square, which cannot tell dx from dy; a smaller y_max flattens them.
+cfd::GasSolverConfig box_config(int nx, int ny, double y_max = 0.2) {
   cfd::GasSolverConfig config;
-  config.grid = cfd::Grid{nx, ny, -0.1, 0.3, 0.0, 0.2};
+  config.grid = cfd::Grid{nx, ny, -0.1, 0.3, 0.0, y_max};
   for (auto& bc : config.boundary) bc.type = cfd::BoundaryType::outflow;
   return config;
 }
@@ -52,13 +54,13 @@ std::pair<double, double> slab_x_range(const cfd::GasSolver& solver) {
 // row (ny = 1, DESIGN: 1-D as ny = 1) is interpolated along x alone, between two cells, with no
 // y-gradient.
 void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned seed, int points,
-                                         coupling::PressureGradient grad_p) {
-  cfd::GasSolver solver(box_config(40, ny), MPI_COMM_WORLD);
+                                         coupling::PressureGradient grad_p, double y_max = 0.2) {
+  cfd::GasSolver solver(box_config(40, ny, y_max), MPI_COMM_WORLD);
   const std::vector<double> field = linear_field_with_ghosts(solver, f);
   const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
   const auto [x_lo, x_hi] = slab_x_range(solver);
   std::mt19937 random(seed);
-  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, 0.2);
+  std::uniform_real_distribution<double> ux(x_lo, x_hi), uy(0.0, y_max);
   coupling::CellStencil stencil;
   for (int n = 0; n < points; ++n) {
     const double x = ux(random), y = uy(random);
@@ -87,6 +89,29 @@ void expect_triangle_interpolation_exact(int ny, const LinearField& f, unsigned 
 TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
   for (auto grad_p : {coupling::PressureGradient::interpolant, coupling::PressureGradient::central})
     expect_triangle_interpolation_exact(20, LinearField{}, 7, 2000, grad_p);
+}
+
+// On cells four times as long as they are high (dx = 10 mm, dy = 2.5 mm) value and gradient stay
+// exact in both forms: a y-difference divided by dx instead of dy would be off by a factor 4.
+TEST(CellStencil, TriangleInterpolationIsExactForLinearFieldsOnFlatCells) {
+  for (auto grad_p : {coupling::PressureGradient::interpolant, coupling::PressureGradient::central})
+    expect_triangle_interpolation_exact(20, LinearField{}, 9, 2000, grad_p, 0.05);
+}
+
+// The containing cell's central differences on flat cells: exact for a linear field.
+TEST(CellStencil, CellGradientIsExactForLinearFieldsOnFlatCells) {
+  cfd::GasSolver solver(box_config(40, 20, 0.05), MPI_COMM_WORLD);
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  const cfd::Grid& g = solver.grid();
+  coupling::CellStencil stencil;
+  ASSERT_TRUE(builder.build(0.5 * (x_lo + x_hi) + 0.3 * g.dx(), 0.025 + 0.2 * g.dy(), stencil));
+  double dpdx, dpdy;
+  stencil.gradient(field.data(), dpdx, dpdy);
+  EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
+  EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
 }
 
 TEST(CellStencil, OneRowInterpolationIsLinearInX) {
@@ -272,6 +297,33 @@ TEST(PhiGradP, FaceByFaceAsTheAlphaTermHasIt) {
   MPI_Allreduce(MPI_IN_PLACE, &sum_x, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &faces_x, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_NEAR(sum_x, faces_x, 1e-9 * std::abs(faces_x));
+}
+
+// With a uniform alpha_g the faces' phi_f are all 1 - alpha_g, so on a linear pressure the share
+// is (1 - alpha_g) grad p exactly, in both components, whatever the cells' aspect ratio (here
+// dx = 4 dy): the interior cells' central differences of a linear field are its gradient.
+TEST(PhiGradP, IsPhiTimesTheGradientOfALinearPressureOnFlatCells) {
+  cfd::GasSolverConfig config = box_config(16, 16, 0.1);
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  constexpr double kAlpha = 0.7;
+  const LinearField p;
+  solver.set_alpha_g([](double, double) { return kAlpha; });
+  solver.set_state([&](double x, double y) { return cfd::GasPrimitive{1.2, 0.0, 0.0, p(x, y)}; });
+  std::vector<double> mx(solver.p().size(), 0.0), my(solver.p().size(), 0.0);
+  coupling::subtract_phi_grad_p(solver, mx, my);
+  const cfd::Grid& g = solver.grid();
+  ASSERT_DOUBLE_EQ(g.dx(), 4.0 * g.dy());
+  int checked = 0;
+  for (int j = 1; j < g.ny - 1; ++j)  // away from the outflow ghosts (zero gradient)
+    for (int i = 0; i < solver.slab().nx_local; ++i) {
+      const int i_global = solver.slab().i_begin + i;
+      if (i_global == 0 || i_global == g.nx - 1) continue;
+      const int c = solver.index(i, j);
+      EXPECT_NEAR(mx[c], -(1.0 - kAlpha) * p.a, 1e-9 * std::abs(p.a)) << "cell " << i_global;
+      EXPECT_NEAR(my[c], -(1.0 - kAlpha) * p.b, 1e-9 * std::abs(p.b)) << "row " << j;
+      ++checked;
+    }
+  EXPECT_GT(checked, 0);
 }
 
 // Deposits random parcels (some next to walls and slab edges) and checks that the folded cell
