@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <variant>
+#include <vector>
 
 #include "cfd/gas_model.hpp"
 #include "cfd/gas_solver.hpp"
@@ -133,6 +134,29 @@ TEST(Sources, AlphaGCannotBeSetAfterTheState) {
   EXPECT_THROW(solver.set_alpha_g([](double, double) { return 0.8; }), std::logic_error);
   EXPECT_NO_THROW(solver.set_state(at_rest));
   EXPECT_NEAR(solver.conserved_totals().mass, 0.5 * 1.0 * 0.08 * 0.06, 1e-17);  // alpha_g rho area
+}
+
+// set_alpha_g from a field indexed like the solver's (what the coupling hands over each step)
+// takes every owned cell's own value, on cells of any aspect ratio: here dy = dx / 2 and every
+// cell's value is different, so a row found with dx instead of dy would take another row's.
+TEST(Sources, AlphaGFromAFieldIsTakenCellByCell) {
+  cfd::GasSolverConfig config =
+      small_box(cfd::CaloricallyPerfectGas{1.4, 287.05}, BoundaryType::periodic);
+  config.grid = {8, 12, 0.0, 0.08, 0.0, 0.06};
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  const cfd::Grid& grid = solver.grid();
+  auto value = [&](int i_global, int j) {
+    return 0.2 + 0.6 * (i_global + grid.nx * j) / (grid.nx * grid.ny);
+  };
+  std::vector<double> field(solver.alpha_g().size(), 1.0);
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i)
+      field[solver.index(i, j)] = value(solver.slab().i_begin + i, j);
+  solver.set_alpha_g(field);
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < solver.slab().nx_local; ++i)
+      EXPECT_EQ(solver.alpha_g()[solver.index(i, j)], value(solver.slab().i_begin + i, j))
+          << "cell (" << solver.slab().i_begin + i << ", " << j << ")";
 }
 
 // Heating thermally perfect air beyond the largest internal energy its polynomial reaches
