@@ -3,7 +3,7 @@
 // 1-D tube and reflects from the wall at x_max. The simulated incident and reflected plateaus must
 // match the Rankine-Hugoniot states of cfd::moving_normal_shock and cfd::reflected_shock, for the
 // calorically perfect and the thermally perfect gas, and the shocks must sit where their exact
-// speeds put them.
+// speeds put them. A shock_inflow at x_max gives the mirror image.
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -209,6 +209,44 @@ TEST(ShockTube, TimeStepCountsTheInflowState) {
     EXPECT_NEAR(crossing(prof, 0.5 * (incident.post.p + kAmbientPressure), true), 0.5, 2.0 * dx)
         << flux;
   }
+}
+
+// shock_inflow is for either x side: at x_max the post-shock gas comes in moving towards -x, and
+// the run is the mirror image of one from x_min: a plateau at the Rankine-Hugoniot p2 with
+// u = -u2, and the shock at x_max - W t.
+TEST(ShockTube, ShockEnteringAtXMaxIsTheMirrorImage) {
+  const cfd::CaloricallyPerfectGas air{1.4, 287.05};
+  std::string text = tube_case("calorically_perfect");
+  auto swap_section = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  swap_section("[boundary.x_min]", "[boundary.x_tmp]");
+  swap_section("[boundary.x_max]", "[boundary.x_min]");
+  swap_section("[boundary.x_tmp]", "[boundary.x_max]");
+  const cfd::GasCase gas_case =
+      cfd::read_gas_case(cfd::CaseFile::from_string(text, "leftward.toml"));
+  const cfd::NormalShock incident =
+      cfd::moving_normal_shock(air, kMach, kAmbientPressure, kAmbientTemperature);
+  const cfd::BoundaryCondition& inflow = gas_case.solver.boundary[cfd::kXMax];
+  ASSERT_EQ(inflow.type, cfd::BoundaryType::inflow);
+  EXPECT_DOUBLE_EQ(inflow.state.rho, incident.post.rho);
+  EXPECT_DOUBLE_EQ(inflow.state.u, -incident.post.u);
+  EXPECT_DOUBLE_EQ(inflow.state.p, incident.post.p);
+  EXPECT_EQ(gas_case.solver.boundary[cfd::kXMin].type, cfd::BoundaryType::wall);
+
+  cfd::GasSolver solver(gas_case.solver, MPI_COMM_WORLD);
+  solver.set_state(gas_case.initial_state);
+  const double t_end = 0.5 / incident.shock_speed;  // the shock has run 0.5 m from x_max
+  run_to(solver, t_end);
+  const Profile prof = profile(solver);
+  const Plateau p2 = plateau(prof, prof.p, 0.6, 0.9);
+  const Plateau u2 = plateau(prof, prof.u, 0.6, 0.9);
+  EXPECT_NEAR(p2.mean, incident.post.p, 0.001 * incident.post.p);
+  EXPECT_NEAR(u2.mean, -incident.post.u, 0.001 * incident.post.u);
+  const double dx = kTubeLength / kCells;
+  EXPECT_NEAR(crossing(prof, 0.5 * (incident.post.p + kAmbientPressure), false), 0.5, 2.0 * dx);
 }
 
 }  // namespace
