@@ -8,7 +8,7 @@ add_test(NAME coupling.stencil_deposition.2ranks
 foreach(check drag_momentum_exact pressure_gradient_momentum_exact
               pressure_gradient_momentum_central pressure_gradient_deposited drag_momentum_with_alpha heat_exact energy_total static_bed
               dilute_cloud_ode ranks_dilute ranks_uneven_slabs ranks_colliding
-              ranks_pressure_gradient_forms bad_inputs
+              ranks_pressure_gradient_forms ranks_volume_fraction_without_feedback bad_inputs
               drag_unstable output_interval_below_dem_step sample_on_update
               substeps_within_cfl)
   add_test(NAME coupling.${check}

@@ -372,6 +372,16 @@ def ranks_pressure_gradient_forms(build, out):
                   1e-9, case=SMALL)
 
 
+def ranks_volume_fraction_without_feedback(build, out):
+    """Without alpha_g feedback the parcels see the alpha_g of their own volume through the drag's
+    volume-fraction factor (phi_cap 0.3), interpolated from cells up to the ghost layer: its ghost
+    cells must hold the neighbour rank's (or the periodic image's) values, so that 1 and 2 ranks
+    agree as in ranks_dilute. (Ghosts left at alpha_g = 1 passed every other check: the other
+    runs without feedback have no volume-fraction factor.)"""
+    compare_ranks(build, out, ["initial.state.v=-20.0", "dem.alpha_g_feedback=false",
+                               "dem.variables.phi_cap=0.3"], 1e-11)
+
+
 def bad_inputs(build, out):
     """Clear messages and a non-zero exit for bad coupled inputs."""
     cases = [
@@ -542,7 +552,7 @@ CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentu
                                   pressure_gradient_momentum_central, pressure_gradient_deposited,
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,
-                                  ranks_pressure_gradient_forms,
+                                  ranks_pressure_gradient_forms, ranks_volume_fraction_without_feedback,
                                   bad_inputs, drag_unstable, output_interval_below_dem_step,
                                   sample_on_update, substeps_within_cfl)}
 
