@@ -293,9 +293,7 @@ class Run::Impl {
     return settings_.t_end - solver_.time() <= tolerance;
   }
 
-  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_target / dt_dem)
-  // (at least 1), and returns the gas step N dt_dem that keeps both clocks together. dt_target
-  // is the CFL step, shortened to meet output times; those are then met to within one DEM step.
+  // The LIGGGHTS timestep must fit into the gas step the CFL condition allows.
   void require_dem_step_within(double dt_cfl) const {
     const double dt_dem = dem_->dem_time_step();
     if (dt_dem > dt_cfl * (1.0 + 1e-12)) {
@@ -324,6 +322,9 @@ class Run::Impl {
     }
   }
 
+  // Sub-cycles LIGGGHTS over a whole number N of its fixed steps, N = floor(dt_target / dt_dem)
+  // (at least 1), and returns the gas step N dt_dem that keeps both clocks together. dt_target
+  // is the CFL step, shortened to meet output times; those are then met to within one DEM step.
   double advance_parcels(double dt_cfl, double dt_target) {
     require_dem_step_within(dt_cfl);
     const double dt_dem = dem_->dem_time_step();
