@@ -30,7 +30,7 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
       block_gas_(kBlock),
       current_names_(std::move(current_names)),
       exchange_names_(std::move(exchange_names)),
-      n_state_(refresh_state_columns) {
+      n_state_(refresh_state_columns + kSizeColumns) {
   require_si_units(error, this, update->unit_style);
   if (narg < 4)
     error->fix_error(FLERR, this, "expects the ID of a gas/field/* fix as first argument");
@@ -75,6 +75,20 @@ FixGasExchange::~FixGasExchange() {
 
 int FixGasExchange::setmask() { return POST_FORCE; }
 
+void FixGasExchange::post_run() {
+  // The sizes the next run's set-up compares with (`set ... diameter/mass` between runs).
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double* sizes = refresh_state_[i] + n_state_ - kSizeColumns;
+    sizes[0] = atom->rmass[i];
+    sizes[1] = atom->radius[i];
+  }
+}
+
+bool FixGasExchange::same_size_as_at_the_last_run(int i) const {
+  const double* sizes = refresh_state_[i] + n_state_ - kSizeColumns;
+  return sizes[0] == atom->rmass[i] && sizes[1] == atom->radius[i];
+}
+
 void FixGasExchange::init() {
   field_ = FixGasField::find(lmp, field_id_.c_str());
   if (!field_) {
@@ -94,6 +108,7 @@ void FixGasExchange::init() {
   // gas, so they are re-evaluated at the set-up and at the first step, whatever `every`.
   if (field_instance_ >= 0 && field_->instance() != field_instance_) field_replaced_ = true;
   field_instance_ = field_->instance();
+  field_index_ = modify->find_fix(field_id_.c_str());
   // Atoms deleted or created between runs may leave the count, and so the cache key, unchanged.
   global_sums_count_ = -1;
 }
@@ -142,9 +157,19 @@ void FixGasExchange::begin_pass() {
                      "was defined after the set-up of this run: a 'run' with 'pre no' must not "
                      "follow a new or redefined gas fix");
   }
+  // The field fix redefined since init() (`run ... pre no`): field_ points to the deleted one, or
+  // to a new one at its address that this fix has not set up for. Compared before any use.
+  if (field_index_ >= modify->nfix || modify->fix[field_index_] != field_ ||
+      field_->instance() != field_instance_) {
+    const std::string msg = "its gas field fix '" + field_id_ +
+                            "' was redefined after the set-up of this run: a 'run' with 'pre no' "
+                            "must not follow a new or redefined gas fix";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
   due_ = refresh_scheduled() || field_replaced_;
   if (due_) field_updates_seen_ = field_->updates(), field_replaced_ = false;
   check_ = parcels_may_have_changed();
+  if (check_) check_no_twin_on_new_parcels();
   arrays_ = step_arrays();
   begin_step();
 }
@@ -178,6 +203,7 @@ void FixGasExchange::grow_arrays(int nmax) {
 }
 
 void FixGasExchange::copy_arrays(int i, int j, int /*delflag*/) {
+  global_sums_count_ = -1;  // atoms deleted or sorted: the sums may have changed
   std::memcpy(peratom_[j], peratom_[i], sizeof(double) * static_cast<std::size_t>(n_columns_));
   if (n_state_ > 0) {
     std::memcpy(refresh_state_[j], refresh_state_[i],
@@ -186,6 +212,7 @@ void FixGasExchange::copy_arrays(int i, int j, int /*delflag*/) {
 }
 
 void FixGasExchange::set_arrays(int i) {
+  global_sums_count_ = -1;  // an atom created
   std::memset(peratom_[i], 0, sizeof(double) * static_cast<std::size_t>(n_columns_));
   if (n_state_ > 0) {
     std::memset(refresh_state_[i], 0, sizeof(double) * static_cast<std::size_t>(n_state_));
@@ -307,7 +334,8 @@ void FixGasExchange::set_up_parcels(bool forces) {
     int n_fresh = 0;
     for (int j = 0; j < n; ++j) {
       const int i = parcels[j];
-      if (keep && evaluated(i)) {
+      // A parcel resized between runs has coefficients (and a force) of its old size.
+      if (keep && evaluated(i) && same_size_as_at_the_last_run(i)) {
         if (forces)
           for (int k = 0; k < 3; ++k) f[i][k] += peratom_[i][k];
       } else {
@@ -321,6 +349,20 @@ void FixGasExchange::set_up_parcels(bool forces) {
   }
 }
 
+std::string FixGasExchange::twin_message(long shared, const LAMMPS_NS::Fix& other) const {
+  return "acts on " + std::to_string(shared) + " parcels that fix '" + other.id + "' (also " +
+         style +
+         ") acts on: each would count them once more; give the two fixes groups without "
+         "common parcels";
+}
+
+long FixGasExchange::local_parcels_shared_with(const LAMMPS_NS::Fix& other) const {
+  long shared = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    shared += (atom->mask[i] & groupbit) && (atom->mask[i] & other.groupbit);
+  return shared;
+}
+
 void FixGasExchange::check_no_twin_on_the_same_parcels() {
   // Two fixes of one style on a parcel would apply its force (or integrate its Temp) twice; the
   // later of the two reports it. Different groups (e.g. two drag laws for two particle types)
@@ -328,16 +370,24 @@ void FixGasExchange::check_no_twin_on_the_same_parcels() {
   for (int k = 0; k < modify->find_fix(id); ++k) {
     const LAMMPS_NS::Fix* other = modify->fix[k];
     if (std::strcmp(other->style, style) != 0) continue;
-    long shared = 0;
-    for (int i = 0; i < atom->nlocal; ++i)
-      shared += (atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit);
+    long shared = local_parcels_shared_with(*other);
     MPI_Allreduce(MPI_IN_PLACE, &shared, 1, MPI_LONG, MPI_SUM, world);
-    if (shared > 0) {
-      const std::string msg = "acts on " + std::to_string(shared) + " parcels that fix '" +
-                              other->id + "' (also " + style +
-                              ") acts on: each would count them once more; give the two fixes "
-                              "groups without common parcels";
-      error->fix_error(FLERR, this, msg.c_str());
+    if (shared > 0) error->fix_error(FLERR, this, twin_message(shared, *other).c_str());
+  }
+}
+
+void FixGasExchange::check_no_twin_on_new_parcels() {
+  // Parcels inserted during a run (insert/*, create_atoms in a `run every`) may join both groups
+  // after the set-up's check: looked at where LIGGGHTS may have added parcels, on this rank only
+  // (an error of one rank; no collective call off the set-up).
+  for (int k = 0; k < modify->nfix && modify->fix[k] != this; ++k) {
+    const LAMMPS_NS::Fix* other = modify->fix[k];
+    if (std::strcmp(other->style, style) != 0) continue;
+    if (const long shared = local_parcels_shared_with(*other)) {
+      const std::string msg = std::string("Fix ") + style + " (id " + id + ") at step " +
+                              std::to_string(update->ntimestep) + ": " +
+                              twin_message(shared, *other) + " (parcels inserted during the run)";
+      error->one(FLERR, msg.c_str());
     }
   }
 }

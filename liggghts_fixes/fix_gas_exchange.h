@@ -69,6 +69,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
 
   // ---- LIGGGHTS hooks ----------------------------------------------------------------------
   int setmask() override;
+  // Records each parcel's mass and radius at the end of a run, for the next set-up.
+  void post_run() override;
   // Finds the gas field fix.
   void init() override;
   // The pass over the local parcels (the first fix of adjacent ones does it for all, the others
@@ -166,7 +168,11 @@ class FixGasExchange : public LAMMPS_NS::Fix {
 
   // Helpers for the subclasses.
   double* current_row(int i) { return peratom_[i]; }
-  // The refresh_state_columns values of parcel i (zero for a new parcel's slot).
+  // Whether parcel i has the mass and radius it had at the end of the last run.
+  bool same_size_as_at_the_last_run(int i) const;
+  // The refresh_state_columns values of parcel i (zero for a new parcel's slot); the base keeps
+  // kSizeColumns more after them (the parcel's mass and radius at the end of the last run).
+  static constexpr int kSizeColumns = 2;
   double* refresh_state(int i) { return refresh_state_[i]; }
   bool evaluated(int i) const;
   // Marks row i as belonging to atom i; zeroes its exchange sums if it did not before.
@@ -200,6 +206,9 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
   void check_sphere_masses();
   void check_no_twin_on_the_same_parcels();  // at set-up, on every rank
+  void check_no_twin_on_new_parcels();       // during a run, where parcels may have been added
+  long local_parcels_shared_with(const LAMMPS_NS::Fix& other) const;
+  std::string twin_message(long shared, const LAMMPS_NS::Fix& other) const;
 
   FixGasField* field_ = nullptr;
   int first_keyword_ = 4;
@@ -226,6 +235,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   bool due_ = false, check_ = false;
   long long field_updates_seen_ = -1;  // field_->updates() at the last refresh
   long long field_instance_ = -1;      // field_->instance() at the last init()
+  int field_index_ = -1;               // its index in modify->fix at the last init()
   bool field_replaced_ = false;        // since the last refresh
   StepArrays arrays_;
   std::vector<std::string> current_names_, exchange_names_;

@@ -76,6 +76,7 @@ void FixGasHeatGunn::init() {
   FixGasExchange::init();
   temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
   if (!temp_fix_) error->fix_error(FLERR, this, "per-atom property Temp has been deleted");
+  temp_index_ = modify->find_fix(temp_fix_->id);
   re_source_ = nullptr;
   const int me = modify->find_fix(id);
   for (int k = 0; k < me && !re_source_; ++k) {
@@ -120,6 +121,11 @@ void FixGasHeatGunn::update_decay() {
 }
 
 void FixGasHeatGunn::begin_step() {
+  // Temp redefined since init() (`run ... pre no`): temp_fix_ may point to the deleted fix.
+  if (temp_index_ >= modify->nfix || modify->fix[temp_index_] != temp_fix_)
+    error->fix_error(FLERR, this,
+                     "the per-atom property Temp was redefined after the set-up of this run: a "
+                     "'run' with 'pre no' must not follow it");
   if (update->dt != dt_) update_decay();  // setup() covers runs; fix dt/reset changes dt mid-run
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }
@@ -177,13 +183,16 @@ void FixGasHeatGunn::step_block(int first, int last) {
   const StepArrays a = arrays();  // locals: no reloads after each store
   double* T_p = temp_fix_->vector_atom;
   const double* rmass = atom->rmass;
-  const double inv_dt = 1.0 / dt_, cp = cp_particle_;
+  // At dt = 0 (`timestep 0`) the parcel gains nothing and Q is the rate G (T_g - T_p), the limit
+  // of the energy gained / dt (energy / 0 would make Q and every later sum NaN).
+  const double inv_dt = dt_ > 0.0 ? 1.0 / dt_ : 0.0, cp = cp_particle_;
   for (int i = first; i < last; ++i) {
     if (!a.in_group(i)) continue;
     double* c = a.row(i);
     const double T_old = T_p[i];
     const double T_new = models::relax_temperature(T_old, c[kTg], c[kDecay]);
-    const double Q = rmass[i] * cp * (T_new - T_old) * inv_dt;
+    const double Q =
+        dt_ > 0.0 ? rmass[i] * cp * (T_new - T_old) * inv_dt : c[kConductance] * (c[kTg] - T_old);
     c[kQ] = Q;
     T_p[i] = T_new;
     *a.exchange(i) += a.nz(i) * Q;

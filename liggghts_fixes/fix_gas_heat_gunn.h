@@ -43,6 +43,7 @@ class FixGasHeatGunn : public FixGasExchange {
   double T0_ = -1.0;           // initial temperature if Temp does not exist yet (< 0: unset)
   double prandtl_ = 0.7;       // < 0: Pr = mu cp / kappa from the gas
   LAMMPS_NS::Fix* temp_fix_ = nullptr;
+  int temp_index_ = -1;  // temp_fix_'s index in modify->fix at the last init()
   // A gas/drag fix before this one on the same field and group: its Re of this step is ours
   // (same gas, same parcel velocity), which saves a square root and a division per parcel.
   const FixGasDrag* re_source_ = nullptr;

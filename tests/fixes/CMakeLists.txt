@@ -88,6 +88,13 @@ bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"create_ato
 # A per-parcel n_z <= 0 ran, giving the gas the opposite of the parcels' exchange.
 bad_argument_test(nz_property_negative "if \"1 > 0\" then \"fix nzp all property/atom nzp scalar yes no no -5\" \"fix gas3 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz property nzp\" \"fix d3 all gas/drag gas3\""
                   "Fix gas/field/prescribed \\(id gas3\\): nz property 'nzp' must be a finite number > 0 for every parcel, and parcel 1's is not")
+# Parcels inserted during a run into the groups of two gas/drag fixes got both drags: the check
+# ran only at the set-up.
+add_test(NAME fixes.bad_argument.twin_on_inserted_parcels
+         COMMAND $<TARGET_FILE:liggghts_cfddem>
+                 -in ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.inserted_into_two_drags -log none -echo none)
+set_tests_properties(fixes.bad_argument.twin_on_inserted_parcels PROPERTIES LABELS fixes TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "Fix gas/drag \\(id d2\\) at step [0-9]+: acts on 3 parcels that fix 'd1'")
 # Other units were read as SI without a word.
 bad_argument_test(units_cgs "fix d1 all gas/drag gas"
                   "Fix gas/field/prescribed \\(id gas\\): needs 'units si' \\(the script has 'units cgs'\\)"
@@ -109,13 +116,17 @@ set_tests_properties(fixes.bad_argument.input_is_directory PROPERTIES LABELS fix
                      PASS_REGULAR_EXPRESSION "ERROR: -in .*/inputs: is a directory, not an input script")
 # A gas fix redefined between runs and a `run ... pre no` (no set-up): an error naming the fix,
 # whether it leads the fixes' shared pass or follows in it.
-foreach(redefined drag pg)
+foreach(redefined drag pg gas)
   if(redefined STREQUAL "drag")
     set(line "fix drag all gas/drag gas law stokes")
-    set(style "gas/drag")
+    set(expected "Fix gas/drag \\(id drag\\): was defined after the set-up")
+  elseif(redefined STREQUAL "gas")
+    # The field fix itself: the gas fixes kept a pointer to the deleted one (a crash under ASan).
+    set(line "fix gas all gas/field/prescribed u 0 0 0 p 308900 T 600")
+    set(expected "Fix gas/drag \\(id drag\\): its gas field fix 'gas' was redefined after the set-up")
   else()
     set(line "fix pg all gas/pressure_gradient gas every 2")
-    set(style "gas/pressure_gradient")
+    set(expected "Fix gas/pressure_gradient \\(id pg\\): was defined after the set-up")
   endif()
   add_test(NAME fixes.bad_argument.redefined_without_setup_${redefined}
            COMMAND $<TARGET_FILE:liggghts_cfddem>
@@ -123,6 +134,5 @@ foreach(redefined drag pg)
                    -var redefine "${line}" -log none -echo none)
   set_tests_properties(fixes.bad_argument.redefined_without_setup_${redefined} PROPERTIES
                        LABELS fixes TIMEOUT 30
-                       PASS_REGULAR_EXPRESSION
-                       "Fix ${style} \\(id ${redefined}\\): was defined after the set-up")
+                       PASS_REGULAR_EXPRESSION "${expected}")
 endforeach()

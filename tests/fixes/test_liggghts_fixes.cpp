@@ -707,6 +707,64 @@ TEST(Exchange, GlobalSumsFollowReplacedParcels) {
   }
 }
 
+// The global sums asked for between runs, after parcels were deleted (without renumbering) and
+// as many created: the cache key (step, step count, number of parcels) is the same, the sums are
+// not (they still held the deleted parcel's).
+TEST(Exchange, GlobalSumsFollowParcelsReplacedBetweenRuns) {
+  Dem dem(MPI_COMM_WORLD);
+  two_parcels_in_post_shock_gas(dem, "fix drag all gas/drag gas");
+  dem.cmd("run 5");
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  ASSERT_GT(drag->compute_vector(0), 0.0);
+  dem.cmds({"group first id 1", "delete_atoms group first compress no"});
+  for (const auto& l : parcel(3, 0.0, 0.01, 0.0, 0.0, 0.0)) dem.cmd(l);
+  LAMMPS_NS::Atom* atom = dem.lmp()->atom;
+  ASSERT_EQ(atom->natoms, 2);
+  double sum = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) sum += drag->exchange(i, 0);
+  EXPECT_DOUBLE_EQ(drag->compute_vector(0), sum);
+}
+
+// A parcel resized between runs (`set ... diameter`): its coefficients are of the new size from
+// the set-up on, whatever `every` (the old K was kept, against a mass 8 times smaller: with
+// `every 1` the old force was re-applied at the set-up, with `every 100` the drag went unstable).
+TEST(Refresh, ResizedParcelIsEvaluatedAfreshAtTheSetUp) {
+  const double mu = 2.4e-5, small_diameter = kRadius;  // half the diameter
+  for (const char* every : {"1", "100"}) {
+    Dem dem(MPI_COMM_WORLD);
+    dem.cmds(preamble(3, 0.05, 1e-7));
+    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds(
+        {std::string(kPostShock) + " mu " + g17(mu),
+         std::string("fix drag all gas/drag gas law stokes volume_fraction off every ") + every,
+         "fix integr all nve/sphere", "run 50",
+         "set atom 1 diameter " + g17(small_diameter) + " density " + g17(kRhoP), "run 0"});
+    const double K = dem.fix_column("drag", 5)[0];  // Stokes: K = 3 pi mu d
+    EXPECT_NEAR(K, 3.0 * kPi * mu * small_diameter, 1e-12 * K) << "every " << every;
+    const double u_p = dem.velocities()[0];
+    EXPECT_NEAR(dem.fix_column("drag", 0)[0], K * (302.4 - u_p), 1e-12 * K * 302.4)
+        << "every " << every << ": the force of the new size at the set-up";
+  }
+}
+
+// `timestep 0` between runs: a step of no length heats the parcel by nothing, and Q is the rate
+// G (T_g - T_p) (energy / dt made Q, and every later exchange sum, NaN).
+TEST(HeatGunn, ZeroTimestepGivesTheRateAndLeavesTheSumsFinite) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 300", "fix integr all nve/sphere",
+            "run 2", "timestep 0", "run 2"});
+  const double Q = dem.fix_column("heat", 0)[0], G = dem.fix_column("heat", 2)[0];
+  const double T_g = dem.fix_column("heat", 3)[0];
+  const double T_p = dem.temperatures("heat")[0];
+  EXPECT_NEAR(Q, G * (T_g - T_p), 1e-12 * std::fabs(Q));
+  dem.cmds({"timestep 1e-7", "run 2"});
+  auto* heat = cfddem::FixGasExchange::find(dem.lmp(), "heat");
+  EXPECT_TRUE(std::isfinite(heat->compute_vector(0)));
+  EXPECT_GT(dem.fix_column("heat", 0)[0], 0.0);
+}
+
 // A gas field redefined under the same ID between runs: the fixes evaluate the new gas from the
 // set-up on, whatever `every` (with `every 1000` they kept the old gas's coefficients, and the
 // parcel went on accelerating in a gas now at rest).
