@@ -1,8 +1,10 @@
 #include "liggghts_fixes/fix_gas_field_prescribed.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 
 // clang-format off
 #include "error.h"
@@ -76,6 +78,23 @@ FixGasFieldPrescribed::FixGasFieldPrescribed(LAMMPS_NS::LAMMPS* instance, int na
   s.kappa = kappa > 0.0 ? kappa : models::sutherland_conductivity_air(s.T);
   s.sound_speed = sound_speed > 0.0 ? sound_speed : std::sqrt(gamma * R * s.T);
   s.cp = cp > 0.0 ? cp : gamma * R / (gamma - 1.0);
+  // Values derived from extreme ones (at T = 1e-300 K mu underflows to 0) would reach the parcels
+  // as NaN.
+  const std::pair<const char*, double> derived[] = {{"rho", s.rho},
+                                                    {"mu", s.mu},
+                                                    {"kappa", s.kappa},
+                                                    {"sound_speed", s.sound_speed},
+                                                    {"cp", s.cp}};
+  for (const auto& [name, value] : derived) {
+    if (!(value > 0.0 && std::isfinite(value))) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "the gas's %s (given, or derived from p, T and the gas constants) is %g, not "
+                    "a finite number > 0",
+                    name, value);
+      error->fix_error(FLERR, this, text);
+    }
+  }
 
   prescribed_ = std::make_unique<models::PrescribedGasField>(s, x_ref);
   attach_owned(prescribed_.get());

@@ -73,6 +73,9 @@ bad_argument_test(pgrad_extra "fix pg all gas/pressure_gradient gas extra"
                   "Fix gas/pressure_gradient \\(id pg\\): unknown keyword 'extra'")
 bad_argument_test(field_missing "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5"
                   "Fix gas/field/prescribed \\(id gas2\\): keywords 'u', 'p' and 'T' are required")
+# A gas whose derived values under- or overflow (mu at T = 1e-300 K) gave the parcels NaN.
+bad_argument_test(field_derived_value "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 1e-300"
+                  "Fix gas/field/prescribed \\(id gas2\\): the gas's mu \\(given, or derived from p, T and the gas constants\\) is [0-9.e+-]+, not a finite number > 0")
 bad_argument_test(field_nz "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz 0"
                   "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' expects a positive")
 bad_argument_test(external_sample "fix ext2 all gas/field/external sample sometimes"
