@@ -18,6 +18,8 @@ which every run is stable.
 """
 import argparse
 import csv
+import shutil
+import tempfile
 import subprocess
 import sys
 from collections import defaultdict
@@ -134,6 +136,29 @@ def write_limits(rows, problems, schemes, path):
     path.write_text("\n".join(lines) + "\n")
 
 
+REQUIRED_COLUMNS = ("problem", "flux", "reconstruction", "integrator", "cfl", "completed",
+                    "tv_excess", "cell_stage_updates")
+
+
+def read_runs(path):
+    """The rows of a scheme_map CSV, or exit with a message naming what is wrong."""
+    with open(path) as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in REQUIRED_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            sys.exit(f"scheme_map.py: {path}: not a scheme_map table (no column {', '.join(missing)})")
+        rows = list(reader)
+    if not rows:
+        sys.exit(f"scheme_map.py: {path} holds no runs")
+    for number, row in enumerate(rows, start=2):
+        try:
+            float(row["cfl"]), float(row["tv_excess"]), float(row["cell_stage_updates"])
+        except (TypeError, ValueError):
+            sys.exit(f"scheme_map.py: {path}, line {number}: cfl, tv_excess and cell_stage_updates "
+                     f"must be numbers")
+    return rows
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("build")
@@ -143,18 +168,25 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table = out / "scheme_map.csv"
+    # The runs are read and checked first, and the table replaced only then: a bad --csv or a
+    # failed run must not overwrite the committed table.
     if args.csv:
-        if Path(args.csv).resolve() != table.resolve():
-            table.write_text(Path(args.csv).read_text())
+        source = Path(args.csv)
+        if not source.is_file():
+            sys.exit(f"scheme_map.py: --csv {source}: no such file")
+        rows = read_runs(source)
+        if source.resolve() != table.resolve():
+            table.write_text(source.read_text())
     else:
         program = Path(args.build) / "bench" / "scheme_map"
         if not program.exists():
             sys.exit(f"scheme_map.py: {program} not found (build the 'scheme_map' target)")
-        subprocess.run([str(program), "--out", str(table)], check=True)
-    with open(table) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit(f"scheme_map.py: {table} holds no runs")
+        with tempfile.TemporaryDirectory() as scratch:
+            fresh = Path(scratch) / "scheme_map.csv"
+            if subprocess.run([str(program), "--out", str(fresh)]).returncode != 0:
+                sys.exit(f"scheme_map.py: {program} failed; {table} is left as it was")
+            rows = read_runs(fresh)
+            shutil.copyfile(fresh, table)
     classify(rows)
     problems = [p for p in PROBLEMS if any(r["problem"] == p for r in rows)]  # as run (--problem)
     schemes = list(dict.fromkeys(scheme_name(r) for r in rows))

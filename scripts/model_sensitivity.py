@@ -15,7 +15,6 @@ figures and validation_numbers.json), and
 import argparse
 import csv
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -86,6 +85,7 @@ def run_variant(out, name, settings, ranks):
         command += ["--set", setting]
     print(f"model_sensitivity: {name}: {' '.join(settings) or '(the defaults)'}", flush=True)
     result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
+    out.mkdir(parents=True, exist_ok=True)  # the run script may have stopped before making it
     (out / "run.log").write_text(result.stdout + result.stderr)
     if result.returncode != 0:
         sys.exit(f"model_sensitivity: variant {name} failed (exit {result.returncode}); see {out / 'run.log'}\n"
@@ -194,6 +194,8 @@ def main():
     parser.add_argument("--only", nargs="+", metavar="NAME")
     parser.add_argument("--report-only", action="store_true")
     args = parser.parse_args()
+    if args.ranks < 1:
+        sys.exit(f"model_sensitivity: --np {args.ranks}: must be a positive integer")
     names = [v[0] for v in VARIANTS]
     unknown = sorted(set(args.only or []) - set(names))
     if unknown:

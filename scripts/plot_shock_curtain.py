@@ -3,7 +3,8 @@
 
 usage: plot_shock_curtain.py RESULTS_DIR [--experiment FILE] [--nz 1447]
 
-Reads the run's own files in RESULTS_DIR (summary.json is required; probes.csv,
+Reads the run's own files in RESULTS_DIR (summary.json is required, and its status must be
+'completed' unless --incomplete is given; probes.csv,
 row_history.csv, particles.csv, snapshots.csv + fields_NNNN.h5 + parcels_NNNN.csv are each
 optional: a figure whose input is missing is skipped with a printed note) and writes there:
   fig3_xt_pressure.png        x-t diagram of the top-wall pressure with UPF/DPF and P1/P2
@@ -124,7 +125,7 @@ def read_row_history(path):
 class Run:
     """Everything a run wrote; optional parts are None when absent."""
 
-    def __init__(self, directory):
+    def __init__(self, directory, allow_incomplete=False):
         self.dir = Path(directory)
         if not self.dir.is_dir():
             raise RunError(f"{self.dir}: not a directory")
@@ -135,6 +136,15 @@ class Run:
             self.summary = json.loads(summary_path.read_text())
         except json.JSONDecodeError as err:
             raise RunError(f"{summary_path}: not valid JSON ({err})") from err
+        if not isinstance(self.summary, dict):
+            raise RunError(f"{summary_path}: not a JSON object")
+        # A run that stopped early (unphysical, an error) covers only part of the window the
+        # numbers and figures are about; they would read as the scene's.
+        status = str(self.summary.get("status", "completed"))
+        if status != "completed" and not allow_incomplete:
+            raise RunError(f"{summary_path}: the run did not complete (status: {status[:160]}); "
+                           f"pass --incomplete to plot what it wrote up to t = "
+                           f"{self.summary.get('t_end', '?')} s")
         t_impact = self.summary.get("t_impact")
         if t_impact is None:
             note("summary.json has no t_impact: times are absolute (t_impact = 0)")
@@ -778,13 +788,15 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="plot_shock_curtain.py", description=__doc__.split("\n\n")[0])
     ap.add_argument("results", metavar="RESULTS_DIR")
     ap.add_argument("--experiment", metavar="FILE", help="CSV probe,t_ms,p_kPa drawn on fig4")
+    ap.add_argument("--incomplete", action="store_true",
+                    help="plot a run that stopped early (summary.json status not 'completed')")
     ap.add_argument("--nz", type=float, default=1447.0,
                     help="real particles per parcel per metre (heat cross-check only)")
     args = ap.parse_args(sys.argv[1:] if argv is None else argv)
     try:
         if args.experiment and not Path(args.experiment).exists():
             raise RunError(f"--experiment {args.experiment}: no such file")
-        run = Run(args.results)
+        run = Run(args.results, allow_incomplete=args.incomplete)
         numbers = extract_numbers(run)
         (run.dir / "validation_numbers.json").write_text(json.dumps(numbers, indent=2) + "\n")
         print(f"plot_shock_curtain: wrote {run.dir / 'validation_numbers.json'}")

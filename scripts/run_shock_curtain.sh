@@ -2,7 +2,10 @@
 # The validation scene end to end: curtain parcels (seeded), the coupled run, the plots.
 #   scripts/run_shock_curtain.sh [4mm|2mm] [--np N] [--out DIR] [--set key=value ...]
 # 4 mm: 500 x 50 cells, 3045 parcels (default); 2 mm: 1000 x 100 cells, 3093 parcels.
+# A relative --out is taken from the caller's directory; the default is results/ in the repository.
+# The plots and numbers of an earlier run in DIR are removed first.
 set -euo pipefail
+caller=$(pwd)
 cd "$(dirname "$0")/.."
 
 resolution=4mm
@@ -29,21 +32,30 @@ while [ $# -gt 0 ]; do
   shift
 done
 if ! [[ "$ranks" =~ ^[1-9][0-9]*$ ]]; then echo "run_shock_curtain: --np '$ranks' is not a positive integer" >&2; exit 1; fi
+# A relative --out is the caller's; the default lies in the repository.
+case $out in
+  "") ;;
+  /*) ;;
+  *) out="$caller/$out" ;;
+esac
+case $resolution in
+  4mm) grid=(--set grid.nx=500 --set grid.ny=50); parcels=3045 ;;
+  2mm) grid=(--set grid.nx=1000 --set grid.ny=100); parcels=3093 ;;
+esac
+out=${out:-$(pwd)/results/shock_curtain_${resolution}_np${ranks}}
 if [[ "$out" =~ [[:space:]] ]]; then
-  echo "run_shock_curtain: --out '$out' contains white space, which LIGGGHTS' read_data cannot take" >&2
+  echo "run_shock_curtain: the output directory '$out' contains white space, which LIGGGHTS' read_data cannot take: choose another --out" >&2
   exit 1
 fi
 if [ ! -x ./build/cfddem ]; then
   echo "run_shock_curtain: ./build/cfddem not found: build first (bash scripts/setup.sh, or scripts/run_main.sh)" >&2
   exit 1
 fi
-case $resolution in
-  4mm) grid=(--set grid.nx=500 --set grid.ny=50); parcels=3045 ;;
-  2mm) grid=(--set grid.nx=1000 --set grid.ny=100); parcels=3093 ;;
-esac
-out=${out:-results/shock_curtain_${resolution}_np${ranks}}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
+# An earlier run's plots and numbers must not stand beside a run that stops (cfddem removes its
+# own earlier files).
+rm -f "$out"/fig[0-9]*_*.png "$out/validation_numbers.json" "$out/energy_budget.json"
 
 /usr/bin/python3 scripts/make_curtain.py --parcels "$parcels" --seed 1 --out "$out/curtain_$parcels.data"
 launcher=()

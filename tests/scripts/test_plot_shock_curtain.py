@@ -288,6 +288,20 @@ class PartialRuns(unittest.TestCase):
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn("--experiment", proc.stderr)
 
+    def test_incomplete_run_is_refused(self):
+        # A run that stopped early was plotted and its numbers written as if it were the scene's.
+        d = write_run(os.path.join(self.tmp, "run"), parts=("probes",))
+        summary = json.loads((d / "summary.json").read_text())
+        summary["status"] = "unphysical: unphysical gas state at t = 0.0004 s"
+        (d / "summary.json").write_text(json.dumps(summary))
+        proc = run_script(d)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("did not complete", proc.stderr)
+        self.assertFalse((d / "validation_numbers.json").exists())
+        proc = run_script(d, "--incomplete")
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertTrue((d / "validation_numbers.json").exists())
+
     def test_no_reflection_in_record(self):
         d = write_run(os.path.join(self.tmp, "run"), parts=("probes",))
         text = (d / "probes.csv").read_text().split("\n")
