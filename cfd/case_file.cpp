@@ -113,6 +113,7 @@ void CaseFile::set_override(const std::string& assignment) {
     table = child->as_table();
   }
   table->insert_or_assign(parts.back(), *parsed.get("v"));
+  overrides_[key] = assignment;
 }
 
 void CaseFile::reject_plain_value_parents(const std::string& key) const {
@@ -182,7 +183,17 @@ const toml::node& CaseFile::require(const std::string& key) const {
 }
 
 void CaseFile::fail(const std::string& key, const std::string& what) const {
-  throw CaseError(name_ + ": key '" + key + "': " + what);
+  // A value that came from the command line is named with its --set, not blamed on the file:
+  // the --set of this key, of a table holding it, or of a key inside it.
+  const auto from_command_line = [&]() -> std::string {
+    const auto within = [](const std::string& inner, const std::string& outer) {
+      return inner == outer || inner.rfind(outer + ".", 0) == 0;
+    };
+    for (const auto& [set_key, assignment] : overrides_)
+      if (within(key, set_key) || within(set_key, key)) return " (--set " + assignment + ")";
+    return {};
+  };
+  throw CaseError(name_ + from_command_line() + ": key '" + key + "': " + what);
 }
 
 bool CaseFile::has(const std::string& key) const {

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <array>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -75,6 +76,7 @@ class CaseFile {
   toml::table root_;
   std::string name_;
   mutable std::set<std::string> used_;
+  std::map<std::string, std::string> overrides_;  // key -> its --set assignment
 };
 
 }  // namespace cfd

@@ -227,11 +227,22 @@ def write_data_file(path, pos, vel, diameter, density, box, title, comments=()):
 
 def make_curtain(args):
     """Build the curtain from parsed arguments; returns a dict of what was made."""
-    if args.parcels < 1:
-        raise CurtainError(f"--parcels {args.parcels}: must be >= 1")
-    for name in ("width", "diameter", "density", "nz"):
-        if not getattr(args, name) > 0.0:
-            raise CurtainError(f"--{name} {getattr(args, name)}: must be > 0")
+    # Beyond these the curtain is a typo, not a scene: the arrays would not fit in memory.
+    max_parcels = 10_000_000
+    if not 1 <= args.parcels <= max_parcels:
+        raise CurtainError(f"--parcels {args.parcels}: must be in [1, {max_parcels}]")
+    if args.seed < 0:
+        raise CurtainError(f"--seed {args.seed}: must be >= 0")
+    for name in ("width", "height", "diameter", "density", "nz", "g"):
+        value = getattr(args, name)
+        if not (value > 0.0 and math.isfinite(value)):
+            raise CurtainError(f"--{name} {value}: must be a finite number > 0")
+    for name in ("x0", "alpha_bottom", "alpha_top"):
+        if not math.isfinite(getattr(args, name)):
+            raise CurtainError(f"--{name.replace('_', '-')} {getattr(args, name)}: must be finite")
+    if args.diameter < 1e-3 * args.width / math.sqrt(max_parcels):
+        raise CurtainError(f"--diameter {args.diameter}: far below the parcel spacing any curtain "
+                           f"of this width can have (the relaxation grid would not fit in memory)")
     xlo, xhi, ylo, yhi, zlo, zhi = args.box
     if not (xlo < xhi and ylo < yhi and zlo < zhi):
         raise CurtainError(f"--box {' '.join(map(str, args.box))}: need xlo<xhi, ylo<yhi, zlo<zhi")

@@ -14,16 +14,32 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
-def read_csv(path):
+class RunError(Exception):
+    """A results directory this script cannot plot; the message names the file."""
+
+
+def read_csv(path, why_missing=""):
+    if not path.is_file():
+        raise RunError(f"{path}: missing{why_missing}")
     with open(path) as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=float)
-    return {name: data[:, k] for k, name in enumerate(header)}
+        rows = [row for row in csv.reader(f) if row]
+    if len(rows) < 2:
+        raise RunError(f"{path}: no data rows")
+    try:
+        data = np.array(rows[1:], dtype=float)
+    except ValueError as err:  # a row cut short or not numbers
+        raise RunError(f"{path}: not a table of numbers ({err})") from err
+    return {name: data[:, k] for k, name in enumerate(rows[0])}
 
 
 def main(results):
     results = Path(results)
+    if not results.is_dir():
+        raise RunError(f"{results}: not a directory")
     probes = read_csv(results / "probes.csv")
+    # Both read before anything is written.
+    line = read_csv(results / "final_centerline.csv",
+                    " (a run that stopped early writes no final centre line)")
     names = sorted({key[: -len("_p")] for key in probes if key.endswith("_p")})
     fig, ax = plt.subplots(figsize=(7, 4))
     for name in names:
@@ -36,7 +52,6 @@ def main(results):
     fig.tight_layout()
     fig.savefig(results / "probes_pressure.png", dpi=120)
 
-    line = read_csv(results / "final_centerline.csv")
     fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
     for ax, (key, label) in zip(axes.flat, [("p", "p [Pa]"), ("rho", "rho [kg/m3]"),
                                             ("u", "u [m/s]"), ("alpha_g", "alpha_g")]):
@@ -52,6 +67,10 @@ def main(results):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    if len(sys.argv) != 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        sys.exit(0 if len(sys.argv) == 2 else 2)
+    try:
+        main(sys.argv[1])
+    except RunError as error:
+        sys.exit(f"plot_gas_run.py: error: {error}")

@@ -34,6 +34,7 @@ add_subdirectory(coupling)
 add_test(NAME scripts.make_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_make_curtain.py)
 add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_shock_curtain.py)
 add_test(NAME scripts.model_sensitivity COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_model_sensitivity.py)
+add_test(NAME scripts.plot_gas_run COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_gas_run.py)
 # The folder layout is the architecture: no #include crosses it the wrong way.
 add_test(NAME scripts.layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_layering.py ${LIGGGHTS_INCLUDE_DIR})
 

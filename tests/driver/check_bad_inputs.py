@@ -241,8 +241,9 @@ BAD_INPUTS = [
     # Used to drop the second line.
     ("--set over two lines", None, [CASE, "--set", "grid.nx=50\ngrid.ny=3"], 1,
      ["--set grid.nx=50", "must be on one line"]),
+    # The error blamed the case file for a value the command line gave.
     ("--set of a bad value", None, [CASE, "--set", "grid.nx=abc"], 1,
-     ["key 'grid.nx'", "expected an integer, got string"]),
+     ["case.toml (--set grid.nx=abc): key 'grid.nx'", "expected an integer, got string"]),
     ("--set of an unknown key", None, [CASE, "--set", "numerics.flux_name=hllc"], 1,
      ["unknown key 'numerics.flux_name'"]),
     ("--set into a non-table", None, [CASE, "--set", "grid.nx.cells=3"], 1,

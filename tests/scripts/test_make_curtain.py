@@ -248,6 +248,17 @@ class BadArguments(unittest.TestCase):
         self.assertFails("--parcels", 100, "--out", self.out, "--diameter", -1,
                          message="--diameter")
 
+    def test_values_that_used_to_crash_or_pass(self):
+        # Each gave a Python traceback (a ValueError, ZeroDivisionError after the file was
+        # written, a MemoryError) or an 'inf' density in the data file.
+        for args, message in [(("--seed", -1), "--seed -1"), (("--g", "inf"), "--g inf"),
+                              (("--nz", "inf"), "--nz inf"), (("--density", "inf"), "--density inf"),
+                              (("--density", "1e400"), "--density inf"),
+                              (("--diameter", "1e-200"), "--diameter 1e-200")]:
+            with self.subTest(args=args):
+                self.assertFails("--parcels", 100, "--out", self.out, *args, message=message)
+        self.assertFails("--parcels", 10**12, "--out", self.out, message="--parcels 1000000000000")
+
     def test_curtain_outside_box(self):
         self.assertFails("--parcels", 100, "--out", self.out, "--box", -1, 1, 0, 0.1, -1e-3, 1e-3,
                          message="not inside --box")
