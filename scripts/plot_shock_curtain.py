@@ -149,7 +149,10 @@ class Run:
         if t_impact is None:
             note("summary.json has no t_impact: times are absolute (t_impact = 0)")
             t_impact = 0.0
-        self.t_impact = float(t_impact)
+        try:
+            self.t_impact = float(t_impact)
+        except (TypeError, ValueError):
+            raise RunError(f"{summary_path}: t_impact = {t_impact!r} is not a number") from None
         self.p_ambient = float(self.summary.get("p_ambient", P_AMBIENT))
         self.probe_x = dict(PROBE_X)
         self.probes = read_table(self.dir / "probes.csv")
@@ -529,11 +532,15 @@ def read_experiment(path):
         missing = {"probe", "t_ms", "p_kPa"} - set(reader.fieldnames or [])
         if missing:
             raise RunError(f"{path}: columns {sorted(missing)} missing (need probe,t_ms,p_kPa)")
-        for r in reader:
-            name = r["probe"].strip()
+        for line, r in enumerate(reader, start=2):
+            name = (r["probe"] or "").strip()
             if name in rows:
-                rows[name][0].append(float(r["t_ms"]))
-                rows[name][1].append(float(r["p_kPa"]))
+                try:
+                    t_ms, p_kpa = float(r["t_ms"]), float(r["p_kPa"])
+                except (TypeError, ValueError):
+                    raise RunError(f"{path}, line {line}: t_ms and p_kPa must be numbers") from None
+                rows[name][0].append(t_ms)
+                rows[name][1].append(p_kpa)
     return rows
 
 
@@ -794,7 +801,7 @@ def main(argv=None):
                     help="real particles per parcel per metre (heat cross-check only)")
     args = ap.parse_args(sys.argv[1:] if argv is None else argv)
     try:
-        if args.experiment and not Path(args.experiment).exists():
+        if args.experiment and not Path(args.experiment).is_file():
             raise RunError(f"--experiment {args.experiment}: no such file")
         run = Run(args.results, allow_incomplete=args.incomplete)
         numbers = extract_numbers(run)

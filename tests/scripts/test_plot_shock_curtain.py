@@ -287,6 +287,23 @@ class PartialRuns(unittest.TestCase):
         proc = run_script(d, "--experiment", Path(self.tmp) / "none.csv")
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn("--experiment", proc.stderr)
+        # A row that is not numbers, or a directory, gave a traceback.
+        bad.write_text("probe,t_ms,p_kPa\nP1,abc,1\n")
+        proc = run_script(d, "--experiment", bad)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("line 2: t_ms and p_kPa must be numbers", proc.stderr)
+        proc = run_script(d, "--experiment", self.tmp)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("--experiment", proc.stderr)
+
+    def test_t_impact_not_a_number(self):
+        d = write_run(os.path.join(self.tmp, "run"), parts=("probes",))
+        summary = json.loads((d / "summary.json").read_text())
+        summary["t_impact"] = "abc"
+        (d / "summary.json").write_text(json.dumps(summary))
+        proc = run_script(d)
+        self.assertEqual(proc.returncode, 2, proc.stderr)
+        self.assertIn("t_impact = 'abc' is not a number", proc.stderr)
 
     def test_incomplete_run_is_refused(self):
         # A run that stopped early was plotted and its numbers written as if it were the scene's.
