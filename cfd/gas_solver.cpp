@@ -219,6 +219,25 @@ void GasSolver::advance(double dt) {
   time_ = step_start_time_ + dt;
   ++steps_;
   update_primitives(time_);
+  warn_once_if_temperature_out_of_range();
+}
+
+void GasSolver::warn_once_if_temperature_out_of_range() {
+  // Once per step (not per stage: a warning, not a stop), until the first such cell is found.
+  if (!std::holds_alternative<ThermallyPerfectAir>(config_.gas) || temperature_range_warned_)
+    return;
+  std::string out_of_range;
+  for (int j = 0; j < config_.grid.ny && out_of_range.empty(); ++j)
+    out_of_range = describe_temperature_out_of_range(j, time_);
+  // The lowest rank's cell, on every rank; then no more checks this run.
+  try {
+    run_collectively(comm_, [&] {
+      if (!out_of_range.empty()) throw std::runtime_error(out_of_range);
+    });
+  } catch (const std::runtime_error& warning) {
+    warnings_.emplace_back(warning.what());
+    temperature_range_warned_ = true;
+  }
 }
 
 void GasSolver::update_primitives(double stage_time) {
@@ -226,7 +245,7 @@ void GasSolver::update_primitives(double stage_time) {
   const Grid& grid = config_.grid;
   const int nxl = slab_.nx_local;
   const double since_start = stage_time - step_start_time_;
-  std::string failure, out_of_range;
+  std::string failure;
   std::visit(
       [&](const auto& gas) {
         const double R = gas.gas_constant();
@@ -271,9 +290,6 @@ void GasSolver::update_primitives(double stage_time) {
           for (int c = row; c < row + nxl; ++c)
             unphysical += !physical_state(rho[c], u[c], v[c], p[c]);
           if (unphysical > 0 && failure.empty()) failure = describe_unphysical_row(j, stage_time);
-          if constexpr (std::is_same_v<std::decay_t<decltype(gas)>, ThermallyPerfectAir>)
-            if (!temperature_range_warned_ && out_of_range.empty())
-              out_of_range = describe_temperature_out_of_range(j, stage_time);
         }
       },
       config_.gas);
@@ -282,17 +298,7 @@ void GasSolver::update_primitives(double stage_time) {
   run_collectively<UnphysicalState>(comm_, [&] {
     if (!failure.empty()) throw std::runtime_error(failure);
   });
-  if (std::holds_alternative<ThermallyPerfectAir>(config_.gas) && !temperature_range_warned_) {
-    // The lowest rank's cell, on every rank; then no more checks this run.
-    try {
-      run_collectively(comm_, [&] {
-        if (!out_of_range.empty()) throw std::runtime_error(out_of_range);
-      });
-    } catch (const std::runtime_error& warning) {
-      warnings_.emplace_back(warning.what());
-      temperature_range_warned_ = true;
-    }
-  }
+
   exchange_halos({&rho_, &u_, &v_, &p_, &alpha_g_});
   fill_physical_boundaries();
 }

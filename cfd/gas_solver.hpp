@@ -185,6 +185,8 @@ class GasSolver {
   void update_primitives(double stage_time);
   // The message naming the first unphysical cell of local row j.
   std::string describe_unphysical_row(int j, double stage_time) const;
+  // Thermally perfect air leaving its fitted range: one warning per run (collective).
+  void warn_once_if_temperature_out_of_range();
   // The message naming the first cell of local row j outside thermally perfect air's range
   // (empty if none).
   std::string describe_temperature_out_of_range(int j, double stage_time) const;
