@@ -10,7 +10,9 @@ figures and validation_numbers.json), and
   model_sensitivity.csv   one row per variant: the measures below and the wall/DEM times
   model_sensitivity.md    the same as a Markdown table, differences to the paper in %
   model_sensitivity.png   particle fronts against time, and error against the DEM's time
---report-only rebuilds the three from run directories already there.
+--report-only rebuilds the three from run directories already there. A variant whose run did not
+complete, or whose files lack a number, is left out with a note naming the file; one whose record
+ends before the 10 ms of the time means is tabulated with a note saying where it ends.
 """
 import argparse
 import csv
@@ -92,24 +94,56 @@ def run_variant(out, name, settings, ranks):
                  + result.stderr[-2000:])
 
 
+WINDOW_S = 10e-3  # the time means cover t - t_impact in [0, 10 ms] (validation_numbers.json)
+
+
+class Unusable(Exception):
+    """A run directory the table cannot take: why, naming the file."""
+
+
 def measures(out):
-    numbers = json.loads((out / "validation_numbers.json").read_text())
-    summary = json.loads((out / "summary.json").read_text())
-    means = numbers["means_per_particle"]
-    row = {key: numbers[key] for key in ("p_P1_reflected_plateau_Pa", "p_P2_transmitted_xt_2ms_Pa",
-                                         "t_particles_at_P2_s")}
-    for when in ("4ms", "8ms"):
-        for front in ("upf", "dpf"):
-            row[f"{front}_{when}_m"] = numbers["fronts_m"][when][front]
-    row["drag_x_N_mean"] = means["drag_x_N_mean_0_10ms"]
-    row["heat_W_mean"] = means["heat_W_mean_0_10ms"]
-    row["re_mean"] = means["re_mean_0_10ms"]
-    row["heat_to_particles_J_per_m"] = summary["exchange_heat_after_impact"]
-    row["wall_s"] = summary["wall_seconds"]
-    row["dem_s"] = summary["wall_seconds_by_phase"]["dem"]
+    """The table's row of the run in `out`; Unusable if the run did not complete or its files lack a number."""
+    summary_path, numbers_path = out / "summary.json", out / "validation_numbers.json"
+    try:
+        summary = json.loads(summary_path.read_text())
+        numbers = json.loads(numbers_path.read_text())
+    except (OSError, ValueError) as error:
+        raise Unusable(f"cannot read it: {error}")
+    status = str(summary.get("status", "completed"))
+    if status != "completed":
+        raise Unusable(f"{summary_path}: the run did not complete (status: {status[:160]})")
+    try:
+        means = numbers["means_per_particle"]
+        row = {key: numbers[key] for key in ("p_P1_reflected_plateau_Pa", "p_P2_transmitted_xt_2ms_Pa",
+                                             "t_particles_at_P2_s")}
+        for when in ("4ms", "8ms"):
+            for front in ("upf", "dpf"):
+                row[f"{front}_{when}_m"] = numbers["fronts_m"][when][front]
+        row["drag_x_N_mean"] = means["drag_x_N_mean_0_10ms"]
+        row["heat_W_mean"] = means["heat_W_mean_0_10ms"]
+        row["re_mean"] = means["re_mean_0_10ms"]
+        row["means_until_s"] = means["interval_covered_s"][1]
+    except (KeyError, IndexError, TypeError) as error:
+        raise Unusable(f"{numbers_path}: no {error} (written by an older or an interrupted plot_shock_curtain.py?)")
+    try:
+        row["heat_to_particles_J_per_m"] = summary["exchange_heat_after_impact"]
+        row["wall_s"] = summary["wall_seconds"]
+        row["dem_s"] = summary["wall_seconds_by_phase"]["dem"]
+    except (KeyError, TypeError) as error:
+        raise Unusable(f"{summary_path}: no {error}")
     # Timings compare only between runs side by side (older runs' summaries lack the time).
     row["started_utc"] = summary.get("started_utc", "unknown")
     return row
+
+
+def short_record_note(name, row):
+    """A line for the table's notes if the run's record ends before the 10 ms of the means, else None."""
+    until = row["means_until_s"]
+    # The particle record is sampled every ~15 us: its last sample before 10 ms counts as the whole window.
+    if until is not None and until < WINDOW_S - 0.1e-3:
+        return (f"- `{name}`: its record ends at {1e3 * until:.2f} ms after the impact, before the 10 ms window: "
+                "its means are over that shorter time, and fronts after it are missing.")
+    return None
 
 
 def number(value, scale):
@@ -119,12 +153,12 @@ def number(value, scale):
     return f"{v:.0f}" if abs(v) >= 100 else f"{v:.1f}" if abs(v) >= 10 else f"{v:.3g}"
 
 
-def write_table(out, rows):
+def write_table(out, rows, left_out):
     with open(out / "model_sensitivity.csv", "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["variant"] + [m[0] for m in MEASURES] + ["started_utc"])
+        writer.writerow(["variant"] + [m[0] for m in MEASURES] + ["means_until_s", "started_utc"])
         for name, row in rows.items():
-            writer.writerow([name] + [row[m[0]] for m in MEASURES] + [row["started_utc"]])
+            writer.writerow([name] + [row[m[0]] for m in MEASURES] + [row["means_until_s"], row["started_utc"]])
     lines = ["| variant | " + " | ".join(f"{m[1]} [{m[4]}]" if m[4] else m[1] for m in MEASURES) + " |",
              "| --- " * (len(MEASURES) + 1) + "|",
              "| paper | " + " | ".join(number(m[2], m[3]) if m[2] else "" for m in MEASURES) + " |"]
@@ -140,8 +174,11 @@ def write_table(out, rows):
                 cell += f" ({100 * (row[key] / reference[key] - 1):+.0f} %)"
             cells.append(cell)
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    notes = [note for note in (short_record_note(n, row) for n, row in rows.items()) if note]
+    notes += [f"- `{n}`: left out, {why}" for n, why in left_out.items()]
     text = ("Differences: to the paper where it gives a number, otherwise to the `reference` variant.\n\n"
             + "\n".join(lines) + "\n\n" + "\n".join(f"- `{n}`: {d}" for n, d, _ in VARIANTS if n in rows)
+            + ("\n\n**Notes**\n\n" + "\n".join(notes) if notes else "")
             + "\n\nRuns started (UTC; compare times only of runs side by side): "
             + ", ".join(f"{n} {row['started_utc']}" for n, row in rows.items()) + "\n")
     (out / "model_sensitivity.md").write_text(text)
@@ -206,13 +243,26 @@ def main():
     if not args.report_only:
         for name, _, settings in chosen:
             run_variant(out / name, name, settings, args.ranks)
-    rows = {}
+    rows, left_out = {}, {}
     for name, _, _ in VARIANTS:
-        if (out / name / "validation_numbers.json").exists() and (not args.only or name in args.only):
-            rows[name] = measures(out / name)
+        if args.only and name not in args.only:
+            continue
+        if (out / name).is_dir() and not (out / name / "validation_numbers.json").exists():
+            left_out[name] = f"{out / name}: no validation_numbers.json (the run failed or was not plotted; see its run.log)"
+            print(f"model_sensitivity: variant {name} left out: {left_out[name]}", file=sys.stderr)
+        elif (out / name / "validation_numbers.json").exists():
+            try:
+                rows[name] = measures(out / name)
+            except Unusable as why:
+                left_out[name] = str(why)
+                print(f"model_sensitivity: variant {name} left out: {why}", file=sys.stderr)
+    for name, row in rows.items():
+        note = short_record_note(name, row)
+        if note:
+            print(f"model_sensitivity: {note[2:]}", file=sys.stderr)
     if not rows:
         sys.exit(f"model_sensitivity: no finished variant in {out}")
-    write_table(out, rows)
+    write_table(out, rows, left_out)
     write_figure(out, rows)
     print(f"model_sensitivity: {len(rows)} variants; table and figure in {out}/")
 
