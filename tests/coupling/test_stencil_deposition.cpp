@@ -91,6 +91,27 @@ TEST(CellStencil, TriangleInterpolationIsExactForLinearFields) {
     expect_triangle_interpolation_exact(20, LinearField{}, 7, 2000, grad_p);
 }
 
+// The cell form at a point of this rank's slab: one cell, the containing one, whose value it
+// takes; its central differences are exact for a linear field.
+void expect_cell_stencil_takes_the_containing_cell(const cfd::GasSolver& solver) {
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  const cfd::Grid& g = solver.grid();
+  coupling::CellStencil stencil;
+  const double x = 0.5 * (x_lo + x_hi) + 0.3 * g.dx(), y = 0.5 * (g.y_min + g.y_max) + 0.2 * g.dy();
+  ASSERT_TRUE(builder.build(x, y, stencil));
+  ASSERT_EQ(stencil.count, 1);
+  const int i = static_cast<int>(std::floor((x - g.x_min) / g.dx()));
+  const int j = static_cast<int>(std::floor((y - g.y_min) / g.dy()));
+  EXPECT_DOUBLE_EQ(stencil.value(field.data()), f(g.x_centre(i), g.y_centre(j)));
+  double dpdx, dpdy;
+  stencil.gradient(field.data(), dpdx, dpdy);
+  EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
+  EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+}
+
 // On cells four times as long as they are high (dx = 10 mm, dy = 2.5 mm) value and gradient stay
 // exact in both forms: a y-difference divided by dx instead of dy would be off by a factor 4.
 TEST(CellStencil, TriangleInterpolationIsExactForLinearFieldsOnFlatCells) {
@@ -98,20 +119,11 @@ TEST(CellStencil, TriangleInterpolationIsExactForLinearFieldsOnFlatCells) {
     expect_triangle_interpolation_exact(20, LinearField{}, 9, 2000, grad_p, 0.05);
 }
 
-// The containing cell's central differences on flat cells: exact for a linear field.
-TEST(CellStencil, CellGradientIsExactForLinearFieldsOnFlatCells) {
-  cfd::GasSolver solver(box_config(40, 20, 0.05), MPI_COMM_WORLD);
-  const LinearField f;
-  const std::vector<double> field = linear_field_with_ghosts(solver, f);
-  const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
-  const auto [x_lo, x_hi] = slab_x_range(solver);
-  const cfd::Grid& g = solver.grid();
-  coupling::CellStencil stencil;
-  ASSERT_TRUE(builder.build(0.5 * (x_lo + x_hi) + 0.3 * g.dx(), 0.025 + 0.2 * g.dy(), stencil));
-  double dpdx, dpdy;
-  stencil.gradient(field.data(), dpdx, dpdy);
-  EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
-  EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+// The cell form on flat cells (dx = 4 dy): the containing cell's value, and central differences
+// exact for a linear field in both directions.
+TEST(CellStencil, CellStencilIsExactForLinearFieldsOnFlatCells) {
+  expect_cell_stencil_takes_the_containing_cell(
+      cfd::GasSolver(box_config(40, 20, 0.05), MPI_COMM_WORLD));
 }
 
 TEST(CellStencil, OneRowInterpolationIsLinearInX) {
@@ -179,23 +191,7 @@ TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
 }
 
 TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
-  cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
-  const LinearField f;
-  const std::vector<double> field = linear_field_with_ghosts(solver, f);
-  const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
-  const auto [x_lo, x_hi] = slab_x_range(solver);
-  const cfd::Grid& g = solver.grid();
-  coupling::CellStencil stencil;
-  const double x = 0.5 * (x_lo + x_hi) + 0.3 * g.dx(), y = 0.1 + 0.2 * g.dy();
-  ASSERT_TRUE(builder.build(x, y, stencil));
-  ASSERT_EQ(stencil.count, 1);
-  const int i = static_cast<int>(std::floor((x - g.x_min) / g.dx()));
-  const int j = static_cast<int>(std::floor(y / g.dy()));
-  EXPECT_DOUBLE_EQ(stencil.value(field.data()), f(g.x_centre(i), g.y_centre(j)));
-  double dpdx, dpdy;
-  stencil.gradient(field.data(), dpdx, dpdy);  // central differences: exact for linear fields
-  EXPECT_NEAR(dpdx, f.a, 1e-7 * f.a);
-  EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b));
+  expect_cell_stencil_takes_the_containing_cell(cfd::GasSolver(box_config(40, 20), MPI_COMM_WORLD));
 }
 
 // What the parcels see (CfdGasField): rho, u, v, p, grad p and alpha_g interpolated from the
