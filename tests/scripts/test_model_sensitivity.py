@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_plot_shock_curtain import ROOT, T_IMPACT, write_run  # noqa: E402
+from test_plot_shock_curtain import ROOT, T_IMPACT, edit_summary, write_run  # noqa: E402
 
 SCRIPT = ROOT / "scripts" / "model_sensitivity.py"
 PLOT = ROOT / "scripts" / "plot_shock_curtain.py"
@@ -45,14 +45,12 @@ def end_records_at(d, t_end):
 
 def synthetic_run(directory, dem_seconds, upf_factor=1.0, particles_reach_p2=True, t_end=None, status=None):
     d = write_run(directory)
-    summary = json.loads((d / "summary.json").read_text())
-    summary.update(exchange_heat_after_impact=5.0e4, wall_seconds_by_phase={"dem": dem_seconds})
+    edit_summary(d, exchange_heat_after_impact=5.0e4, wall_seconds_by_phase={"dem": dem_seconds})
     if t_end is not None:
-        summary["t_end"] = t_end
+        edit_summary(d, t_end=t_end)
         end_records_at(d, t_end)
     if status is not None:
-        summary["status"] = status
-    (d / "summary.json").write_text(json.dumps(summary))
+        edit_summary(d, status=status)
     edit_column(d / "particles.csv", "upf", lambda upf: upf_factor * upf)
     if not particles_reach_p2:  # as without alpha_g feedback: alpha_g at P2 stays 1
         edit_column(d / "probes.csv", "P2_alpha_g", np.ones_like)

@@ -66,6 +66,12 @@ def p_top_row(x, t):
     return np.where(transmitted, 200e3, p)
 
 
+def edit_summary(directory, **changes):
+    """Sets keys of the summary.json a write_run wrote."""
+    path = Path(directory) / "summary.json"
+    path.write_text(json.dumps({**json.loads(path.read_text()), **changes}))
+
+
 def write_run(directory, parts=("probes", "row", "particles", "snapshots")):
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
@@ -298,9 +304,7 @@ class PartialRuns(unittest.TestCase):
 
     def test_t_impact_not_a_number(self):
         d = write_run(os.path.join(self.tmp, "run"), parts=("probes",))
-        summary = json.loads((d / "summary.json").read_text())
-        summary["t_impact"] = "abc"
-        (d / "summary.json").write_text(json.dumps(summary))
+        edit_summary(d, t_impact="abc")
         proc = run_script(d)
         self.assertEqual(proc.returncode, 2, proc.stderr)
         self.assertIn("t_impact = 'abc' is not a number", proc.stderr)
@@ -308,9 +312,7 @@ class PartialRuns(unittest.TestCase):
     def test_incomplete_run_is_refused(self):
         # A run that stopped early was plotted and its numbers written as if it were the scene's.
         d = write_run(os.path.join(self.tmp, "run"), parts=("probes",))
-        summary = json.loads((d / "summary.json").read_text())
-        summary["status"] = "unphysical: unphysical gas state at t = 0.0004 s"
-        (d / "summary.json").write_text(json.dumps(summary))
+        edit_summary(d, status="unphysical: unphysical gas state at t = 0.0004 s")
         proc = run_script(d)
         self.assertEqual(proc.returncode, 2, proc.stderr)
         self.assertIn("did not complete", proc.stderr)
