@@ -58,6 +58,19 @@ std::runtime_error write_error(const std::string& path) {
   return std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
+// Appends "t,value,value,..." to a history file open on rank 0 (nullptr elsewhere) and flushes it;
+// a failed write is an error on every rank.
+void append_time_row(const GasSolver& solver, std::FILE* file, const std::string& path,
+                     const std::vector<double>& values, const char* value_format) {
+  run_collectively(solver.comm(), [&] {
+    if (file == nullptr) return;
+    std::fprintf(file, "%.10e", solver.time());
+    for (double value : values) std::fprintf(file, value_format, value);
+    std::fprintf(file, "\n");
+    flush_or_throw(file, path);
+  });
+}
+
 }  // namespace
 
 void flush_or_throw(std::FILE* file, const std::string& path) {
@@ -112,13 +125,7 @@ void ProbeRecorder::record(const GasSolver& solver) {
   // Exactly one rank owns each probe, so a sum gathers them.
   MPI_Reduce(solver.rank() == 0 ? MPI_IN_PLACE : values_.data(), values_.data(),
              static_cast<int>(values_.size()), MPI_DOUBLE, MPI_SUM, 0, solver.comm());
-  run_collectively(solver.comm(), [&] {
-    if (file_ == nullptr) return;
-    std::fprintf(file_, "%.10e", solver.time());
-    for (double value : values_) std::fprintf(file_, ",%.10e", value);
-    std::fprintf(file_, "\n");
-    flush_or_throw(file_, path_);
-  });
+  append_time_row(solver, file_, path_, values_, ",%.10e");
 }
 
 namespace {
@@ -167,13 +174,7 @@ RowHistory::~RowHistory() {
 void RowHistory::record(const GasSolver& solver) {
   const std::vector<double> p = gather_row(
       solver, 1, [&](int i, double* out) { out[0] = solver.p()[solver.index(i, row_)]; });
-  run_collectively(solver.comm(), [&] {
-    if (file_ == nullptr) return;
-    std::fprintf(file_, "%.10e", solver.time());
-    for (double value : p) std::fprintf(file_, ",%.7e", value);
-    std::fprintf(file_, "\n");
-    flush_or_throw(file_, path_);
-  });
+  append_time_row(solver, file_, path_, p, ",%.7e");
 }
 
 void write_centerline(const GasSolver& solver, const std::string& path) {
