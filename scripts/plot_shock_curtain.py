@@ -704,61 +704,50 @@ def snapshot_dots(run, column):
     return np.concatenate(ts), np.concatenate(vs)
 
 
-def fig7_forces(run):
+def per_particle_panels(run, figure, suptitle, colour, legend_loc, specs):
+    """Three panels over t - t_impact, one per (particles.csv column, parcels_NNNN.csv column,
+    title, y label, the paper's value or None, clip): the mean over all particles as a line, the
+    single particles of the snapshots as dots; with clip the axis ends at the 99.5th percentile of
+    the single-particle values (contacts have rare spikes)."""
     if run.particles is None:
-        return note("particles.csv missing: fig7 skipped")
+        return note(f"particles.csv missing: {figure} skipped")
     tp = run.rel_ms(run.particles["t"])
-    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
-    specs = [("drag_x_mean", "drag_x", "(a) quasi-steady drag", "F_drag,x [N]"),
-             ("pgrad_x_mean", "pgrad_x", "(b) pressure-gradient force", "F_pres,x [N]"),
-             ("contact_x_mean", "contact_x", "(c) contact force", "F_contact,x [N]")]
-    for ax, (col, dots, title, ylabel) in zip(axes, specs):
+    fig, axes = plt.subplots(len(specs), 1, figsize=(7, 8), sharex=True)
+    for ax, (col, dots, title, ylabel, paper, clip) in zip(axes, specs):
         td, vd = snapshot_dots(run, dots)
         if td is not None:
             ax.plot(td, vd, ".", color="0.6", ms=1.5, label="single particles (snapshots)")
         if col in run.particles:
-            ax.plot(tp, run.particles[col], color="C0", lw=1.4, label="mean over all particles")
-        if col == "drag_x_mean":
-            ax.axhline(0.01, color="k", ls="--", lw=0.8, label="paper: about 0.01 N")
-        if col == "contact_x_mean" and td is not None and len(vd):
+            ax.plot(tp, run.particles[col], color=colour, lw=1.4, label="mean over all particles")
+        if paper is not None:
+            unit = ylabel.split("[")[1].rstrip("]").replace("-", "")
+            ax.axhline(paper, color="k", ls="--", lw=0.8, label=f"paper: about {paper:g} {unit}")
+        if clip and td is not None and len(vd):
             lim = float(np.percentile(np.abs(vd), 99.5)) or 1.0
             ax.set_ylim(-1.1 * lim, 1.1 * lim)
             title += " (axis clipped at the 99.5th percentile of |single-particle values|)"
         ax.set_ylabel(ylabel)
         ax.set_title(title, fontsize=10, loc="left")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right")
+        ax.legend(fontsize=7, loc=legend_loc)
     axes[-1].set_xlabel("t - t_impact [ms]")
-    fig.suptitle("Forces per real particle")
+    fig.suptitle(suptitle)
     fig.tight_layout()
-    save(fig, run, "fig7_forces.png")
+    save(fig, run, f"{figure}.png")
+
+
+def fig7_forces(run):
+    per_particle_panels(run, "fig7_forces", "Forces per real particle", "C0", "upper right", [
+        ("drag_x_mean", "drag_x", "(a) quasi-steady drag", "F_drag,x [N]", 0.01, False),
+        ("pgrad_x_mean", "pgrad_x", "(b) pressure-gradient force", "F_pres,x [N]", None, False),
+        ("contact_x_mean", "contact_x", "(c) contact force", "F_contact,x [N]", None, True)])
 
 
 def fig8_heat_re(run):
-    if run.particles is None:
-        return note("particles.csv missing: fig8 skipped")
-    tp = run.rel_ms(run.particles["t"])
-    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
-    specs = [("re_mean", "re", "(a) particle Reynolds number", "Re_p [-]", 1.0, 5e4),
-             ("T_mean", "T", "(b) particle surface temperature", "T_p [K]", 1.0, None),
-             ("heat_mean", "heat", "(c) heat flux from the gas to a particle", "Q [W]", 1.0, 2.0)]
-    for ax, (col, dots, title, ylabel, scale, paper) in zip(axes, specs):
-        td, vd = snapshot_dots(run, dots)
-        if td is not None:
-            ax.plot(td, vd * scale, ".", color="0.6", ms=1.5, label="single particles (snapshots)")
-        if col in run.particles:
-            ax.plot(tp, run.particles[col] * scale, color="C1", lw=1.4, label="mean over all particles")
-        if paper is not None:
-            unit = ylabel.split("[")[1].rstrip("]").replace("-", "")
-            ax.axhline(paper, color="k", ls="--", lw=0.8, label=f"paper: about {paper:g} {unit}")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title, fontsize=10, loc="left")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="lower right")
-    axes[-1].set_xlabel("t - t_impact [ms]")
-    fig.suptitle("Heat transfer per real particle")
-    fig.tight_layout()
-    save(fig, run, "fig8_heat_re.png")
+    per_particle_panels(run, "fig8_heat_re", "Heat transfer per real particle", "C1", "lower right", [
+        ("re_mean", "re", "(a) particle Reynolds number", "Re_p [-]", 5e4, False),
+        ("T_mean", "T", "(b) particle surface temperature", "T_p [K]", None, False),
+        ("heat_mean", "heat", "(c) heat flux from the gas to a particle", "Q [W]", 2.0, False)])
 
 
 def fig9_vs_height(run):
