@@ -7,8 +7,8 @@ namespace {
 
 // The four fitted curves of Parmar et al. (2010) share one shape:
 // (1 + a Re^b) + (Re/24) c / (1 + e / Re^g).
-// Powers are taken as exp(b ln Re) from one shared ln Re: the drag fix evaluates this for every
-// parcel every DEM step, and exp is several times cheaper than pow.
+// Powers are taken as exp(b ln Re) from one shared ln Re (exp is several times cheaper than pow):
+// this is the reference the fixes' tables are built from, and their fall-back outside them.
 double fitted_curve(double Re, double lnRe, double a, double b, double c, double e, double g) {
   return (1.0 + a * std::exp(b * lnRe)) + (Re * (c / 24.0)) / (1.0 + e * std::exp(-g * lnRe));
 }
@@ -53,8 +53,16 @@ double drag_factor(DragLaw law, double Re, double M) {
 }
 
 DragResult drag_force(DragLaw law, const DragInput& in, double phi_cap) {
-  return drag_force_with(in, phi_cap,
-                         [law](double Re, double M) { return drag_factor(law, Re, M); });
+  DragResult out;
+  const double slip =
+      std::sqrt(in.u_rel[0] * in.u_rel[0] + in.u_rel[1] * in.u_rel[1] + in.u_rel[2] * in.u_rel[2]);
+  out.Re = reynolds_number(in.rho_g, slip, in.diameter, in.mu_g);
+  out.M = mach_number(slip, in.sound_speed);
+  out.Phi = drag_factor(law, out.Re, out.M);
+  out.Psi = volume_fraction_correction(in.alpha_g, phi_cap);
+  out.coefficient = drag_coefficient(in.mu_g, in.diameter, out.Phi, out.Psi);
+  for (int k = 0; k < 3; ++k) out.force[k] = out.coefficient * in.u_rel[k];
+  return out;
 }
 
 }  // namespace cfddem::models

@@ -169,19 +169,4 @@ struct DragResult {
 // phi_cap < 0 switches Ψ off (Ψ = 1).
 DragResult drag_force(DragLaw law, const DragInput& in, double phi_cap);
 
-// The same with Φ(Re, M) given by `phi` (the drag fix passes its tabulated Φ).
-template <class PhiOfReM>
-DragResult drag_force_with(const DragInput& in, double phi_cap, PhiOfReM&& phi) {
-  DragResult out;
-  const double slip =
-      std::sqrt(in.u_rel[0] * in.u_rel[0] + in.u_rel[1] * in.u_rel[1] + in.u_rel[2] * in.u_rel[2]);
-  out.Re = reynolds_number(in.rho_g, slip, in.diameter, in.mu_g);
-  out.M = mach_number(slip, in.sound_speed);
-  out.Phi = phi(out.Re, out.M);
-  out.Psi = volume_fraction_correction(in.alpha_g, phi_cap);
-  out.coefficient = drag_coefficient(in.mu_g, in.diameter, out.Phi, out.Psi);
-  for (int k = 0; k < 3; ++k) out.force[k] = out.coefficient * in.u_rel[k];
-  return out;
-}
-
 }  // namespace cfddem::models
