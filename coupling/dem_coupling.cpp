@@ -401,7 +401,6 @@ void DemCoupling::start() {
   const double t0 = MPI_Wtime();
   lmp_->input->one("run 0 post no");
   timers_.dem += MPI_Wtime() - t0;
-  stop_if_drag_unstable(0);
   parcels_ = count_parcels();
 }
 

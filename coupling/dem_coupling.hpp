@@ -80,6 +80,11 @@ class DemCoupling {
   double dem_time_step() const;
   /// Sets LIGGGHTS up (`run 0`): forces of the initial state, with the gas state already set.
   void start();
+  /// Stops (cfd::UnphysicalState, on every rank) if gas/drag found a parcel beyond the stability
+  /// limit of its explicit integration, dt_dem K/m_p < 2, in the last `substeps` DEM steps (0:
+  /// at start()'s set-up; the caller checks that once its outputs are open, so that a run
+  /// unstable from the start stops like one that becomes so, with its summary).
+  void stop_if_drag_unstable(int substeps) const;
   /// Steps 1 and 2 above; the caller then advances the gas by substeps * dem_time_step().
   void advance_parcels_and_deposit(int substeps);
   ParticleStatistics statistics() const;
@@ -106,9 +111,6 @@ class DemCoupling {
   void check_resolution() const;
   void align_decomposition();
   void stop_if_unreachable(long unreachable) const;
-  // Stops (cfd::UnphysicalState, on every rank) if gas/drag found a parcel beyond the stability
-  // limit of its explicit integration, dt_dem K/m_p < 2, in the last `substeps` DEM steps.
-  void stop_if_drag_unstable(int substeps) const;
   void check_decomposition() const;
   void check_box_against_gas_domain() const;
   // Deposits what the parcels received over the last `substeps` DEM steps (one gas step).

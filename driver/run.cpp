@@ -178,6 +178,7 @@ class Run::Impl {
     try {
       require_a_coupled_step();
       write_outputs(true);
+      if (dem_) dem_->stop_if_drag_unstable(0);  // found at the set-up
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
         stop_if_endless(dt_cfl);

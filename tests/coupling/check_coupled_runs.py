@@ -392,8 +392,6 @@ def bad_inputs(build, out):
         (["dem.unknown_key=1"], "unknown key 'dem.unknown_key'"),
         # Parcels beyond the gas domain used to feel the gas without the gas feeling them.
         (["dem.variables.x_hi=0.06"], "extends beyond the gas domain"),
-        # So light that dt K/m_p = 38 in the still gas: the drag would blow up at the first step.
-        (["dem.variables.density=1e-5"], "beyond the stability limit"),
         # A zero or negative step ran until the gas went unphysical (or backwards in time); a
         # tiny one crawled at one DEM step per gas step (N overflowed).
         (["dem.variables.dt=0"], "timestep 0 s: must be positive"),
@@ -511,6 +509,15 @@ def drag_unstable(build, out):
     result = run(build, out, "dem.variables.density=0.01", case=SMALL, expect_exit=3)
     check("beyond the stability limit" in result.stderr and "at t = " in result.stderr,
           "stopped: " + result.stderr.strip()[:200])
+    # So light that dt K/m_p = 38 in the still gas, unstable from the set-up: it stopped with
+    # exit 1 and left no summary.json. It now stops as one that becomes unstable, at t = 0.
+    at_start = os.path.join(out, "from_the_start")
+    early = run(build, at_start, "dem.variables.density=1e-5", case=SMALL, expect_exit=3)
+    check("at t = 0.000000e+00 s" in early.stderr and "beyond the stability limit" in early.stderr,
+          "unstable from the start: " + early.stderr.strip()[:200])
+    check(summary(at_start)["status"].startswith("unphysical: at t = 0.000000e+00 s the drag on parcel")
+          and os.path.exists(os.path.join(at_start, "probes.csv")),
+          f"its summary and outputs at t = 0 are written: {summary(at_start)['status'][:100]}")
     s = summary(out)
     check(s["status"].startswith("unphysical: ") and "parcel" in s["status"],
           f"summary status: {s['status'][:100]}")
