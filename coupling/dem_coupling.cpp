@@ -81,11 +81,13 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
     lmp_->logfile = open_liggghts_log(lmp_->logfile, log_tail);
   }
   auto error_reported = std::make_shared<bool>(false);
-  screen_ = open_liggghts_screen(
-      {lmp_->screen, screen, log_tail, [on_liggghts_error, error_reported](const std::string& e) {
-         *error_reported = true;
-         if (on_liggghts_error) on_liggghts_error(e);
-       }});
+  screen_ =
+      open_liggghts_screen({lmp_->screen, screen, log_tail,
+                            [on_liggghts_error, error_reported](const std::string& e) {
+                              *error_reported = true;
+                              if (on_liggghts_error) on_liggghts_error(e);
+                            },
+                            [this](const std::string& warning) { warn("LIGGGHTS: " + warning); }});
   lmp_->screen = screen_;
   register_cfddem_fix_styles(lmp_);
   // Slabs in x, like the gas solver's, so that coupling stays rank-local plus halo.

@@ -11,6 +11,10 @@ namespace {
 
 bool is_error(const std::string& line) { return line.rfind("ERROR", 0) == 0; }
 
+// LIGGGHTS' Error::warning writes "WARNING: <text> (<source file>:<line>)".
+constexpr const char* kWarningPrefix = "WARNING: ";
+bool is_warning(const std::string& line) { return line.rfind(kWarningPrefix, 0) == 0; }
+
 // A line-buffered stdio stream passing its bytes on to `file` (if any) and handing each
 // complete line to `on_line`.
 struct LineStream {
@@ -65,6 +69,12 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
   auto* stream = new LineStream{screen.file, nullptr, nullptr, {}};
   auto reported = std::make_shared<bool>(false);
   stream->on_line = [screen = std::move(screen), reported](const std::string& line) {
+    if (is_warning(line) && screen.on_warning) {
+      try {
+        screen.on_warning(line.substr(std::string(kWarningPrefix).size()));
+      } catch (...) {  // this runs inside LIGGGHTS' fprintf, a C library call
+      }
+    }
     if (!is_error(line)) return;
     std::cerr << "cfddem: LIGGGHTS: " << line << "\n";
     if (*reported) return;

@@ -5,12 +5,13 @@
 // (an error every rank sees) or MPI_Abort (an error of one rank). MPI_Abort runs no exit handler
 // and leaves buffered files unwritten, and ranks other than 0 have no screen at all, so the user
 // would see nothing but Open MPI's banner. The replacement screen passes everything on to the
-// screen file (rank 0, line by line) and, on every rank, copies each ERROR line to stderr as it
-// is written, with the last command the log echoed before it (the log echoes each command before
-// LIGGGHTS runs it: many of LIGGGHTS' messages do not name the command, e.g. "Label wasn't
-// found" after a `jump`), and the log's last line if that is the command's own output. The log is
-// followed only while it is the stream given here: after a `log` command in the script the
-// command before an error is not known.
+// screen file (rank 0, line by line) and, on every rank, hands each WARNING line to the owner
+// (LIGGGHTS' warnings, the gas fixes' among them, would otherwise reach only the screen file) and
+// copies each ERROR line to stderr as it is written, with the last command the log echoed before it
+// (the log echoes each command before LIGGGHTS runs it: many of LIGGGHTS' messages do not name the
+// command, e.g. "Label wasn't found" after a `jump`), and the log's last line if that is the
+// command's own output. The log is followed only while it is the stream given here: after a `log`
+// command in the script the command before an error is not known.
 
 #include <cstdio>
 #include <functional>
@@ -33,6 +34,9 @@ struct LiggghtsScreen {
   // Called once, with the first ERROR line, before LIGGGHTS stops the process (from inside its
   // fprintf: it must not throw).
   std::function<void(const std::string& error)> on_error;
+  // Called with each WARNING line, without its "WARNING: " (from inside LIGGGHTS' fprintf;
+  // what it throws is dropped).
+  std::function<void(const std::string& warning)> on_warning;
 };
 
 /// Whether a log line is a command LIGGGHTS echoed: command names are lower-case words, while

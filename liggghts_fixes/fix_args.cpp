@@ -64,4 +64,15 @@ void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char
   }
 }
 
+void KeywordsSeen::require_first(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix,
+                                 const char* keyword) {
+  for (const std::string& earlier : seen_) {
+    if (earlier == keyword) {
+      const std::string msg = "keyword '" + earlier + "' given twice";
+      error->fix_error(FLERR, fix, msg.c_str());
+    }
+  }
+  seen_.emplace_back(keyword);
+}
+
 }  // namespace cfddem

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 class Fix;
@@ -26,6 +27,16 @@ bool parse_yes_no(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::strin
 // Requires `units si` (unit_style is LIGGGHTS' Update::unit_style): the gas models, the fields'
 // keywords and the coupling are in SI, and other units would be read as SI without a word.
 void require_si_units(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* unit_style);
+
+// The keywords a fix's arguments gave so far: a keyword given twice stops with an error naming it
+// (the later value would otherwise win without a word).
+class KeywordsSeen {
+ public:
+  void require_first(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* keyword);
+
+ private:
+  std::vector<std::string> seen_;
+};
 
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,

@@ -25,7 +25,9 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz", "Re", "M", "K", "ugx", "ugy", "ugz"},
                      {"Fx", "Fy", "Fz", "W"}, kRefreshStateColumns) {
   bool volume_fraction = true;
+  KeywordsSeen given;
   for (int iarg = first_keyword_; iarg < narg;) {
+    given.require_first(error, this, arg[iarg]);
     if (const int used = parse_refresh_keyword(narg, arg, iarg)) {
       iarg += used;
       continue;

@@ -7,7 +7,9 @@
 
 // clang-format off
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
+#include "group.h"
 #include "lammps.h"
 #include "memory.h"
 #include "modify.h"
@@ -96,6 +98,15 @@ void FixGasExchange::init() {
                             "' not found (first argument must be the ID of a gas/field/external "
                             "or gas/field/prescribed fix)";
     error->fix_error(FLERR, this, msg.c_str());
+  }
+  if (on_update_ && !warned_on_update_ && std::strcmp(field_->style, "gas/field/prescribed") == 0) {
+    warned_on_update_ = true;
+    if (comm->me == 0) {
+      const std::string msg = "Fix " + std::string(style) + " (id " + id +
+                              "): keyword 'on_update yes' has no effect: its field '" + field_id_ +
+                              "' is gas/field/prescribed, whose gas is never updated";
+      error->warning(FLERR, msg.c_str());
+    }
   }
   if (modify->find_fix(field_id_.c_str()) > modify->find_fix(id)) {
     // The field was redefined since this fix was created (the constructor requires it before).
@@ -322,6 +333,7 @@ void FixGasExchange::set_up_parcels(bool forces) {
   // error found only on the others would leave it waiting.
   field_->require_field();
   field_->require_positive_nz(groupbit);
+  warn_once_if_the_group_is_empty();
   check_no_twin_on_the_same_parcels();
   field_->begin_setup();
   const bool keep = !field_replaced_ && (!forces || stored_values_are_current());
@@ -394,20 +406,33 @@ void FixGasExchange::check_no_twin_on_new_parcels() {
 
 void FixGasExchange::check_sphere_masses() {
   if (!atom->density_flag) return;
-  int bad = 0;
+  double bad = HUGE_VAL;  // the smallest ID of a parcel without the sphere mass
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double sphere_mass = atom->density[i] * models::sphere_volume(atom->radius[i]);
-    if (std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass) bad = 1;
+    if (std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass)
+      bad = std::min(bad, static_cast<double>(atom->tag[i]));
   }
-  int any_bad = 0;
-  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
-  if (any_bad) {
-    error->fix_error(FLERR, this,
-                     "a parcel's mass is not the sphere mass density*4/3*pi*r^3 (in a 2-D run "
-                     "LIGGGHTS uses the disc mass: set the mass explicitly, see "
-                     "docs/liggghts_fixes.md 'Parcels in 2-D')");
+  double first_bad = HUGE_VAL;
+  MPI_Allreduce(&bad, &first_bad, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (first_bad != HUGE_VAL) {
+    const std::string msg = "parcel " + std::to_string(static_cast<long long>(first_bad)) +
+                            " (and maybe others): its mass is not the sphere mass "
+                            "density*4/3*pi*r^3 (in a 2-D run LIGGGHTS uses the disc mass: set "
+                            "the mass explicitly, see docs/liggghts_fixes.md 'Parcels in 2-D')";
+    error->fix_error(FLERR, this, msg.c_str());
   }
+}
+
+void FixGasExchange::warn_once_if_the_group_is_empty() {
+  if (warned_empty_group_ || group->count(igroup) > 0) return;
+  warned_empty_group_ = true;
+  if (comm->me != 0) return;
+  const std::string msg = "Fix " + std::string(style) + " (id " + id + "): its group '" +
+                          group->names[igroup] +
+                          "' holds no parcel, so the fix acts on none (parcels inserted into "
+                          "the group later are included)";
+  error->warning(FLERR, msg.c_str());
 }
 
 double FixGasExchange::compute_vector(int k) {

@@ -205,6 +205,9 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
   void check_sphere_masses();
+  // A fix on an empty group (a misplaced region, a misspelt group) is legal LIGGGHTS but most
+  // likely a mistake: one warning, at the first set-up that finds it empty (collective).
+  void warn_once_if_the_group_is_empty();
   void check_no_twin_on_the_same_parcels();  // at set-up, on every rank
   void check_no_twin_on_new_parcels();       // during a run, where parcels may have been added
   long local_parcels_shared_with(const LAMMPS_NS::Fix& other) const;
@@ -237,6 +240,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   long long field_instance_ = -1;      // field_->instance() at the last init()
   int field_index_ = -1;               // its index in modify->fix at the last init()
   bool field_replaced_ = false;        // since the last refresh
+  bool warned_empty_group_ = false, warned_on_update_ = false;
   StepArrays arrays_;
   std::vector<std::string> current_names_, exchange_names_;
   int n_current_ = 0, n_columns_ = 0;

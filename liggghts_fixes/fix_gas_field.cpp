@@ -25,7 +25,9 @@ FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
   require_si_units(error, this, update->unit_style);
   // The prescribed subclass parses its own keywords and calls parse_nz_keyword for nz.
   if (std::strcmp(style, "gas/field/external") != 0) return;
+  KeywordsSeen given;
   for (int iarg = 3; iarg < narg;) {
+    given.require_first(error, this, arg[iarg]);
     int used = parse_nz_keyword(narg, arg, iarg);
     if (used == 0) used = parse_sample_keyword(narg, arg, iarg);
     if (used == 0) {

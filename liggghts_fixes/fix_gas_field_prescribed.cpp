@@ -23,7 +23,9 @@ FixGasFieldPrescribed::FixGasFieldPrescribed(LAMMPS_NS::LAMMPS* instance, int na
   double gamma = 1.4, R = 287.05;
   bool have_u = false, have_p = false, have_T = false;
 
+  KeywordsSeen given;
   for (int iarg = 3; iarg < narg;) {
+    given.require_first(error, this, arg[iarg]);
     const std::string key = arg[iarg];
     auto number = [&](int k) { return parse_number(error, this, key, arg[iarg + k]); };
     auto positive = [&](int k) { return parse_positive(error, this, key, arg[iarg + k]); };

@@ -25,7 +25,9 @@ namespace cfddem {
 FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg", "decay"}, {"Q"}) {
   // Every keyword here takes one value, hence the fixed stride.
+  KeywordsSeen given;
   for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
+    given.require_first(error, this, arg[iarg]);
     if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
     if (key != "cp" && key != "T0" && key != "prandtl") {

@@ -7,6 +7,7 @@
 #include "error.h"
 // clang-format on
 
+#include "liggghts_fixes/fix_args.h"
 #include "liggghts_fixes/fix_gas_field.h"
 #include "liggghts_fixes/models/sphere.h"
 
@@ -14,7 +15,9 @@ namespace cfddem {
 
 FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz"}, {"Fx", "Fy", "Fz", "W"}) {
+  KeywordsSeen given;
   for (int iarg = first_keyword_; iarg < narg;) {
+    given.require_first(error, this, arg[iarg]);
     const int used = parse_refresh_keyword(narg, arg, iarg);
     if (used == 0) {
       const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";

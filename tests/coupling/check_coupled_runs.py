@@ -461,6 +461,13 @@ def bad_inputs(build, out):
           and "fewer in LIGGGHTS after this gas step" in result.stderr
           and summary(where)["parcels"] < summary(where)["parcels_start"],
           f"lost parcels are warned about ({warnings})")
+    # LIGGGHTS' warnings (here a gas fix on an empty group) reached only liggghts.screen.
+    where = os.path.join(out, "liggghts_warning")
+    result = run(build, where, "time.t_end=1e-5", "dem.variables.empty_group=1")
+    expected = "LIGGGHTS: Fix gas/pressure_gradient (id pgrad): its group 'nobody' holds no parcel"
+    check(any(w.startswith(expected) for w in summary(where)["warnings"]) and
+          "cfddem: warning: " + expected in result.stderr,
+          f"a LIGGGHTS warning is printed and in summary.json ({summary(where)['warnings']})")
     # A 1-D gas (one row, y walls) is uniform in y: the box's periodic y is no contradiction.
     run(build, os.path.join(out, "one_row"), "time.t_end=1e-5", "grid.ny=1", "boundary.y_min.type=wall",
         "boundary.y_max.type=wall")

@@ -91,6 +91,20 @@ bad_argument_test(drag_twice_disjoint_groups_run "if \"1 > 0\" then \"create_ato
 # A per-parcel n_z <= 0 ran, giving the gas the opposite of the parcels' exchange.
 bad_argument_test(nz_property_negative "if \"1 > 0\" then \"fix nzp all property/atom nzp scalar yes no no -5\" \"fix gas3 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz property nzp\" \"fix d3 all gas/drag gas3\""
                   "Fix gas/field/prescribed \\(id gas3\\): nz property 'nzp' must be a finite number > 0 for every parcel, and parcel 1's is not")
+# A keyword given twice: the later value won without a word (nz twice doubled the exchange).
+bad_argument_test(field_keyword_twice "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz 100 nz 200"
+                  "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' given twice")
+bad_argument_test(drag_keyword_twice "fix d3 all gas/drag gas every 5 law stokes every 10"
+                  "Fix gas/drag \\(id d3\\): keyword 'every' given twice")
+# A parcel without the sphere mass is named.
+bad_argument_test(disc_mass_named "if \"1 > 0\" then \"set atom 1 mass 1e-9\" \"fix d3 all gas/drag gas\""
+                  "Fix gas/drag \\(id d3\\): parcel 1 \\(and maybe others\\): its mass is not the sphere mass")
+# Legal but most likely a mistake, so a warning (the run goes on): a fix on an empty group (it
+# ran silently, acting on nothing) and on_update with a prescribed field (which is never updated).
+bad_argument_test(empty_group_warned "if \"1 > 0\" then \"group nobody id 99\" \"fix d3 nobody gas/drag gas\""
+                  "WARNING: Fix gas/drag \\(id d3\\): its group 'nobody' holds no parcel, so the fix acts on none.*Loop time of")
+bad_argument_test(on_update_prescribed_warned "fix d3 all gas/drag gas every 5 on_update yes"
+                  "WARNING: Fix gas/drag \\(id d3\\): keyword 'on_update yes' has no effect.*Loop time of")
 # Parcels inserted during a run into the groups of two gas/drag fixes got both drags: the check
 # ran only at the set-up.
 add_test(NAME fixes.bad_argument.twin_on_inserted_parcels
