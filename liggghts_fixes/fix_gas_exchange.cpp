@@ -56,10 +56,14 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
   peratom_flag = 1;
   size_peratom_cols = n_columns_;
   peratom_freq = 1;
+  // Global vector: the exchange columns summed over all parcels (extensive), then the DEM steps
+  // they are summed over (intensive: LIGGGHTS' `thermo_modify norm yes` must not divide it).
   vector_flag = 1;
-  size_vector = static_cast<int>(exchange_names_.size());
+  size_vector = static_cast<int>(exchange_names_.size()) + 1;
   global_freq = 1;
-  extvector = 1;
+  extvector = -1;
+  extlist = new int[size_vector];
+  for (int k = 0; k < size_vector; ++k) extlist[k] = k < size_vector - 1 ? 1 : 0;
   global_sums_.assign(exchange_names_.size(), 0.0);
 
   // Per-atom arrays that follow atoms through sorting and MPI migration.
@@ -70,6 +74,8 @@ FixGasExchange::FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
 }
 
 FixGasExchange::~FixGasExchange() {
+  delete[] extlist;  // LIGGGHTS' Fix leaves it to the fix that made it
+  extlist = nullptr;
   atom->delete_callback(id, 0);
   memory->destroy(peratom_);
   memory->destroy(refresh_state_);
@@ -436,6 +442,7 @@ void FixGasExchange::warn_once_if_the_group_is_empty() {
 }
 
 double FixGasExchange::compute_vector(int k) {
+  if (k == exchange_columns()) return static_cast<double>(steps_accumulated_);
   // Thermo may ask for the columns in any order: sum all of them once per state of the sums.
   // Keyed also on the parcel count: atoms deleted between runs change the sums, not the step.
   if (global_sums_count_ != steps_accumulated_ || global_sums_step_ != update->ntimestep ||

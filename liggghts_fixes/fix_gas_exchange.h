@@ -12,7 +12,8 @@
 // owner    = the atom ID the row was last evaluated for. A row whose owner is not the atom's ID
 //            (a parcel created since, whatever stale data LIGGGHTS left in its slot) counts as
 //            not evaluated, and its exchange sums start from zero.
-// Global vector output (f_ID[k] in thermo) = exchange columns summed over all parcels.
+// Global vector output (f_ID[k] in thermo) = exchange columns summed over all parcels, then
+// the number of DEM steps they are summed over.
 // A fix may also keep per-parcel state that only its refresh reads (refresh_state(i)): a separate
 // array, not output, migrating with the parcel, so that the rows the per-step passes stream
 // through stay short.

@@ -626,11 +626,17 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
       const auto column = dem.exchange_column(id, k);
       EXPECT_DOUBLE_EQ(fix->compute_vector(k), column[0] + column[1] + column[2])
           << id << " column " << k;
+      EXPECT_EQ(fix->extlist[k], 1) << id << " column " << k;  // extensive
     }
+    // Last, the steps the sums are over (for a script: f_ID[N+1]), not normalised by thermo.
+    ASSERT_EQ(fix->size_vector, fix->exchange_columns() + 1);
+    EXPECT_EQ(fix->compute_vector(fix->exchange_columns()), steps) << id;
+    EXPECT_EQ(fix->extlist[fix->exchange_columns()], 0) << id;
   }
   // Reset from C++ and from the script.
   drag->reset_exchange();
   EXPECT_EQ(drag->steps_accumulated(), 0);
+  EXPECT_EQ(drag->compute_vector(drag->exchange_columns()), 0.0);
   EXPECT_EQ(dem.exchange_column("drag", 0)[1], 0.0);
   EXPECT_EQ(drag->compute_vector(0), 0.0);
   dem.cmd("fix_modify heat reset_exchange");
@@ -808,10 +814,11 @@ TEST(HeatGunn, OutputsAtTheSetUpAreThoseOfTheGas) {
 TEST(DragArguments, VolumeFractionSwitchIsOrderIndependent) {
   Dem dem(MPI_COMM_WORLD);
   dem.cmds(preamble(3, 0.05, 1e-7));
-  dem.cmds({kPostShock, "fix d1 all gas/drag gas volume_fraction off volume_fraction on",
+  // (A keyword given twice is an error: fixes.bad_argument.drag_keyword_twice.)
+  dem.cmds({kPostShock, "fix d1 all gas/drag gas volume_fraction on",
             "fix d2 all gas/drag gas volume_fraction off phi_cap 0.2",
             "fix d3 all gas/drag gas phi_cap 0.2 volume_fraction on",
-            "fix d4 all gas/drag gas volume_fraction on volume_fraction off"});
+            "fix d4 all gas/drag gas phi_cap 0.2 volume_fraction off"});
   const auto cap = [&](const char* id) {
     return dynamic_cast<cfddem::FixGasDrag*>(cfddem::FixGasExchange::find(dem.lmp(), id))
         ->phi_cap();
