@@ -66,6 +66,25 @@ TEST(LingDrag, StandardDragLimit) {
                    schiller_naumann_factor(50.0));
 }
 
+// Between M = 1 and 1.75 Φ is the supersonic blend, not yet the M = 1.75 curve: at high Re the
+// drag rises with M all the way to 1.75 (the bow shock strengthens) and is the M = 1.75 curve
+// beyond. Check value Φ(3e4, 1.5) = 1155.34, from a separate evaluation of Parmar et al.'s fits
+// (one that reproduces the check values above).
+TEST(LingDrag, SupersonicBlendRisesUpToMachOnePointSevenFive) {
+  expect_relative(1155.34, ling_drag_factor(3e4, 1.5), 1e-4);
+  for (const double Re : {1e3, 3e4}) {
+    double previous = ling_drag_factor(Re, 1.0);
+    for (const double M : {1.2, 1.4, 1.5, 1.6, 1.7, 1.75}) {
+      const double Phi = ling_drag_factor(Re, M);
+      EXPECT_GT(Phi, previous) << "Re " << Re << " M " << M;
+      previous = Phi;
+    }
+    for (const double M : {2.0, 3.0}) {
+      EXPECT_EQ(ling_drag_factor(Re, M), ling_drag_factor(Re, 1.75)) << "Re " << Re << " M " << M;
+    }
+  }
+}
+
 TEST(VolumeFraction, SanganiFormAndCap) {
   EXPECT_DOUBLE_EQ(volume_fraction_factor(0.0, 0.3), 1.0);
   expect_relative((1.0 + 0.4) / std::pow(0.8, 3), volume_fraction_factor(0.2, 0.3), 1e-14);
@@ -162,6 +181,32 @@ TEST(TabulatedModels, DragFactorMatchesExactModels) {
   // Outside the table (and at the nodes' ends) the exact model is used.
   for (double Re : {0.0, 1e-13, 1e-4, 2e6, 1e8}) {
     EXPECT_EQ(table(DragLaw::ling, Re, 0.8), ling_drag_factor(Re, 0.8)) << Re;
+  }
+}
+
+// The tables end at Re = 2^20: from there on Φ and Nu are the exact models, one parcel at a time
+// and in blocks, also within a cell's width above the last node (a look-up there would
+// interpolate towards a node past the table's end).
+TEST(TabulatedModels, ExactModelsFromTheTopOfTheTable) {
+  const TabulatedDragFactor& drag = tabulated_drag_factor();
+  const TabulatedGunnNusselt& nusselt = tabulated_gunn_nusselt();
+  const double top = std::ldexp(1.0, 20), cbrt_Pr = std::cbrt(0.7);
+  for (const double Re : {top * (1.0 + 0.3 / 128), top * (1.0 + 0.9 / 128), 1.05e6, 1.2e6}) {
+    for (const double M : {0.0, 0.4, 0.8, 1.2, 2.0}) {
+      const double exact = ling_drag_factor(Re, M);
+      EXPECT_EQ(drag(DragLaw::ling, Re, M), exact) << "Re " << Re << " M " << M;
+      double Phi = 0.0;
+      drag.evaluate(DragLaw::ling, 1, &Re, &M, &Phi);
+      EXPECT_EQ(Phi, exact) << "block, Re " << Re << " M " << M;
+    }
+    EXPECT_EQ(drag(DragLaw::clift_gauvin, Re, 0.5), clift_gauvin_factor(Re)) << "Re " << Re;
+    for (const double alpha : {0.6, 1.0}) {
+      const double exact = gunn_nusselt_cbrt_pr(alpha, Re, cbrt_Pr);
+      EXPECT_EQ(nusselt(alpha, Re, cbrt_Pr), exact) << "Re " << Re << " alpha " << alpha;
+      double Nu = 0.0;
+      nusselt.evaluate(1, &alpha, &Re, &cbrt_Pr, &Nu);
+      EXPECT_EQ(Nu, exact) << "block, Re " << Re << " alpha " << alpha;
+    }
   }
 }
 

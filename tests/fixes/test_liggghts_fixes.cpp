@@ -1332,6 +1332,74 @@ TEST(RefreshInterval, CoefficientAtThePredictedMidIntervalVelocity) {
   }
 }
 
+// With `on_update yes` a refresh after a gas update acts until the end of the run (the coupling
+// updates the gas between its runs), so gas/drag predicts u_p for the middle of the run's L steps:
+// u_p + (L - 1)/2 × (u_p - u_p at the previous refresh)/(steps since then), whatever `every`
+// ("Time stepping"). Gas "updated" before each run of 10 steps, `every 1000 on_update yes`, a
+// parcel released from rest into the post-shock gas: Re and M of the refresh at each run's first
+// step are those of the predicted velocity, to round-off. The velocity the refresh sees there is
+// the one the run ended with, half-kicked by the last step's drag (the only force). The
+// single-parcel test bounds only the error, which an interval off by one stays within.
+TEST(RefreshInterval, OnUpdateCoefficientAtThePredictedMidRunVelocity) {
+  const double dt = 1e-7;
+  const int run_steps = 10;
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix drag all gas/drag gas every 1000 on_update yes",
+            "fix integr all nve/sphere", "run 0"});
+  cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
+  const cfddem::GasAtPoint g =
+      dynamic_cast<const cfddem::models::PrescribedGasField*>(gas->field())->state_at_reference();
+  std::vector<double> previous = dem.velocities();  // the set-up's refresh, at step 0
+  long previous_step = 0;
+  for (int run = 1; run <= 3; ++run) {
+    const long step = (run - 1) * run_steps + 1;  // the run's first step, where it refreshes
+    const std::vector<double> F = fix_vector(dem, "drag", 0);
+    std::vector<double> u_p = dem.velocities();
+    for (int k = 0; k < 3; ++k) u_p[k] += 0.5 * dt * F[k] / kSphereMass;
+    gas->gas_updated();
+    dem.cmd("run " + std::to_string(run_steps) + " pre no post no");
+    const double since = static_cast<double>(step - previous_step);
+    double slip[3];
+    for (int k = 0; k < 3; ++k) {
+      const double predicted = u_p[k] + (run_steps - 1) / 2.0 * (u_p[k] - previous[k]) / since;
+      slip[k] = g.u[k] - predicted;
+    }
+    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
+    EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re) << "run " << run;
+    EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M) << "run " << run;
+    // Half a step's change of u_p (the difference an interval off by one makes) is ~7e-6 of Re.
+    EXPECT_GT(std::fabs(u_p[0] - previous[0]) / since, 1e-3) << "run " << run;
+    previous = u_p;
+    previous_step = step;
+  }
+}
+
+// A gas field redefined between runs: the refresh at the set-up evaluates K (and Re, M) at the
+// parcel's own velocity, not at one extrapolated from its change over the previous interval,
+// which the old gas caused ("Time stepping"). `every 10`, 15 steps in the post-shock gas, then a
+// gas at 200 m/s: Re and M at the set-up are those of the current u_p, to round-off.
+TEST(RefreshInterval, RedefinedFieldIsEvaluatedAtTheParcelsOwnVelocity) {
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, 1e-7));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  dem.cmds({kPostShock, "fix drag all gas/drag gas every 10", "fix integr all nve/sphere", "run 15",
+            "fix gas all gas/field/prescribed u 200 0 0 p 308900 T 419", "run 0"});
+  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
+                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
+                                   ->state_at_reference();
+  ASSERT_EQ(g.u[0], 200.0);
+  const std::vector<double> v = dem.velocities();
+  ASSERT_GT(v[0], 0.05);  // accelerated since the refresh at step 10: there is a change to misuse
+  const double slip[3] = {g.u[0] - v[0], g.u[1] - v[1], g.u[2] - v[2]};
+  const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+  const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
+  EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re);
+  EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M);
+}
+
 // gas/drag reports a parcel whose explicit drag is unstable, dt K/m_p >= 2 (the coupling stops
 // the run with it), and only then. Stokes drag without Ψ, K = 3 pi mu d, on parcels so light
 // that dt K/m_p is 2.02 or 1.98.
@@ -1355,6 +1423,33 @@ TEST(DragStability, ReportedFromTwoOn) {
       EXPECT_EQ(drag->instability().tag, 1);
     }
   }
+}
+
+// Of several unstable parcels in one block, the report names the worst, with its dt K/m_p: the
+// parcel whose drag diverges fastest, where the coupling tells the user to look. Stokes drag
+// without Ψ on two light parcels side by side, dt K/m_p = 2.5 (parcel 1) and 3.0 (parcel 2).
+TEST(DragStability, ReportNamesTheMostUnstableParcel) {
+  const double dt = 1e-7, mu = 1.8e-5, d = 2.0 * kRadius;
+  const double K = 3.0 * kPi * mu * d, volume = kPi / 6.0 * d * d * d;
+  const double numbers[2] = {2.5, 3.0};
+  Dem dem(MPI_COMM_WORLD);
+  dem.cmds(preamble(3, 0.05, dt));
+  for (int a = 0; a < 2; ++a) {
+    const std::string t = std::to_string(a + 1);
+    const double density = dt * K / (numbers[a] * volume);
+    for (const auto& l : parcel(a + 1, 0.01 * a, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    dem.cmds({"set atom " + t + " density " + g17(density),
+              "set atom " + t + " mass " + g17(density * volume)});
+  }
+  dem.cmds({"fix gas all gas/field/prescribed u 10 0 0 p 1e5 T 300 mu " + g17(mu),
+            "fix drag all gas/drag gas law stokes volume_fraction off", "fix integr all nve/sphere",
+            "run 0"});
+  auto* drag = dynamic_cast<cfddem::FixGasDrag*>(cfddem::FixGasExchange::find(dem.lmp(), "drag"));
+  ASSERT_NE(drag, nullptr);
+  ASSERT_TRUE(drag->instability().found);
+  EXPECT_EQ(drag->instability().tag, 2);
+  EXPECT_NEAR(drag->instability().stability_number, 3.0, 1e-12);
+  EXPECT_NEAR(drag->instability().x[0], 0.01, 1e-15);
 }
 
 // ---- 2 MPI ranks ------------------------------------------------------------------------------
@@ -1445,6 +1540,36 @@ TEST_P(TwoRanks, SameResultsAsOneRank) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RefreshInterval, TwoRanks, ::testing::Values(1, 10));
+
+// The global sums (thermo f_ID[k], compute_vector) are one collective sum over the ranks; after a
+// parcel on one rank is deleted between runs, every rank must sum again, also the ranks whose
+// parcels did not change (keyed on the global parcel count): the sum is then the remaining
+// parcels' exchange, on every rank. Parcel 1 alone on rank 0, parcels 2 and 3 on rank 1.
+TEST(GlobalSumsTwoRanks, FollowAParcelDeletedOnOneRank) {
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size != 2) GTEST_SKIP() << "run under mpirun -np 2 (ctest: fixes.mpi_two_ranks)";
+  Dem dem(MPI_COMM_WORLD);
+  auto setup = preamble(3, 0.01, 1e-7);
+  setup.insert(setup.begin() + 7, "processors * 1 1");  // split along x, before create_box
+  dem.cmds(setup);
+  for (const auto& l : parcel(1, -0.005, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(2, 0.004, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
+  for (const auto& l : parcel(3, 0.006, 0.003, 0.0, -5.0, 0.0)) dem.cmd(l);
+  dem.cmds({std::string(kPostShock) + " nz 1447", "fix drag all gas/drag gas",
+            "fix integr all nve/sphere", "run 10"});
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::vector<double> owner = dem.by_tag(1, [me](int, double* r) { *r = me; });
+  ASSERT_EQ(owner, (std::vector<double>{0.0, 1.0, 1.0}));
+  auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
+  const std::vector<double> before = dem.exchange_column("drag", 0);
+  EXPECT_DOUBLE_EQ(drag->compute_vector(0), before[0] + before[1] + before[2]);
+  ASSERT_GT(before[0], 0.1 * (before[0] + before[1] + before[2]));  // parcel 1's share counts
+  dem.cmds({"group first id 1", "delete_atoms group first compress no"});
+  ASSERT_EQ(dem.lmp()->atom->natoms, 2);
+  EXPECT_DOUBLE_EQ(drag->compute_vector(0), before[1] + before[2]);
+}
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
