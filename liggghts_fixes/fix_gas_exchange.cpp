@@ -486,11 +486,16 @@ void* FixGasExchange::extract(const char* name, int& dim) {
 }
 
 int FixGasExchange::modify_param(int /*narg*/, char** arg) {
-  if (std::strcmp(arg[0], "reset_exchange") == 0) {
-    reset_exchange();
-    return 1;
+  if (std::strcmp(arg[0], "reset_exchange") != 0) {
+    // LIGGGHTS handles its own fix_modify keywords before asking the fix, and says only
+    // "Illegal fix_modify command" for one the fix does not take either.
+    const std::string msg =
+        "fix_modify: unknown keyword '" + std::string(arg[0]) +
+        "' (this fix takes reset_exchange, besides LIGGGHTS' energy and virial)";
+    error->fix_error(FLERR, this, msg.c_str());
   }
-  return 0;
+  reset_exchange();
+  return 1;
 }
 
 double FixGasExchange::memory_usage() {

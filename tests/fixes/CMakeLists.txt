@@ -96,6 +96,9 @@ bad_argument_test(field_keyword_twice "fix gas2 all gas/field/prescribed u 1 0 0
                   "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz' given twice")
 bad_argument_test(drag_keyword_twice "fix d3 all gas/drag gas every 5 law stokes every 10"
                   "Fix gas/drag \\(id d3\\): keyword 'every' given twice")
+# A misspelt fix_modify keyword got LIGGGHTS' bare "Illegal fix_modify command".
+bad_argument_test(fix_modify_unknown "if \"1 > 0\" then \"fix d3 all gas/drag gas\" \"fix_modify d3 reset_exchang\""
+                  "Fix gas/drag \\(id d3\\): fix_modify: unknown keyword 'reset_exchang' \\(this fix takes reset_exchange")
 # A parcel without the sphere mass is named.
 bad_argument_test(disc_mass_named "if \"1 > 0\" then \"set atom 1 mass 1e-9\" \"fix d3 all gas/drag gas\""
                   "Fix gas/drag \\(id d3\\): parcel 1 \\(and maybe others\\): its mass is not the sphere mass")
