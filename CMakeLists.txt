@@ -18,7 +18,7 @@ endif()
 add_compile_options(-fopenmp-simd -fno-math-errno)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# ---- dependencies: Debian packages only (scripts/setup installs them) -------------------------
+# ---- dependencies: Debian packages only (scripts/setup.sh installs them) -------------------------
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)

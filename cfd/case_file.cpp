@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfd/format.hpp"
+
 namespace cfd {
 
 namespace {
@@ -297,7 +299,7 @@ size_t CaseFile::array_size(const std::string& key) const {
 
 double CaseFile::get_positive(const std::string& key) const {
   const double value = get_double(key);
-  if (!(value > 0.0)) fail(key, "must be > 0, got " + std::to_string(value));
+  if (!(value > 0.0)) fail(key, "must be > 0, got " + format_number(value));
   return value;
 }
 

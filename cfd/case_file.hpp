@@ -4,9 +4,7 @@
 
 #include <toml++/toml.h>
 
-#include <array>
 #include <map>
-#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>

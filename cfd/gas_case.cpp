@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cfd/format.hpp"
 #include "cfd/grid.hpp"
 #include "cfd/shock_relations.hpp"
 
@@ -205,7 +206,7 @@ GasPrimitive post_shock_primitive(const NormalShock& shock, bool leftward) {
 
 double read_mach(const CaseFile& file, const std::string& key) {
   const double mach = file.get_double(key);
-  if (!(mach > 1.0)) file.fail(key, "a shock needs Mach > 1, got " + std::to_string(mach));
+  if (!(mach > 1.0)) file.fail(key, "a shock needs Mach > 1, got " + format_number(mach));
   return mach;
 }
 
@@ -317,9 +318,6 @@ GasCase read_gas_case(const CaseFile& file) {
   int ranks = 1, mpi_running = 0;
   MPI_Initialized(&mpi_running);
   if (mpi_running) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (ranks > 1 && !config.x_cuts.empty() && config.x_cuts.size() != static_cast<size_t>(ranks - 1))
-    file.fail("parallel.x_cuts", std::to_string(config.x_cuts.size()) + " cuts for " +
-                                     std::to_string(ranks) + " MPI ranks (needs ranks - 1)");
   // The slabs the solver will cut (identically on every rank): a rank left without room for the
   // stencil is the case file's error, named with its key.
   try {

@@ -224,8 +224,8 @@ class ThermallyPerfectAir {
     return (detail::air_internal_energy(T) - e) / detail::air_cv(T);
   }
 
-  /// Constant-cv (calorically perfect) estimate about 300 K, clamped to the fitted range so a
-  /// first Newton step never starts where the polynomial is unphysical.
+  /// Constant-cv (calorically perfect) estimate about 300 K, clamped to [50 K, the fitted range's
+  /// top] so a first Newton step never starts where the polynomial is unphysical.
   static double constant_cv_estimate(double e) {
     constexpr double T_ref = 300.0;
     constexpr double e_ref = detail::kAirLow.e_at(T_ref);

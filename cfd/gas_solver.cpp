@@ -77,14 +77,14 @@ GasSolver::GasSolver(GasSolverConfig config, MPI_Comm comm)
   if (rank_ < ranks_ - 1 || periodic_x) right_rank_ = (rank_ + 1) % ranks_;
 
   row_stride_ = slab_.nx_local + 2 * G;
-  cells_with_ghosts_ = row_stride_ * (grid.ny + 2 * G);
+  const int cells_with_ghosts = row_stride_ * (grid.ny + 2 * G);
   for (auto* field :
        {&rho_, &u_, &v_, &p_, &T_, &source_mx_, &source_my_, &source_e_, &alpha_g_rate_})
-    field->assign(cells_with_ghosts_, 0.0);
-  alpha_g_.assign(cells_with_ghosts_, 1.0);
+    field->assign(cells_with_ghosts, 0.0);
+  alpha_g_.assign(cells_with_ghosts, 1.0);
   for (int k = 0; k < 4; ++k) {
-    conserved_[k].assign(cells_with_ghosts_, 0.0);
-    residual_[k].assign(cells_with_ghosts_, 0.0);
+    conserved_[k].assign(cells_with_ghosts, 0.0);
+    residual_[k].assign(cells_with_ghosts, 0.0);
   }
   // Room for the most fields one exchange sends: rho, u, v, p and alpha_g.
   halo_send_.resize(5 * G * (grid.ny + 2 * G));
@@ -484,8 +484,11 @@ void GasSolver::residual_kernel() {
   const double* alpha = alpha_g_.data();
   FaceLine& line = face_line_;
   const double cell_volume = config_.grid.cell_volume();
-  const bool left_side = left_rank_ == MPI_PROC_NULL, right_side = right_rank_ == MPI_PROC_NULL;
-  const bool bottom_top = config_.boundary[kYMin].type != BoundaryType::periodic;
+  // This slab's faces on the domain's x sides (no neighbour rank there), and whether the y sides
+  // are physical boundaries (not periodic).
+  const bool owns_x_min_face = left_rank_ == MPI_PROC_NULL,
+             owns_x_max_face = right_rank_ == MPI_PROC_NULL;
+  const bool y_sides_physical = config_.boundary[kYMin].type != BoundaryType::periodic;
   for (auto& side : boundary_rate_) side.fill(0.0);
   double pressure_term_x = 0.0,
          pressure_term_y = 0.0;  // sum over cells of p_c sum_f alpha_f n_f / h
@@ -495,7 +498,7 @@ void GasSolver::residual_kernel() {
   };
 
   // Fluxes through the n faces of a line; face f lies between cells first + f and
-  // first + f + stride. Results land in line.flux_* scaled by alpha_f / h.
+  // first + f + stride. Results land in line.flux[k] scaled by alpha_f / h.
   auto line_fluxes = [&](int first, int stride, int n, double nx, double ny_, double inv_h) {
     const std::array<const double*, 4> primitive = {rho_.data(), u_.data(), v_.data(), p_.data()};
     for (int q = 0; q < 4; ++q)
@@ -524,8 +527,8 @@ void GasSolver::residual_kernel() {
   for (int j = 0; j < ny; ++j) {
     const int first = index(-1, j);
     line_fluxes(first, 1, nxl + 1, 1.0, 0.0, inv_dx);
-    if (left_side) add_boundary(kXMin, 0, 1.0);
-    if (right_side) add_boundary(kXMax, nxl, -1.0);
+    if (owns_x_min_face) add_boundary(kXMin, 0, 1.0);
+    if (owns_x_max_face) add_boundary(kXMax, nxl, -1.0);
     for (int i = 0; i < nxl; ++i) {
       const int c = first + 1 + i;  // cell i: face i on its left, face i + 1 on its right
       r_mass[c] = line.flux[0][i] - line.flux[0][i + 1];
@@ -544,7 +547,7 @@ void GasSolver::residual_kernel() {
   for (int j = 0; j <= ny; ++j) {
     const int first = index(0, j - 1);
     line_fluxes(first, row_stride_, nxl, 0.0, 1.0, inv_dy);
-    if (bottom_top && (j == 0 || j == ny))
+    if (y_sides_physical && (j == 0 || j == ny))
       for (int i = 0; i < nxl; ++i) add_boundary(j == 0 ? kYMin : kYMax, i, j == 0 ? 1.0 : -1.0);
     if (j > 0)  // outflow of the row below
       for (int i = 0; i < nxl; ++i) {

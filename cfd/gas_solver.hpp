@@ -137,6 +137,9 @@ class GasSolver {
 
   /// Index of local cell (i, j) (i local, j global, both may be ghosts) in the field arrays.
   int index(int i, int j) const { return (j + kGhostLayers) * row_stride_ + (i + kGhostLayers); }
+  /// index(i, j + 1) - index(i, j): the cells of a row, ghosts included (nx_local + 2 ghost
+  /// layers).
+  int row_stride() const { return row_stride_; }
   /// Primitive fields with ghost cells (after the last step), indexed by index(i, j).
   const std::vector<double>& rho() const { return rho_; }
   const std::vector<double>& u() const { return u_; }
@@ -203,7 +206,7 @@ class GasSolver {
   int rank_ = 0, ranks_ = 1, left_rank_ = MPI_PROC_NULL, right_rank_ = MPI_PROC_NULL;
   Slab slab_;
   std::vector<Slab> slabs_;
-  int row_stride_ = 0, cells_with_ghosts_ = 0;
+  int row_stride_ = 0;
   double time_ = 0.0, step_start_time_ = 0.0;
   bool state_set_ = false;  // set_state was called: alpha_g is fixed but through alpha_g_rate
   std::vector<std::string> warnings_;
@@ -220,7 +223,7 @@ class GasSolver {
   std::array<std::array<double, 4>, 4> boundary_rate_{},
       boundary_inflow_{};  // [side][mass..energy]
   std::array<double, 4> source_rate_{}, source_integral_{};
-  mutable GasTimers timers_;
+  GasTimers timers_;
 };
 
 }  // namespace cfd

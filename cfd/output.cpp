@@ -11,12 +11,20 @@
 #include <stdexcept>
 
 #include "cfd/collective.hpp"
+#include "cfd/format.hpp"
 
 namespace cfd {
 
 namespace {
 
 constexpr const char* kFieldNames[] = {"rho", "u", "v", "p", "T", "alpha_g"};
+
+// The HDF5 file of snapshot `index`, relative to the output directory (the XDMF names it so).
+std::string snapshot_file(size_t index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%04zu.h5", index);
+  return name;
+}
 
 std::array<const std::vector<double>*, 6> field_arrays(const GasSolver& solver) {
   return {&solver.rho(), &solver.u(), &solver.v(), &solver.p(), &solver.T(), &solver.alpha_g()};
@@ -42,16 +50,16 @@ void require_room_for(const std::string& path, const std::string& directory, dou
     const double free_bytes =
         static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize);
     if (free_bytes < bytes)
-      throw std::runtime_error(path + ": cannot write: it needs " + std::to_string(bytes / 1e6) +
-                               " MB and the disk has " + std::to_string(free_bytes / 1e6) +
+      throw std::runtime_error(path + ": cannot write: it needs " + format_number(bytes / 1e6) +
+                               " MB and the disk has " + format_number(free_bytes / 1e6) +
                                " MB free");
   }
   struct rlimit limit {};
   if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
       static_cast<double>(limit.rlim_cur) < bytes)
-    throw std::runtime_error(path + ": cannot write: it needs " + std::to_string(bytes / 1e6) +
+    throw std::runtime_error(path + ": cannot write: it needs " + format_number(bytes / 1e6) +
                              " MB, beyond the file-size limit (ulimit -f) of " +
-                             std::to_string(static_cast<double>(limit.rlim_cur) / 1e6) + " MB");
+                             format_number(static_cast<double>(limit.rlim_cur) / 1e6) + " MB");
 }
 
 std::runtime_error write_error(const std::string& path) {
@@ -91,8 +99,8 @@ ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
   for (const auto& probe : probes_) {
     if (probe.x < grid.x_min || probe.x > grid.x_max || probe.y < grid.y_min ||
         probe.y > grid.y_max)
-      throw std::invalid_argument("probe '" + probe.name + "' at (" + std::to_string(probe.x) +
-                                  ", " + std::to_string(probe.y) + ") lies outside the domain");
+      throw std::invalid_argument("probe '" + probe.name + "' at (" + format_number(probe.x) +
+                                  ", " + format_number(probe.y) + ") lies outside the domain");
     const int i = std::min(grid.nx - 1, static_cast<int>((probe.x - grid.x_min) / grid.dx()));
     const int j = std::min(grid.ny - 1, static_cast<int>((probe.y - grid.y_min) / grid.dy()));
     local_cell_.push_back(solver.slab().owns_column(i) ? solver.index(i - solver.slab().i_begin, j)
@@ -154,7 +162,7 @@ std::vector<double> gather_row(const GasSolver& solver, int columns, Fill fill) 
 RowHistory::RowHistory(const GasSolver& solver, double y, const std::string& path) : path_(path) {
   const Grid& grid = solver.grid();
   if (y < grid.y_min || y > grid.y_max)
-    throw std::invalid_argument("output.row_history_y = " + std::to_string(y) +
+    throw std::invalid_argument("output.row_history_y = " + format_number(y) +
                                 " lies outside the domain");
   row_ = std::min(grid.ny - 1, static_cast<int>((y - grid.y_min) / grid.dy()));
   file_ = open_on_root(solver, path);
@@ -203,9 +211,7 @@ void write_centerline(const GasSolver& solver, const std::string& path) {
 void FieldWriter::write(const GasSolver& solver) {
   const Grid& grid = solver.grid();
   const Slab& slab = solver.slab();
-  char name[64];
-  std::snprintf(name, sizeof name, "fields_%04d.h5", snapshots());
-  const std::string path = directory_ + "/" + name;
+  const std::string path = directory_ + "/" + snapshot_file(static_cast<size_t>(snapshots()));
   constexpr double kMetadataBytes = 65536.0;
   const double bytes = 6.0 * sizeof(double) * grid.nx * grid.ny + kMetadataBytes;
   run_collectively(solver.comm(), [&] {
@@ -281,8 +287,7 @@ void FieldWriter::write_xdmf(const Grid& grid) const {
   xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
        << "<Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (size_t s = 0; s < times_.size(); ++s) {
-    char name[64];
-    std::snprintf(name, sizeof name, "fields_%04zu.h5", s);
+    const std::string name = snapshot_file(s);
     xdmf << "<Grid Name=\"step\" GridType=\"Uniform\">\n<Time Value=\"" << times_[s] << "\"/>\n"
          << "<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << grid.ny + 1 << " "
          << grid.nx + 1 << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDY\">\n"

@@ -1,8 +1,8 @@
 #pragma once
 // Face reconstruction of one primitive variable from cell averages (MUSCL family).
 // Each scheme gives the increment from the cell value to the value on its right face,
-//   q_{i+1/2}^L = q_i + increment(dq_minus, dq_plus),  dq_minus = q_i - q_{i-1}, dq_plus = q_{i+1}
-//   - q_i,
+//   q_{i+1/2}^L = q_i + increment(dq_minus, dq_plus),
+//   dq_minus = q_i - q_{i-1},  dq_plus = q_{i+1} - q_i,
 // and, by mirror symmetry, q_{i-1/2}^R = q_i - increment(dq_plus, dq_minus).
 // A uniform field gives a zero increment exactly, which the well-balanced rest state relies on.
 

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "cfd/format.hpp"
+
 namespace cfd {
 
 /// Lab-frame gas state [kg/m^3, m/s, Pa, K].
@@ -45,7 +47,7 @@ double solve_density_ratio(Residual residual, double r_start, const char* who) {
   }
   throw std::runtime_error(std::string(who) +
                            ": Rankine-Hugoniot iteration did not converge (last density ratio " +
-                           std::to_string(r) + ")");
+                           format_number(r) + ")");
 }
 
 struct ValueAndDerivative {
@@ -61,13 +63,13 @@ template <class Gas>
 NormalShock moving_normal_shock(const Gas& gas, double mach, double p1, double T1) {
   if (!(mach > 1.0))
     throw std::invalid_argument("moving_normal_shock: shock Mach number must be > 1, got " +
-                                std::to_string(mach));
+                                format_number(mach));
   if (!(p1 > 0.0))
     throw std::invalid_argument("moving_normal_shock: pressure ahead must be > 0 Pa, got " +
-                                std::to_string(p1));
+                                format_number(p1));
   if (!(T1 > 0.0))
     throw std::invalid_argument("moving_normal_shock: temperature ahead must be > 0 K, got " +
-                                std::to_string(T1));
+                                format_number(T1));
 
   const double R = gas.gas_constant();
   const double rho1 = p1 / (R * T1);
@@ -108,7 +110,7 @@ NormalShock reflected_shock(const Gas& gas, const ShockState& incident_post) {
   if (!(u2 > 0.0))
     throw std::invalid_argument(
         "reflected_shock: gas must move toward the wall (u > 0) for a reflected shock, got u = " +
-        std::to_string(u2) + " m/s");
+        format_number(u2) + " m/s");
   if (!(rho2 > 0.0 && p2 > 0.0 && T2 > 0.0))
     throw std::invalid_argument("reflected_shock: incident post-shock rho, p and T must be > 0");
 

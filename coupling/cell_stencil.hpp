@@ -4,8 +4,8 @@
 //
 //   triangle (default): barycentric weights on the triangulated mesh of cell centres (each quad
 //                       of four centres split along its rising diagonal); exact for linear fields.
-//   cell:               the containing cell alone (the nearest-cell sums of the paper's eqs.
-//   24-27).
+//   cell:               the containing cell alone (the nearest-cell sums of the paper's
+//                       eqs. 24-27).
 //
 // The pressure gradient at a point (`dem.grad_p`), with alpha_g feedback the reaction of the
 // gas's alpha_g grad p and -p d(alpha_g)/dt terms, can be exact for one of the two
@@ -151,9 +151,9 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
 inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
   const cfd::Grid& grid = solver_.grid();
   const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
-  const int row = solver_.index(0, 1) - solver_.index(0, 0);
-  const int first_column = solver_.index(-cfd::kGhostLayers, 0) % row,
-            last_column = solver_.index(solver_.slab().nx_local + cfd::kGhostLayers - 1, 0) % row;
+  const int row = solver_.row_stride();
+  // A cell's column within its row: 0 and row - 1 are the outermost ghost columns.
+  const int first_column = 0, last_column = row - 1;
   int n = 0;
   auto add = [&](int cell, double d_dx, double d_dy) {
     s.gradient_cell[n] = cell;

@@ -18,7 +18,8 @@ class CfdGasField : public cfddem::GasField {
               const std::vector<double>& alpha_g)
       : solver_(solver), stencils_(solver, method, grad_p), alpha_g_(alpha_g) {}
   /// Points outside the domain are clamped onto it (a parcel that has just left still sees the
-  /// gas at the edge); a point beyond this rank's slab and halo is an error (std::runtime_error).
+  /// gas at the edge); a point beyond this rank's slab and halo is an error: std::runtime_error on
+  /// one rank, a message and MPI_Abort on several (the others wait inside LIGGGHTS' step).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
   const StencilBuilder& stencils() const { return stencils_; }
   /// Wall seconds spent in sample() (it runs inside LIGGGHTS' steps).

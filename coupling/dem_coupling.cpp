@@ -1,6 +1,7 @@
 #include "coupling/dem_coupling.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 // clang-format off
 #include "atom.h"
@@ -23,6 +25,7 @@
 // clang-format on
 
 #include "cfd/collective.hpp"
+#include "cfd/format.hpp"
 #include "cfd/output.hpp"
 #include "coupling/liggghts_screen.hpp"
 #include "liggghts_fixes/fix_gas_drag.h"
@@ -166,6 +169,17 @@ ExchangeTotals ExchangeTotals::summed_over(MPI_Comm comm) const {
   return sum;
 }
 
+ExchangeTotals& ExchangeTotals::operator+=(const ExchangeTotals& other) {
+  drag_impulse_x += other.drag_impulse_x;
+  drag_impulse_y += other.drag_impulse_y;
+  drag_work += other.drag_work;
+  heat += other.heat;
+  pressure_gradient_impulse_x += other.pressure_gradient_impulse_x;
+  pressure_gradient_impulse_y += other.pressure_gradient_impulse_y;
+  pressure_gradient_work += other.pressure_gradient_work;
+  return *this;
+}
+
 DemCoupling::~DemCoupling() {
   delete lmp_;
   std::fclose(screen_);  // LIGGGHTS leaves its screen open
@@ -188,15 +202,16 @@ void DemCoupling::find_fixes() {
                                " is gas/field/prescribed; a coupled run needs gas/field/external");
     if (style == "gas/field/external")
       field_fixes_.push_back(cfddem::FixGasField::find(lmp_, id.c_str()));
-    cfddem::FixGasExchange** slot = style == "gas/drag"                ? &drag_
-                                    : style == "gas/pressure_gradient" ? &pressure_gradient_
-                                    : style == "gas/heat/gunn"         ? &heat_
-                                                                       : nullptr;
-    if (slot == nullptr) continue;
-    if (*slot != nullptr)
-      throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " +
-                               style + " fix");
-    *slot = cfddem::FixGasExchange::find(lmp_, id.c_str());
+    // The coupling takes one fix of each gas style (the exchange it deposits is theirs).
+    const auto take = [&](auto*& slot) {
+      if (slot != nullptr)
+        throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " +
+                                 style + " fix");
+      slot = dynamic_cast<std::remove_reference_t<decltype(slot)>>(fix);
+    };
+    if (style == "gas/drag") take(drag_);
+    if (style == "gas/pressure_gradient") take(pressure_gradient_);
+    if (style == "gas/heat/gunn") take(heat_);
   }
   if (field_fixes_.empty())
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
@@ -244,7 +259,7 @@ void DemCoupling::stop_if_unreachable(long unreachable) const {
   MPI_Allreduce(MPI_IN_PLACE, &unreachable, 1, MPI_LONG, MPI_SUM, solver_.comm());
   if (unreachable > 0)
     throw std::runtime_error(
-        "at t = " + std::to_string(solver_.time()) + " s, " + std::to_string(unreachable) +
+        "at t = " + cfd::format_number(solver_.time()) + " s, " + std::to_string(unreachable) +
         " parcels are beyond their rank's gas slab and halo (LIGGGHTS sub-domains do not "
         "match the gas slabs)");
 }
@@ -428,13 +443,12 @@ void DemCoupling::warn_once_if_parcels_lost() {
 }
 
 void DemCoupling::stop_if_drag_unstable(int substeps) const {
-  auto* drag = dynamic_cast<cfddem::FixGasDrag*>(drag_);
-  if (drag == nullptr) return;
+  if (drag_ == nullptr) return;
   // gas/drag records, per rank, where a refresh of the sub-cycle first found a parcel beyond its
   // stability limit (the worst of that block), also one that has since left the box. The report
   // is of the rank where it happened first.
-  const cfddem::FixGasDrag::Instability found = drag->instability();
-  drag->clear_instability();
+  const cfddem::FixGasDrag::Instability found = drag_->instability();
+  drag_->clear_instability();
   struct {
     double step;
     int rank;
@@ -509,15 +523,10 @@ void DemCoupling::deposit(int substeps) {
   }
   stop_if_unreachable(unreachable);
   stop_if_drag_unstable(substeps);
-  for (auto* fix : {drag_, pressure_gradient_, heat_})
+  for (cfddem::FixGasExchange* fix :
+       std::array<cfddem::FixGasExchange*, 3>{drag_, pressure_gradient_, heat_})
     if (fix != nullptr) fix->reset_exchange();
-  totals_.drag_impulse_x += step_totals.drag_impulse_x;
-  totals_.drag_impulse_y += step_totals.drag_impulse_y;
-  totals_.drag_work += step_totals.drag_work;
-  totals_.heat += step_totals.heat;
-  totals_.pressure_gradient_impulse_x += step_totals.pressure_gradient_impulse_x;
-  totals_.pressure_gradient_impulse_y += step_totals.pressure_gradient_impulse_y;
-  totals_.pressure_gradient_work += step_totals.pressure_gradient_work;
+  totals_ += step_totals;  // per gas step first, then into the run's totals (less round-off)
   deposits_.fold(solver_);
   alpha_g_from_parcel_volume();
   if (settings_.two_way) {
@@ -542,7 +551,7 @@ void DemCoupling::deposit(int substeps) {
 }
 
 const double* DemCoupling::parcel_temperatures() const {
-  return heat_ ? static_cast<const cfddem::FixGasHeatGunn*>(heat_)->temperature() : nullptr;
+  return heat_ ? heat_->temperature() : nullptr;
 }
 
 DemCoupling::ParcelRow DemCoupling::parcel_row(int i, const double* temperature) const {

@@ -7,9 +7,11 @@
 //   2. Deposit: f_gp = -(drag impulse)/dt_cfd, s_gp = -(drag work)/dt_cfd, q_gp = -heat/dt_cfd per
 //      cell with the interpolation weights; alpha_g(t + dt_cfd) from the parcels' new positions.
 //   3. Gas: one step dt_cfd with those sources and alpha_g moving linearly to its new value.
-// Both clocks end at t + dt_cfd exactly. The pressure-gradient force needs no deposit: its
-// reaction is the alpha_g grad p term of the gas momentum equation (with dem.alpha_g_feedback =
-// false, alpha_g = 1, it is deposited like the drag).
+// Both clocks end at t + dt_cfd exactly. The pressure-gradient force needs no deposit by default:
+// its reaction is the alpha_g grad p term of the gas momentum equation. It is deposited like the
+// drag with dem.alpha_g_feedback = false (alpha_g = 1, no such term) and with
+// dem.pressure_gradient_reaction = deposited (the term's share then taken back out;
+// docs/coupling.md).
 
 #include <mpi.h>
 
@@ -28,8 +30,10 @@ namespace LAMMPS_NS {
 class LAMMPS;
 }
 namespace cfddem {
-class FixGasExchange;
+class FixGasDrag;
 class FixGasField;
+class FixGasHeatGunn;
+class FixGasPressureGradient;
 }  // namespace cfddem
 
 namespace coupling {
@@ -59,6 +63,7 @@ struct ExchangeTotals {
 
   /// The sum of every rank's totals (collective over comm).
   ExchangeTotals summed_over(MPI_Comm comm) const;
+  ExchangeTotals& operator+=(const ExchangeTotals& other);
 };
 
 /// dem: LIGGGHTS' steps without the gas sampling; coupling: sampling (interpolation to the
@@ -95,13 +100,13 @@ class DemCoupling {
   // The warnings printed so far (on rank 0, each once), for summary.json.
   const std::vector<std::string>& warnings() const { return warnings_; }
   CouplingTimers timers() const;
-  /// Parcel dumps through LIGGGHTS' own dump command.
-  void write_dump_every(long dem_steps);
   /// All parcels as CSV on rank 0 (collective):
   /// id,x,y,y0,vx,vy,T,drag_x,pgrad_x,contact_x,heat,re (per real particle; y0 = initial height).
   void write_parcel_snapshot(const std::string& path) const;
 
  private:
+  // Parcel dumps through LIGGGHTS' own dump command (dem.dump_interval).
+  void write_dump_every(long dem_steps);
   // Records `text` and prints it as a warning on rank 0.
   void warn(const std::string& text);
   long count_parcels() const;  // on all ranks
@@ -138,7 +143,9 @@ class DemCoupling {
   std::FILE* screen_ = nullptr;  // LIGGGHTS' screen (coupling/liggghts_screen.hpp)
   std::unique_ptr<CfdGasField> field_;
   std::vector<cfddem::FixGasField*> field_fixes_;
-  cfddem::FixGasExchange *drag_ = nullptr, *pressure_gradient_ = nullptr, *heat_ = nullptr;
+  cfddem::FixGasDrag* drag_ = nullptr;
+  cfddem::FixGasPressureGradient* pressure_gradient_ = nullptr;
+  cfddem::FixGasHeatGunn* heat_ = nullptr;
   CellDeposits deposits_;  // parcel volume (for alpha_g) and exchange sources of one gas step
   // 1 - the parcels' volume fraction per cell, with ghosts: what the gas holds with alpha_g
   // feedback, and what the parcels' models (drag Psi, Gunn Nu) see whether or not it is fed back.

@@ -12,6 +12,9 @@ namespace coupling {
 
 namespace {
 
+// A character of a LIGGGHTS variable name: letters, digits and underscores.
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
+
 // The script without its comments: as LIGGGHTS reads it, a '#' outside quotes ends the line.
 std::string without_comments(const std::string& text) {
   std::string kept;
@@ -46,9 +49,6 @@ bool script_refers_to(const std::string& script, const std::string& name,
   std::ostringstream text;
   text << file.rdbuf();
   const std::string body = without_comments(text.str());
-  const auto is_name_char = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
-  };
   // `form` followed by a character that cannot continue a name (${name} ends by itself).
   const auto refers = [&](const std::string& form) {
     for (size_t at = body.find(form); at != std::string::npos; at = body.find(form, at + 1)) {
@@ -110,9 +110,7 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   // Numbers and strings alike reach the script as text, as on LIGGGHTS' command line.
   for (const auto& name : file.table_keys("dem.variables")) {
     // LIGGGHTS' own rule; a '.' or '[' would also be read as part of the key ("missing").
-    const bool plain_name = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
-    });
+    const bool plain_name = !name.empty() && std::all_of(name.begin(), name.end(), is_name_char);
     if (!plain_name)
       file.fail("dem.variables", "variable name '" + name +
                                      "': a LIGGGHTS variable name is letters, digits and "

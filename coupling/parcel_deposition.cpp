@@ -40,7 +40,7 @@ void subtract_phi_grad_p(const cfd::GasSolver& solver, std::vector<double>& mx,
   const cfd::Grid& grid = solver.grid();
   const double* p = solver.p().data();
   const double* alpha = solver.alpha_g().data();
-  const int row = solver.index(0, 1) - solver.index(0, 0);
+  const int row = solver.row_stride();
   const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
   // phi_f (p_nb - p_c) over the face between c and its neighbour nb (both directions of a face).
   auto face = [&](int c, int nb) { return (1.0 - 0.5 * (alpha[c] + alpha[nb])) * (p[nb] - p[c]); };

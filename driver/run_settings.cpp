@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include "cfd/format.hpp"
+
 namespace driver {
 
 void reject_too_many_files(const cfd::CaseFile& file, const std::string& key, double interval,
@@ -59,7 +61,7 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
         file.fail("output.field_times_after_impact",
                   "each time must be finite and not before the start of the run (t_impact + t >= "
                   "0, t_impact = " +
-                      std::to_string(t_impact) + " s), got " + std::to_string(t));
+                      cfd::format_number(t_impact) + " s), got " + cfd::format_number(t));
       settings.field_times.push_back(t_impact + t);
     }
     std::sort(settings.field_times.begin(), settings.field_times.end());
@@ -76,8 +78,8 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
     settings.row_history_y = file.get_double("output.row_history_y");
     if (!(settings.row_history_y >= grid.y_min && settings.row_history_y <= grid.y_max))
       file.fail("output.row_history_y", "lies outside the domain's y range [" +
-                                            std::to_string(grid.y_min) + ", " +
-                                            std::to_string(grid.y_max) + "]");
+                                            cfd::format_number(grid.y_min) + ", " +
+                                            cfd::format_number(grid.y_max) + "]");
     settings.row_history_interval = file.get_double("output.row_history_interval", 0.0);
     if (settings.row_history_interval < 0.0)
       file.fail("output.row_history_interval", "must be >= 0");
@@ -97,9 +99,9 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
     if (point.size() != 2) file.fail(key, "expected [x, y]");
     if (!(point[0] >= grid.x_min && point[0] <= grid.x_max && point[1] >= grid.y_min &&
           point[1] <= grid.y_max))
-      file.fail(key, "lies outside the domain [" + std::to_string(grid.x_min) + ", " +
-                         std::to_string(grid.x_max) + "] x [" + std::to_string(grid.y_min) + ", " +
-                         std::to_string(grid.y_max) + "]");
+      file.fail(key, "lies outside the domain [" + cfd::format_number(grid.x_min) + ", " +
+                         cfd::format_number(grid.x_max) + "] x [" + cfd::format_number(grid.y_min) +
+                         ", " + cfd::format_number(grid.y_max) + "]");
     settings.probes.push_back(cfd::Probe{name, point[0], point[1]});
   }
   return settings;

@@ -35,8 +35,6 @@ add_library(cfddem_liggghts_fixes STATIC
   register_fixes.cpp)
 target_link_libraries(cfddem_liggghts_fixes PUBLIC cfddem_gas_models liggghts_headers)
 set_target_properties(cfddem_liggghts_fixes PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# sqrt without the errno branch (nothing reads errno): lets the fixes' block loops vectorise.
-target_compile_options(cfddem_liggghts_fixes PRIVATE -fno-math-errno)
 if(CFDDEM_FIXES_IPO)
   set_target_properties(cfddem_gas_models cfddem_liggghts_fixes PROPERTIES
                         INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)

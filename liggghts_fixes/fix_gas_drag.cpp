@@ -26,7 +26,7 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
                      {"Fx", "Fy", "Fz", "W"}, kRefreshStateColumns) {
   bool volume_fraction = true;
   KeywordsSeen given;
-  for (int iarg = first_keyword_; iarg < narg;) {
+  for (int iarg = kFirstKeyword; iarg < narg;) {
     given.require_first(error, this, arg[iarg]);
     if (const int used = parse_refresh_keyword(narg, arg, iarg)) {
       iarg += used;
@@ -124,8 +124,7 @@ void FixGasDrag::record_instability(const int* index, int n, const double* K, co
   const int i = index[worst];
   const double number = update->dt * K[worst] / mass[worst];
   if (!warned_) {
-    const std::string msg = "Fix " + std::string(style) + " (id " + id + "): step " +
-                            std::to_string(update->ntimestep) + ", parcel " +
+    const std::string msg = label() + ": step " + std::to_string(update->ntimestep) + ", parcel " +
                             std::to_string(atom->tag[i]) +
                             ": dt K/m_p = " + std::to_string(number) +
                             " >= 2, the explicit drag is unstable (reduce the timestep)";

@@ -108,17 +108,15 @@ void FixGasExchange::init() {
   if (on_update_ && !warned_on_update_ && std::strcmp(field_->style, "gas/field/prescribed") == 0) {
     warned_on_update_ = true;
     if (comm->me == 0) {
-      const std::string msg = "Fix " + std::string(style) + " (id " + id +
-                              "): keyword 'on_update yes' has no effect: its field '" + field_id_ +
-                              "' is gas/field/prescribed, whose gas is never updated";
+      const std::string msg = label() + ": keyword 'on_update yes' has no effect: its field '" +
+                              field_id_ + "' is gas/field/prescribed, whose gas is never updated";
       error->warning(FLERR, msg.c_str());
     }
   }
   if (modify->find_fix(field_id_.c_str()) > modify->find_fix(id)) {
     // The field was redefined since this fix was created (the constructor requires it before).
     // Not needed for correctness (the field samples lazily) but keeps scripts readable.
-    const std::string msg = "Fix " + std::string(style) + " (id " + id + "): its gas field fix '" +
-                            field_id_ + "' is defined after it";
+    const std::string msg = label() + ": its gas field fix '" + field_id_ + "' is defined after it";
     error->warning(FLERR, msg.c_str());
   }
   // A field defined since the last run under the same ID: the stored coefficients are of the old
@@ -216,24 +214,20 @@ void FixGasExchange::process_block(int first, int last, BlockGas& gas, GasAtPoin
 void FixGasExchange::grow_arrays(int nmax) {
   memory->grow(peratom_, nmax, n_columns_, "gas_exchange:peratom");
   array_atom = peratom_;
-  if (n_state_ > 0) memory->grow(refresh_state_, nmax, n_state_, "gas_exchange:refresh_state");
+  memory->grow(refresh_state_, nmax, n_state_, "gas_exchange:refresh_state");
 }
 
 void FixGasExchange::copy_arrays(int i, int j, int /*delflag*/) {
   global_sums_count_ = -1;  // atoms deleted or sorted: the sums may have changed
   std::memcpy(peratom_[j], peratom_[i], sizeof(double) * static_cast<std::size_t>(n_columns_));
-  if (n_state_ > 0) {
-    std::memcpy(refresh_state_[j], refresh_state_[i],
-                sizeof(double) * static_cast<std::size_t>(n_state_));
-  }
+  std::memcpy(refresh_state_[j], refresh_state_[i],
+              sizeof(double) * static_cast<std::size_t>(n_state_));
 }
 
 void FixGasExchange::set_arrays(int i) {
   global_sums_count_ = -1;  // an atom created
   std::memset(peratom_[i], 0, sizeof(double) * static_cast<std::size_t>(n_columns_));
-  if (n_state_ > 0) {
-    std::memset(refresh_state_[i], 0, sizeof(double) * static_cast<std::size_t>(n_state_));
-  }
+  std::memset(refresh_state_[i], 0, sizeof(double) * static_cast<std::size_t>(n_state_));
 }
 
 int FixGasExchange::pack_exchange(int i, double* buf) {
@@ -402,8 +396,7 @@ void FixGasExchange::check_no_twin_on_new_parcels() {
     const LAMMPS_NS::Fix* other = modify->fix[k];
     if (std::strcmp(other->style, style) != 0) continue;
     if (const long shared = local_parcels_shared_with(*other)) {
-      const std::string msg = std::string("Fix ") + style + " (id " + id + ") at step " +
-                              std::to_string(update->ntimestep) + ": " +
+      const std::string msg = label() + " at step " + std::to_string(update->ntimestep) + ": " +
                               twin_message(shared, *other) + " (parcels inserted during the run)";
       error->one(FLERR, msg.c_str());
     }
@@ -434,8 +427,7 @@ void FixGasExchange::warn_once_if_the_group_is_empty() {
   if (warned_empty_group_ || group->count(igroup) > 0) return;
   warned_empty_group_ = true;
   if (comm->me != 0) return;
-  const std::string msg = "Fix " + std::string(style) + " (id " + id + "): its group '" +
-                          group->names[igroup] +
+  const std::string msg = label() + ": its group '" + group->names[igroup] +
                           "' holds no parcel, so the fix acts on none (parcels inserted into "
                           "the group later are included)";
   error->warning(FLERR, msg.c_str());

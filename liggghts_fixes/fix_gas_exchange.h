@@ -31,7 +31,6 @@
 #include "fix.h"
 // clang-format on
 
-#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -40,8 +39,6 @@
 #include "liggghts_fixes/gas_field.h"
 
 namespace cfddem {
-
-class FixGasField;
 
 class FixGasExchange : public LAMMPS_NS::Fix {
  public:
@@ -90,7 +87,7 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   double memory_usage() override;
 
  protected:
-  // arg[3] must be the ID of a gas/field/* fix; `first_keyword` is set to 4.
+  // arg[3] must be the ID of a gas/field/* fix; the keywords start at kFirstKeyword.
   FixGasExchange(LAMMPS_NS::LAMMPS* instance, int narg, char** arg,
                  std::vector<std::string> current_names, std::vector<std::string> exchange_names,
                  int refresh_state_columns = 0);
@@ -168,6 +165,11 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   }
 
   // Helpers for the subclasses.
+  // "Fix STYLE (id ID)", as LIGGGHTS' Error::fix_error starts its messages: for warnings and for
+  // messages built before an error->one or error->all.
+  std::string label() const {
+    return "Fix " + std::string(style) + " (id " + std::string(id) + ")";
+  }
   double* current_row(int i) { return peratom_[i]; }
   // Whether parcel i has the mass and radius it had at the end of the last run.
   bool same_size_as_at_the_last_run(int i) const;
@@ -214,8 +216,8 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   long local_parcels_shared_with(const LAMMPS_NS::Fix& other) const;
   std::string twin_message(long shared, const LAMMPS_NS::Fix& other) const;
 
+  static constexpr int kFirstKeyword = 4;
   FixGasField* field_ = nullptr;
-  int first_keyword_ = 4;
   int every_ = 1;
   bool on_update_ = false;
 

@@ -26,7 +26,7 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
     : FixGasExchange(instance, narg, arg, {"Q", "Nu", "G", "Tg", "decay"}, {"Q"}) {
   // Every keyword here takes one value, hence the fixed stride.
   KeywordsSeen given;
-  for (int iarg = first_keyword_; iarg < narg; iarg += 2) {
+  for (int iarg = kFirstKeyword; iarg < narg; iarg += 2) {
     given.require_first(error, this, arg[iarg]);
     if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
@@ -56,8 +56,8 @@ void FixGasHeatGunn::post_create() {
   temp_fix_ = modify->find_fix_property("Temp", "property/atom", "scalar", 0, 0, style, false);
   if (temp_fix_) {
     if (T0_ > 0.0 && comm->me == 0) {
-      const std::string msg = "Fix " + std::string(style) + " (id " + id +
-                              "): keyword 'T0' ignored: the per-atom Temp exists already (from "
+      const std::string msg = label() +
+                              ": keyword 'T0' ignored: the per-atom Temp exists already (from "
                               "the script or an earlier fix) and keeps its values";
       error->warning(FLERR, msg.c_str());
     }

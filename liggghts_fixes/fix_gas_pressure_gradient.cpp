@@ -16,7 +16,7 @@ namespace cfddem {
 FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     : FixGasExchange(instance, narg, arg, {"Fx", "Fy", "Fz"}, {"Fx", "Fy", "Fz", "W"}) {
   KeywordsSeen given;
-  for (int iarg = first_keyword_; iarg < narg;) {
+  for (int iarg = kFirstKeyword; iarg < narg;) {
     given.require_first(error, this, arg[iarg]);
     const int used = parse_refresh_keyword(narg, arg, iarg);
     if (used == 0) {

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libopenmpi-dev openmpi-bin
   libliggghts-dev liggghts liggghts-doc
-  libeigen3-dev libhdf5-openmpi-dev libtomlplusplus-dev
+  libhdf5-openmpi-dev libtomlplusplus-dev
   googletest libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-h5py
 )

@@ -109,8 +109,8 @@ inline double ling_blend(double M, double lnRe, const LingCurves& c) {
 
 // Ψ(φ) = (1 + 2φ)/(1 - φ)^3 with φ = min(φ, φ_cap): volume-fraction correction of the Sangani et
 // al. (1991) form used in reproductions of the Ling curtain case (φ = particle volume fraction).
-// This and the three below are inline and branch-free: the drag fix evaluates them for blocks of
-// parcels in loops the compiler vectorises.
+// This and the functions below are inline and branch-free: the drag fix evaluates them for blocks
+// of parcels in loops the compiler vectorises.
 inline double volume_fraction_factor(double phi, double phi_cap) {
   const double p = std::clamp(phi, 0.0, std::max(phi_cap, 0.0));
   const double q = 1.0 - p;

@@ -93,7 +93,8 @@ class TabulatedDragFactor {
 class TabulatedGunnNusselt {
  public:
   TabulatedGunnNusselt();
-  // ≈ gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr). Inline: evaluated per parcel and refresh.
+  // ≈ gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr), one parcel (the reference of evaluate(), which
+  // the heat fix uses).
   double operator()(double alpha_g, double Re, double cbrt_Pr) const {
     double powers[2];
     if (!table_.lookup(Re, powers)) return gunn_nusselt_cbrt_pr(alpha_g, Re, cbrt_Pr);

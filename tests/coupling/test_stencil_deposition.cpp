@@ -175,7 +175,7 @@ TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
   coupling::CellStencil s, t;
   ASSERT_TRUE(central.build(x, y, s));
   ASSERT_TRUE(interpolant.build(x, y, t));
-  const int row = solver.index(0, 1) - solver.index(0, 0);
+  const int row = solver.row_stride();
   double expect_x = 0.0, expect_y = 0.0;
   for (int k = 0; k < s.count; ++k) {
     const int c = s.cell[k];
