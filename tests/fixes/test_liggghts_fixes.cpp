@@ -1176,6 +1176,18 @@ std::vector<double> half_kicked(const Dem& dem, const std::vector<std::vector<do
     for (std::size_t k = 0; k < u.size(); ++k) u[k] -= 0.5 * dt * F[k] / kSphereMass;
   return u;
 }
+
+// The Re and M gas/drag stored for parcel 1 at its last refresh are those of the slip
+// g.u - u_eval (the velocity the refresh should have evaluated), to round-off.
+void expect_refreshed_at(const Dem& dem, const cfddem::GasAtPoint& g, const double* u_eval,
+                         const std::string& where) {
+  double slip[3];
+  for (int k = 0; k < 3; ++k) slip[k] = g.u[k] - u_eval[k];
+  const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+  const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
+  EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re) << where;
+  EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M) << where;
+}
 // Column `col` and the two after it of a fix, by tag: x, y, z of each parcel.
 std::vector<double> fix_vector(const Dem& dem, const char* id, int col) {
   std::vector<double> out;
@@ -1317,15 +1329,10 @@ TEST(RefreshInterval, CoefficientAtThePredictedMidIntervalVelocity) {
   for (const int step : {every, 2 * every}) {
     dem.cmd("run " + std::to_string(every) + " pre no post no");
     const std::vector<double> u_p = half_kicked(dem, {fix_vector(dem, "drag", 0)}, dt);
-    double slip[3];
-    for (int k = 0; k < 3; ++k) {
-      const double predicted = u_p[k] + (every - 1) / 2.0 * (u_p[k] - previous[k]) / every;
-      slip[k] = g.u[k] - predicted;
-    }
-    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-    const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
-    EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re) << "step " << step;
-    EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M) << "step " << step;
+    double predicted[3];
+    for (int k = 0; k < 3; ++k)
+      predicted[k] = u_p[k] + (every - 1) / 2.0 * (u_p[k] - previous[k]) / every;
+    expect_refreshed_at(dem, g, predicted, "step " + std::to_string(step));
     // The prediction matters at this tolerance: the refresh's own velocity is off by 6e-5 of Re.
     EXPECT_GT(std::fabs(u_p[0] - previous[0]), 0.02) << "step " << step;
     previous = u_p;
@@ -1361,15 +1368,10 @@ TEST(RefreshInterval, OnUpdateCoefficientAtThePredictedMidRunVelocity) {
     gas->gas_updated();
     dem.cmd("run " + std::to_string(run_steps) + " pre no post no");
     const double since = static_cast<double>(step - previous_step);
-    double slip[3];
-    for (int k = 0; k < 3; ++k) {
-      const double predicted = u_p[k] + (run_steps - 1) / 2.0 * (u_p[k] - previous[k]) / since;
-      slip[k] = g.u[k] - predicted;
-    }
-    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-    const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
-    EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re) << "run " << run;
-    EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M) << "run " << run;
+    double predicted[3];
+    for (int k = 0; k < 3; ++k)
+      predicted[k] = u_p[k] + (run_steps - 1) / 2.0 * (u_p[k] - previous[k]) / since;
+    expect_refreshed_at(dem, g, predicted, "run " + std::to_string(run));
     // Half a step's change of u_p (the difference an interval off by one makes) is ~7e-6 of Re.
     EXPECT_GT(std::fabs(u_p[0] - previous[0]) / since, 1e-3) << "run " << run;
     previous = u_p;
@@ -1393,11 +1395,7 @@ TEST(RefreshInterval, RedefinedFieldIsEvaluatedAtTheParcelsOwnVelocity) {
   ASSERT_EQ(g.u[0], 200.0);
   const std::vector<double> v = dem.velocities();
   ASSERT_GT(v[0], 0.05);  // accelerated since the refresh at step 10: there is a change to misuse
-  const double slip[3] = {g.u[0] - v[0], g.u[1] - v[1], g.u[2] - v[2]};
-  const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-  const double Re = dem.fix_column("drag", 3)[0], M = dem.fix_column("drag", 4)[0];
-  EXPECT_NEAR(Re, g.rho * speed * 2.0 * kRadius / g.mu, 1e-12 * Re);
-  EXPECT_NEAR(M, speed / g.sound_speed, 1e-12 * M);
+  expect_refreshed_at(dem, g, v.data(), "at the set-up");
 }
 
 // gas/drag reports a parcel whose explicit drag is unstable, dt K/m_p >= 2 (the coupling stops
