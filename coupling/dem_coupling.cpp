@@ -42,6 +42,34 @@ namespace {
 
 using Exchange = cfddem::FixGasExchange;  // its exchange columns: Exchange::kSumFx, ...
 
+// Every rank's `local` values, concatenated in rank order: on every rank (Delivery::all) or on
+// rank 0 only (empty elsewhere). Collective.
+enum class Delivery { all, root };
+std::vector<double> gather_doubles(MPI_Comm comm, const std::vector<double>& local,
+                                   Delivery delivery) {
+  int ranks = 1, rank = 0;
+  MPI_Comm_size(comm, &ranks);
+  MPI_Comm_rank(comm, &rank);
+  const int count = static_cast<int>(local.size());
+  std::vector<int> counts(ranks), offsets(ranks);
+  if (delivery == Delivery::all) {
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  } else {
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  }
+  int total = 0;
+  for (int r = 0; r < ranks; ++r) offsets[r] = total, total += counts[r];
+  std::vector<double> all(delivery == Delivery::all || rank == 0 ? total : 0);
+  if (delivery == Delivery::all) {
+    MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                   MPI_DOUBLE, comm);
+  } else {
+    MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, comm);
+  }
+  return all;
+}
+
 // While LIGGGHTS runs the script for cfddem, an exit() from inside it that no ERROR line
 // announced (the script's `quit`) calls *g_silent_exit from an exit handler, so that the run
 // still says what stopped it.
@@ -577,14 +605,8 @@ void DemCoupling::record_initial_heights() {
   std::vector<double> local;
   for (int i = 0; i < atom->nlocal; ++i)
     local.insert(local.end(), {static_cast<double>(atom->tag[i]), atom->x[i][1]});
-  int count = static_cast<int>(local.size());
-  std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, solver_.comm());
-  int total = 0;
-  for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
-  std::vector<double> all(total);
-  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                 MPI_DOUBLE, solver_.comm());
+  const std::vector<double> all = gather_doubles(solver_.comm(), local, Delivery::all);
+  const int total = static_cast<int>(all.size());
   double max_id = 0.0;
   for (int k = 0; k < total; k += 2) max_id = std::max(max_id, all[k]);
   initial_y_by_id_.assign(static_cast<size_t>(max_id) + 1,
@@ -607,14 +629,8 @@ void DemCoupling::write_parcel_snapshot(const std::string& path) const {
                  {static_cast<double>(id), atom->x[i][0], atom->x[i][1], y0, atom->v[i][0],
                   atom->v[i][1], row.T, row.drag_x, row.pgrad_x, row.contact_x, row.heat, row.re});
   }
-  int count = static_cast<int>(local.size());
-  std::vector<int> counts(solver_.ranks()), offsets(solver_.ranks());
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, solver_.comm());
-  int total = 0;
-  for (int r = 0; r < solver_.ranks(); ++r) offsets[r] = total, total += counts[r];
-  std::vector<double> all(solver_.rank() == 0 ? total : 0);
-  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, solver_.comm());
+  const std::vector<double> all = gather_doubles(solver_.comm(), local, Delivery::root);
+  const int total = static_cast<int>(all.size());
   cfd::run_collectively(solver_.comm(), [&] {
     if (solver_.rank() != 0) return;
     std::FILE* file = std::fopen(path.c_str(), "w");
