@@ -167,14 +167,10 @@ class Run::Impl {
   /// Runs to t_end; returns the failure message if the gas went unphysical (empty if not).
   std::string run() {
     const double wall_start = MPI_Wtime();
-    double last_progress = wall_start, next_probe = settings_.probe_interval,
-           next_field = settings_.field_interval, next_particles = particle_interval_,
-           next_row = settings_.row_history_interval;
-    size_t next_field_time = 0;  // into settings_.field_times
+    double last_progress = wall_start;
+    next_ = {settings_.probe_interval, settings_.field_interval, particle_interval_,
+             settings_.row_history_interval, 0};
     std::string failure;
-    bool last_step_moved_clock = true;
-    // An output is due once the clock has reached its time (to round-off).
-    const auto due = [this](double time) { return solver_.time() >= time * (1.0 - 1e-12); };
     try {
       require_a_coupled_step();
       write_outputs(true);
@@ -182,26 +178,9 @@ class Run::Impl {
       while (!finished()) {
         const double dt_cfl = solver_.stable_time_step();
         stop_if_endless(dt_cfl);
-        double dt = std::min(dt_cfl, settings_.t_end - solver_.time());
-        if (settings_.field_interval > 0.0) dt = std::min(dt, next_field - solver_.time());
-        if (next_field_time < settings_.field_times.size())
-          dt = std::min(dt, settings_.field_times[next_field_time] - solver_.time());
-        if (settings_.t_impact > solver_.time())
-          dt = std::min(dt, settings_.t_impact - solver_.time());
+        double dt = clipped_to_output_times(std::min(dt_cfl, settings_.t_end - solver_.time()));
         if (dem_) dt = advance_parcels(dt_cfl, dt);
-        // Output times may clip a gas-only step to zero once (an output due now, written below;
-        // a coupled step is at least one DEM step), but a step back or a second standstill in a
-        // row (also a CFL step too small to move the clock) would loop for ever.
-        const bool moves_clock = solver_.time() + dt > solver_.time();
-        if (!moves_clock && (dt < 0.0 || !last_step_moved_clock)) {
-          char message[224];
-          std::snprintf(message, sizeof message,
-                        "at t = %.6e s the time step %.3e s (CFL step %.3e s, shortened to the "
-                        "next output time) no longer advances the time",
-                        solver_.time(), dt, dt_cfl);
-          throw std::runtime_error(message);
-        }
-        last_step_moved_clock = moves_clock;
+        require_the_clock_to_move(dt, dt_cfl);
         const double t0 = MPI_Wtime();
         solver_.advance(dt);
         print_new_solver_warnings();
@@ -209,36 +188,7 @@ class Run::Impl {
         last_dt_ = dt;
         last_cfl_dt_ = dt_cfl;
         const double t1 = MPI_Wtime();
-        if (!impact_recorded_ && settings_.t_impact >= 0.0 && due(settings_.t_impact)) {
-          inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
-          if (dem_) exchange_at_impact_ = dem_->exchange_totals();
-          impact_recorded_ = true;
-        }
-        if (row_history_ && due(next_row)) {
-          row_history_->record(solver_);
-          next_row += settings_.row_history_interval;
-        }
-        if (due(next_probe)) {
-          probes_->record(solver_);
-          next_probe += settings_.probe_interval;
-        }
-        if (dem_ && due(next_particles)) {
-          record_particles();
-          next_particles += particle_interval_;
-        }
-        bool snapshot = false;
-        if (settings_.field_interval > 0.0 && due(next_field)) {
-          snapshot = true;
-          next_field += settings_.field_interval;
-        }
-        // A coupled step may overshoot a requested time by less than one DEM step.
-        const double late = dem_ ? 0.5 * dem_->dem_time_step() : 1e-12 * settings_.t_end;
-        while (next_field_time < settings_.field_times.size() &&
-               solver_.time() >= settings_.field_times[next_field_time] - late) {
-          snapshot = true;
-          ++next_field_time;
-        }
-        if (snapshot) write_snapshot();
+        record_due_outputs();
         output_seconds_ += MPI_Wtime() - t1;
         if (MPI_Wtime() - last_progress >= settings_.progress_interval) {
           print_progress(MPI_Wtime() - wall_start);
@@ -267,6 +217,69 @@ class Run::Impl {
   }
 
  private:
+  // An output is due once the clock has reached its time (to round-off).
+  bool due(double time) const { return solver_.time() >= time * (1.0 - 1e-12); }
+
+  // The gas step, shortened to end at the next field snapshot time and at t_impact.
+  double clipped_to_output_times(double dt) const {
+    if (settings_.field_interval > 0.0) dt = std::min(dt, next_.field - solver_.time());
+    if (next_.field_time < settings_.field_times.size())
+      dt = std::min(dt, settings_.field_times[next_.field_time] - solver_.time());
+    if (settings_.t_impact > solver_.time()) dt = std::min(dt, settings_.t_impact - solver_.time());
+    return dt;
+  }
+
+  // Output times may clip a gas-only step to zero once (an output due now, written after it; a
+  // coupled step is at least one DEM step), but a step back or a second standstill in a row (also
+  // a CFL step too small to move the clock) would loop for ever.
+  void require_the_clock_to_move(double dt, double dt_cfl) {
+    const bool moves_clock = solver_.time() + dt > solver_.time();
+    if (!moves_clock && (dt < 0.0 || !last_step_moved_clock_)) {
+      char message[224];
+      std::snprintf(message, sizeof message,
+                    "at t = %.6e s the time step %.3e s (CFL step %.3e s, shortened to the next "
+                    "output time) no longer advances the time",
+                    solver_.time(), dt, dt_cfl);
+      throw std::runtime_error(message);
+    }
+    last_step_moved_clock_ = moves_clock;
+  }
+
+  // After a gas step: the impact's budgets, then whichever of the row history, probes, particle
+  // statistics and field snapshot are due.
+  void record_due_outputs() {
+    if (!impact_recorded_ && settings_.t_impact >= 0.0 && due(settings_.t_impact)) {
+      inflow_at_impact_ = solver_.boundary_inflow()[cfd::kXMin];
+      if (dem_) exchange_at_impact_ = dem_->exchange_totals();
+      impact_recorded_ = true;
+    }
+    if (row_history_ && due(next_.row)) {
+      row_history_->record(solver_);
+      next_.row += settings_.row_history_interval;
+    }
+    if (due(next_.probe)) {
+      probes_->record(solver_);
+      next_.probe += settings_.probe_interval;
+    }
+    if (dem_ && due(next_.particles)) {
+      record_particles();
+      next_.particles += particle_interval_;
+    }
+    bool snapshot = false;
+    if (settings_.field_interval > 0.0 && due(next_.field)) {
+      snapshot = true;
+      next_.field += settings_.field_interval;
+    }
+    // A coupled step may overshoot a requested time by less than one DEM step.
+    const double late = dem_ ? 0.5 * dem_->dem_time_step() : 1e-12 * settings_.t_end;
+    while (next_.field_time < settings_.field_times.size() &&
+           solver_.time() >= settings_.field_times[next_.field_time] - late) {
+      snapshot = true;
+      ++next_.field_time;
+    }
+    if (snapshot) write_snapshot();
+  }
+
   std::string path(const std::string& name) const { return settings_.output_dir + "/" + name; }
 
   // A CFL step so small that reaching t_end would take more than kMaxSteps gas steps (a domain of
@@ -551,6 +564,12 @@ class Run::Impl {
   std::unique_ptr<cfd::FieldWriter> fields_;
   std::unique_ptr<cfd::RowHistory> row_history_;
   bool impact_recorded_ = false;
+  // When each output is next due [s]; field_time indexes settings_.field_times.
+  struct NextOutputs {
+    double probe, field, particles, row;
+    size_t field_time;
+  } next_{};
+  bool last_step_moved_clock_ = true;
   cfd::ConservedTotals inflow_at_impact_;
   coupling::ExchangeTotals exchange_at_impact_;  // this rank's share
   std::FILE* particles_ = nullptr;
