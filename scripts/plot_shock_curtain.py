@@ -419,8 +419,9 @@ def energy_budget(run, nz):
             "kinetic_energy_in_left_boundary_J_per_m": "summary.json "
                 "kinetic_energy_flux_in_left_boundary: mass through x_min since t_impact times "
                 "|u_inflow|^2/2, J per metre of depth (reference-free; the paper's 7238 kW/m "
-                "is within 0.6 % of this rate, 1/2 rho u^3 H, and within 0.15 % of a tenth of "
-                "the total enthalpy flux rho u (c_p T + u^2/2) H; docs/validation/shock_curtain.md)",
+                "is within 0.7 % of the nominal 1/2 rho u^3 H of the post-shock state (not of this measured "
+                "inflow), and within 0.15 % of a tenth of the total enthalpy flux rho u (c_p T + "
+                "u^2/2) H; docs/validation/shock_curtain.md)",
             "exchange_heat_J_per_m": "summary.json exchange_heat: heat the gas gave to the "
                 "particles, sum over parcels of n_z Q dt, from t_impact to t_end (exchange_heat_after_impact), J/m",
             "exchange_drag_work_J_per_m": "summary.json exchange_drag_work_after_impact: sum n_z F_drag . u_p dt"
