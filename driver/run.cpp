@@ -441,32 +441,12 @@ class Run::Impl {
   }
 
   // `status`: completed, unphysical: <message> or error: <message>.
-  void write_summary(const std::string& status) {
-    const cfd::ConservedTotals end = solver_.conserved_totals();
-    coupling::ParticleStatistics particles_end;
-    if (dem_) particles_end = dem_->statistics();
-    const coupling::ExchangeTotals exchange =
-        (dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{}).summed_over(solver_.comm());
-    const coupling::ExchangeTotals before_impact = exchange_at_impact_.summed_over(solver_.comm());
-    const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
-    const cfd::ConservedTotals sources = solver_.source_integral();
-    if (solver_.rank() != 0) return;
+  // summary.json's gas budgets: totals at the start and end, the grid, what entered through each
+  // side, the sources, and what entered through x_min after the impact (rank 0).
+  void add_gas_budgets(JsonSummary& summary, const cfd::ConservedTotals& end,
+                       const std::array<cfd::ConservedTotals, 4>& inflow,
+                       const cfd::ConservedTotals& sources) const {
     const cfd::Grid& grid = solver_.grid();
-    const double cells = static_cast<double>(grid.nx) * grid.ny;
-    const cfd::GasTimers& timers = solver_.timers();
-    JsonSummary summary;
-    summary.add("status", status);
-    summary.add_strings("warnings", all_warnings());
-    summary.add("wall_seconds", wall_seconds_);
-    summary.add("started_utc", started_utc_);
-    if (load_at_start_ >= 0.0) summary.add("load_average_1min_at_start", load_at_start_);
-    summary.add("cfd_steps", solver_.steps());
-    summary.add("cells", static_cast<long>(cells));
-    summary.add("ranks", static_cast<long>(solver_.ranks()));
-    summary.add("t_end", solver_.time());
-    summary.add("cell_updates_per_second",
-                cells * static_cast<double>(solver_.steps() * solver_.stages_per_step()) /
-                    std::max(gas_seconds_, 1e-300));
     auto add_totals = [&](const std::string& when, const cfd::ConservedTotals& totals) {
       summary.add("gas_mass_" + when, totals.mass);
       summary.add("gas_momentum_x_" + when, totals.momentum_x);
@@ -504,45 +484,81 @@ class Run::Impl {
       summary.add("mass_in_left_boundary", mass_in);
       summary.add("kinetic_energy_flux_in_left_boundary", mass_in * half_speed2);
     }
+  }
+
+  // summary.json's parcels and exchange totals of a coupled run (rank 0).
+  void add_parcels_and_exchange(JsonSummary& summary,
+                                const coupling::ParticleStatistics& particles_end,
+                                const coupling::ExchangeTotals& exchange,
+                                const coupling::ExchangeTotals& before_impact,
+                                const coupling::CouplingTimers& coupling_timers) const {
+    summary.add("dem_steps", dem_->dem_steps());
+    summary.add("dem_time_step", dem_->dem_time_step());
+    summary.add("parcels_start", particles_start_.parcels);
+    summary.add("parcels", particles_end.parcels);
+    summary.add("parcel_steps_per_second", static_cast<double>(particles_end.parcels) *
+                                               static_cast<double>(dem_->dem_steps()) /
+                                               std::max(coupling_timers.dem, 1e-300));
+    using Stats = coupling::ParticleStatistics;
+    const std::pair<const char*, double Stats::*> at_start_and_end[] = {
+        {"momentum_x", &Stats::momentum_x},
+        {"momentum_y", &Stats::momentum_y},
+        {"pending_drag_impulse_x", &Stats::pending_drag_impulse_x},
+        {"pending_drag_impulse_y", &Stats::pending_drag_impulse_y},
+        {"pending_pressure_gradient_impulse_x", &Stats::pending_pressure_gradient_impulse_x},
+        {"pending_pressure_gradient_impulse_y", &Stats::pending_pressure_gradient_impulse_y},
+        {"kinetic_energy", &Stats::kinetic_energy}};
+    for (const auto& [name, member] : at_start_and_end) {
+      summary.add(std::string("particle_") + name + "_start", particles_start_.*member);
+      summary.add(std::string("particle_") + name + "_end", particles_end.*member);
+    }
+    summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
+    summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
+    summary.add("exchange_drag_work", exchange.drag_work);
+    summary.add("exchange_pressure_gradient_impulse_x", exchange.pressure_gradient_impulse_x);
+    summary.add("exchange_pressure_gradient_impulse_y", exchange.pressure_gradient_impulse_y);
+    summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
+    summary.add("exchange_heat", exchange.heat);
+    summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());
+    if (impact_recorded_) {
+      summary.add("exchange_drag_work_after_impact", exchange.drag_work - before_impact.drag_work);
+      summary.add("exchange_pressure_gradient_work_after_impact",
+                  exchange.pressure_gradient_work - before_impact.pressure_gradient_work);
+      summary.add("exchange_heat_after_impact", exchange.heat - before_impact.heat);
+    }
+  }
+
+  void write_summary(const std::string& status) {
+    const cfd::ConservedTotals end = solver_.conserved_totals();
+    coupling::ParticleStatistics particles_end;
+    if (dem_) particles_end = dem_->statistics();
+    const coupling::ExchangeTotals exchange =
+        (dem_ ? dem_->exchange_totals() : coupling::ExchangeTotals{}).summed_over(solver_.comm());
+    const coupling::ExchangeTotals before_impact = exchange_at_impact_.summed_over(solver_.comm());
+    const std::array<cfd::ConservedTotals, 4> inflow = solver_.boundary_inflow();
+    const cfd::ConservedTotals sources = solver_.source_integral();
+    if (solver_.rank() != 0) return;
+    const cfd::Grid& grid = solver_.grid();
+    const double cells = static_cast<double>(grid.nx) * grid.ny;
+    const cfd::GasTimers& timers = solver_.timers();
+    JsonSummary summary;
+    summary.add("status", status);
+    summary.add_strings("warnings", all_warnings());
+    summary.add("wall_seconds", wall_seconds_);
+    summary.add("started_utc", started_utc_);
+    if (load_at_start_ >= 0.0) summary.add("load_average_1min_at_start", load_at_start_);
+    summary.add("cfd_steps", solver_.steps());
+    summary.add("cells", static_cast<long>(cells));
+    summary.add("ranks", static_cast<long>(solver_.ranks()));
+    summary.add("t_end", solver_.time());
+    summary.add("cell_updates_per_second",
+                cells * static_cast<double>(solver_.steps() * solver_.stages_per_step()) /
+                    std::max(gas_seconds_, 1e-300));
+    add_gas_budgets(summary, end, inflow, sources);
     const coupling::CouplingTimers coupling_timers =
         dem_ ? dem_->timers() : coupling::CouplingTimers{};
-    if (dem_) {
-      summary.add("dem_steps", dem_->dem_steps());
-      summary.add("dem_time_step", dem_->dem_time_step());
-      summary.add("parcels_start", particles_start_.parcels);
-      summary.add("parcels", particles_end.parcels);
-      summary.add("parcel_steps_per_second", static_cast<double>(particles_end.parcels) *
-                                                 static_cast<double>(dem_->dem_steps()) /
-                                                 std::max(coupling_timers.dem, 1e-300));
-      using Stats = coupling::ParticleStatistics;
-      const std::pair<const char*, double Stats::*> at_start_and_end[] = {
-          {"momentum_x", &Stats::momentum_x},
-          {"momentum_y", &Stats::momentum_y},
-          {"pending_drag_impulse_x", &Stats::pending_drag_impulse_x},
-          {"pending_drag_impulse_y", &Stats::pending_drag_impulse_y},
-          {"pending_pressure_gradient_impulse_x", &Stats::pending_pressure_gradient_impulse_x},
-          {"pending_pressure_gradient_impulse_y", &Stats::pending_pressure_gradient_impulse_y},
-          {"kinetic_energy", &Stats::kinetic_energy}};
-      for (const auto& [name, member] : at_start_and_end) {
-        summary.add(std::string("particle_") + name + "_start", particles_start_.*member);
-        summary.add(std::string("particle_") + name + "_end", particles_end.*member);
-      }
-      summary.add("exchange_drag_impulse_x", exchange.drag_impulse_x);
-      summary.add("exchange_drag_impulse_y", exchange.drag_impulse_y);
-      summary.add("exchange_drag_work", exchange.drag_work);
-      summary.add("exchange_pressure_gradient_impulse_x", exchange.pressure_gradient_impulse_x);
-      summary.add("exchange_pressure_gradient_impulse_y", exchange.pressure_gradient_impulse_y);
-      summary.add("exchange_pressure_gradient_work", exchange.pressure_gradient_work);
-      summary.add("exchange_heat", exchange.heat);
-      summary.add("alpha_g_clamped_cell_steps", dem_->alpha_g_clamped_cell_steps());
-      if (impact_recorded_) {
-        summary.add("exchange_drag_work_after_impact",
-                    exchange.drag_work - before_impact.drag_work);
-        summary.add("exchange_pressure_gradient_work_after_impact",
-                    exchange.pressure_gradient_work - before_impact.pressure_gradient_work);
-        summary.add("exchange_heat_after_impact", exchange.heat - before_impact.heat);
-      }
-    }
+    if (dem_)
+      add_parcels_and_exchange(summary, particles_end, exchange, before_impact, coupling_timers);
     summary.add("wall_seconds_by_phase", {{"setup", setup_seconds_},
                                           {"gas", gas_seconds_},
                                           {"gas_primitives", timers.primitives},
