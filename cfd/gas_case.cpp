@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "cfd/format.hpp"
@@ -60,9 +59,9 @@ void check_temperature_range(const CaseFile& file, const std::string& key, const
   constexpr double T_min = ThermallyPerfectAir::kMinFittedTemperature;
   constexpr double T_max = ThermallyPerfectAir::kMaxFittedTemperature;
   if (!(T >= T_min && T <= T_max))
-    file.fail(key, what + " T = " + (std::ostringstream() << T).str() +
-                       " K lies outside thermally perfect air's range " +
-                       (std::ostringstream() << T_min << "-" << T_max).str() +
+    file.fail(key, what + " T = " + format_number(T) +
+                       " K lies outside thermally perfect air's range " + format_number(T_min) +
+                       "-" + format_number(T_max) +
                        " K (where its NASA-7 polynomials were fitted)");
 }
 
@@ -85,8 +84,7 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
   const auto derived = [&](const char* name, double value) {
     if (!(value > 0.0 && std::isfinite(value)))
       file.fail(key, std::string("the ") + name + " the state's other two values give, " +
-                         (std::ostringstream() << value).str() +
-                         ", is not a finite positive number");
+                         format_number(value) + ", is not a finite positive number");
   };
   if (!has_rho) derived("rho = p / (R T)", state.rho);
   if (!has_p) derived("p = rho R T", state.p);
@@ -173,15 +171,13 @@ Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings)
   numerics.cfl = file.get_double("numerics.cfl", Numerics{}.cfl);
   // Below 1e-4 a run would take 10^4 times its normal number of steps: a typo, not a choice.
   if (!(numerics.cfl >= 1e-4 && numerics.cfl <= 1.0))
-    file.fail("numerics.cfl",
-              "must be in [1e-4, 1], got " + (std::ostringstream() << numerics.cfl).str());
+    file.fail("numerics.cfl", "must be in [1e-4, 1], got " + format_number(numerics.cfl));
   // On the scheme map's problems (docs/schemes.md) forward Euler with MUSCL oscillates or fails
   // beyond CFL 0.2-0.6 depending on flux and problem, 0.2 for the worst; RK3 runs them all to 1.
   constexpr double kEulerMusclCfl = 0.2;
   if (numerics.time_integrator == TimeIntegrator::euler &&
       numerics.reconstruction != Reconstruction::first_order && numerics.cfl > kEulerMusclCfl)
-    warnings.push_back(file.name() +
-                       ": key 'numerics.cfl': " + (std::ostringstream() << numerics.cfl).str() +
+    warnings.push_back(file.name() + ": key 'numerics.cfl': " + format_number(numerics.cfl) +
                        " with time_integrator = euler and MUSCL reconstruction, which the scheme "
                        "map found stable only up to CFL 0.2-0.6 (docs/schemes.md); rk3 up to 1");
   return numerics;
@@ -251,8 +247,8 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
     // Outside the domain one of the two states is in no cell: not a Riemann problem.
     if (!(x_split > grid.x_min && x_split < grid.x_max))
       file.fail("initial.x_split", "lies outside the domain (grid.x_min, grid.x_max) = (" +
-                                       (std::ostringstream() << grid.x_min).str() + ", " +
-                                       (std::ostringstream() << grid.x_max).str() + ")");
+                                       format_number(grid.x_min) + ", " +
+                                       format_number(grid.x_max) + ")");
     return [=](double x, double) { return x < x_split ? left : right; };
   }
   // A shock moving towards +x through gas at rest: post-shock state behind it (x < x_shock).
@@ -262,8 +258,8 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
   // that of a shock the run does not have.
   if (!(x_shock >= grid.x_min && x_shock <= grid.x_max))
     file.fail("initial.x_shock", "lies outside the domain [grid.x_min, grid.x_max] = [" +
-                                     (std::ostringstream() << grid.x_min).str() + ", " +
-                                     (std::ostringstream() << grid.x_max).str() + "]");
+                                     format_number(grid.x_min) + ", " + format_number(grid.x_max) +
+                                     "]");
   const GasPrimitive ambient = read_gas_state(file, "initial.ambient", gas);
   if (ambient.u != 0.0 || ambient.v != 0.0)
     file.fail("initial.ambient", "the gas ahead of the shock must be at rest");
@@ -280,8 +276,8 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
     // that of a shock no longer in the run.
     if (!(impact_x >= grid.x_min && impact_x <= grid.x_max))
       file.fail("initial.impact_x", "lies outside the domain [grid.x_min, grid.x_max] = [" +
-                                        (std::ostringstream() << grid.x_min).str() + ", " +
-                                        (std::ostringstream() << grid.x_max).str() + "]");
+                                        format_number(grid.x_min) + ", " +
+                                        format_number(grid.x_max) + "]");
     t_impact = (impact_x - x_shock) / shock.shock_speed;
   }
   return [=](double x, double) { return x < x_shock ? post : ambient; };
@@ -343,11 +339,9 @@ GasCase read_gas_case(const CaseFile& file) {
     const Grid& grid = config.grid;
     if (!(box.x_max > grid.x_min && box.x_min < grid.x_max && box.y_max > grid.y_min &&
           box.y_min < grid.y_max))
-      file.fail(key, "the box lies outside the domain [" +
-                         (std::ostringstream() << grid.x_min).str() + ", " +
-                         (std::ostringstream() << grid.x_max).str() + "] x [" +
-                         (std::ostringstream() << grid.y_min).str() + ", " +
-                         (std::ostringstream() << grid.y_max).str() + "]");
+      file.fail(key, "the box lies outside the domain [" + format_number(grid.x_min) + ", " +
+                         format_number(grid.x_max) + "] x [" + format_number(grid.y_min) + ", " +
+                         format_number(grid.y_max) + "]");
     gas_case.porosity.push_back(box);
   }
   return gas_case;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "cfd/format.hpp"
@@ -13,9 +12,8 @@ namespace driver {
 void reject_too_many_files(const cfd::CaseFile& file, const std::string& key, double interval,
                            double t_end, double max_files) {
   if (interval > 0.0 && t_end / interval > max_files)
-    file.fail(key,
-              "would write t_end / interval = " + (std::ostringstream() << t_end / interval).str() +
-                  " files, more than the limit of " + (std::ostringstream() << max_files).str());
+    file.fail(key, "would write t_end / interval = " + cfd::format_number(t_end / interval) +
+                       " files, more than the limit of " + cfd::format_number(max_files));
 }
 
 RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_override,
@@ -72,7 +70,7 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
       settings.warnings.push_back(
           file.name() + ": key 'output.field_times_after_impact': " + std::to_string(late) +
           " of the times lie after the end of the run (t_impact + t > t_end = " +
-          (std::ostringstream() << settings.t_end).str() + " s): no snapshot there");
+          cfd::format_number(settings.t_end) + " s): no snapshot there");
   }
   if (file.has("output.row_history_y")) {
     settings.row_history_y = file.get_double("output.row_history_y");

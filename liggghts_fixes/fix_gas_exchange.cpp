@@ -109,7 +109,9 @@ void FixGasExchange::init() {
     warned_on_update_ = true;
     if (comm->me == 0) {
       const std::string msg = label() + ": keyword 'on_update yes' has no effect: its field '" +
-                              field_id_ + "' is gas/field/prescribed, whose gas is never updated";
+                              field_id_ +
+                              "' is gas/field/prescribed, which no run updates (the coupling "
+                              "updates gas/field/external)";
       error->warning(FLERR, msg.c_str());
     }
   }
@@ -481,9 +483,8 @@ int FixGasExchange::modify_param(int /*narg*/, char** arg) {
   if (std::strcmp(arg[0], "reset_exchange") != 0) {
     // LIGGGHTS handles its own fix_modify keywords before asking the fix, and says only
     // "Illegal fix_modify command" for one the fix does not take either.
-    const std::string msg =
-        "fix_modify: unknown keyword '" + std::string(arg[0]) +
-        "' (this fix takes reset_exchange, besides LIGGGHTS' energy and virial)";
+    const std::string msg = "fix_modify: unknown keyword '" + std::string(arg[0]) +
+                            "' (this fix takes reset_exchange, besides LIGGGHTS' own energy)";
     error->fix_error(FLERR, this, msg.c_str());
   }
   reset_exchange();

@@ -99,11 +99,14 @@ bad_argument_test(drag_keyword_twice "fix d3 all gas/drag gas every 5 law stokes
 # A misspelt fix_modify keyword got LIGGGHTS' bare "Illegal fix_modify command".
 bad_argument_test(fix_modify_unknown "if \"1 > 0\" then \"fix d3 all gas/drag gas\" \"fix_modify d3 reset_exchang\""
                   "Fix gas/drag \\(id d3\\): fix_modify: unknown keyword 'reset_exchang' \\(this fix takes reset_exchange")
+# ... while LIGGGHTS' own fix_modify keyword still reaches LIGGGHTS.
+bad_argument_test(fix_modify_energy_runs "if \"1 > 0\" then \"fix d3 all gas/drag gas\" \"fix_modify d3 energy yes\""
+                  "Loop time of")
 # A parcel without the sphere mass is named.
 bad_argument_test(disc_mass_named "if \"1 > 0\" then \"set atom 1 mass 1e-9\" \"fix d3 all gas/drag gas\""
                   "Fix gas/drag \\(id d3\\): parcel 1 \\(and maybe others\\): its mass is not the sphere mass")
 # Legal but most likely a mistake, so a warning (the run goes on): a fix on an empty group (it
-# ran silently, acting on nothing) and on_update with a prescribed field (which is never updated).
+# ran silently, acting on nothing) and on_update with a prescribed field (which no run updates).
 bad_argument_test(empty_group_warned "if \"1 > 0\" then \"group nobody id 99\" \"fix d3 nobody gas/drag gas\""
                   "WARNING: Fix gas/drag \\(id d3\\): its group 'nobody' holds no parcel, so the fix acts on none.*Loop time of")
 bad_argument_test(on_update_prescribed_warned "fix d3 all gas/drag gas every 5 on_update yes"
