@@ -487,13 +487,11 @@ void DemCoupling::stop_if_drag_unstable(int substeps) const {
     if (solver_.rank() != first.rank) return;
     const auto first_step = static_cast<double>(lmp_->update->ntimestep - substeps);
     const double t = solver_.time() + (first.step - first_step) * dem_time_step();
-    char message[320];
-    std::snprintf(message, sizeof message,
-                  "at t = %.6e s the drag on parcel %ld at (x, y) = (%.6g, %.6g) m is beyond the "
-                  "stability limit of its explicit integration: dt K/m_p = %.3g >= 2 (dt = %.3g "
-                  "s): reduce 'timestep' in the LIGGGHTS script",
-                  t, found.tag, found.x[0], found.x[1], found.stability_number, dem_time_step());
-    throw std::runtime_error(message);
+    throw std::runtime_error(cfd::format_text(
+        "at t = %.6e s the drag on parcel %ld at (x, y) = (%.6g, %.6g) m is beyond the "
+        "stability limit of its explicit integration: dt K/m_p = %.3g >= 2 (dt = %.3g "
+        "s): reduce 'timestep' in the LIGGGHTS script",
+        t, found.tag, found.x[0], found.x[1], found.stability_number, dem_time_step()));
   });
 }
 

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "cfd/collective.hpp"
+#include "cfd/format.hpp"
 #include "cfd/gas_solver.hpp"
 #include "cfd/output.hpp"
 #include "driver/summary.hpp"
@@ -235,12 +236,10 @@ class Run::Impl {
   void require_the_clock_to_move(double dt, double dt_cfl) {
     const bool moves_clock = solver_.time() + dt > solver_.time();
     if (!moves_clock && (dt < 0.0 || !last_step_moved_clock_)) {
-      char message[224];
-      std::snprintf(message, sizeof message,
-                    "at t = %.6e s the time step %.3e s (CFL step %.3e s, shortened to the next "
-                    "output time) no longer advances the time",
-                    solver_.time(), dt, dt_cfl);
-      throw std::runtime_error(message);
+      throw std::runtime_error(cfd::format_text(
+          "at t = %.6e s the time step %.3e s (CFL step %.3e s, shortened to the next "
+          "output time) no longer advances the time",
+          solver_.time(), dt, dt_cfl));
     }
     last_step_moved_clock_ = moves_clock;
   }
@@ -290,14 +289,12 @@ class Run::Impl {
     if (settings_.max_steps > 0) return;
     const double steps = (settings_.t_end - solver_.time()) / dt_cfl;
     if (!(steps > kMaxSteps)) return;
-    char message[400];
-    std::snprintf(message, sizeof message,
-                  "at t = %.6e s the CFL time step is %.3e s: reaching time.t_end = %.6e s would "
-                  "take %.3e more gas steps (more than %.0e); check the cell size (grid.x_min, "
-                  "grid.x_max, grid.nx, ...) and the signal speeds |u| + c of the states and of "
-                  "gas.gamma (time.max_steps bounds a run on purpose)",
-                  solver_.time(), dt_cfl, settings_.t_end, steps, kMaxSteps);
-    throw std::runtime_error(message);
+    throw std::runtime_error(cfd::format_text(
+        "at t = %.6e s the CFL time step is %.3e s: reaching time.t_end = %.6e s would "
+        "take %.3e more gas steps (more than %.0e); check the cell size (grid.x_min, "
+        "grid.x_max, grid.nx, ...) and the signal speeds |u| + c of the states and of "
+        "gas.gamma (time.max_steps bounds a run on purpose)",
+        solver_.time(), dt_cfl, settings_.t_end, steps, kMaxSteps));
   }
 
   bool finished() const {
@@ -311,12 +308,10 @@ class Run::Impl {
   void require_dem_step_within(double dt_cfl) const {
     const double dt_dem = dem_->dem_time_step();
     if (dt_dem > dt_cfl * (1.0 + 1e-12)) {
-      char message[256];
-      std::snprintf(message, sizeof message,
-                    "at t = %.6e s the LIGGGHTS timestep %.3e s exceeds the gas step the CFL "
-                    "condition allows, %.3e s: reduce 'timestep' in the script",
-                    solver_.time(), dt_dem, dt_cfl);
-      throw std::runtime_error(message);
+      throw std::runtime_error(cfd::format_text(
+          "at t = %.6e s the LIGGGHTS timestep %.3e s exceeds the gas step the CFL "
+          "condition allows, %.3e s: reduce 'timestep' in the script",
+          solver_.time(), dt_dem, dt_cfl));
     }
   }
 
@@ -327,12 +322,10 @@ class Run::Impl {
     if (!dem_) return;
     require_dem_step_within(solver_.stable_time_step());
     if (finished() && !(settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps)) {
-      char message[256];
-      std::snprintf(message, sizeof message,
-                    "time.t_end = %.6e s is within half a LIGGGHTS timestep (%.3e s) of the "
-                    "start: the run would make no step",
-                    settings_.t_end, dem_->dem_time_step());
-      throw std::runtime_error(message);
+      throw std::runtime_error(
+          cfd::format_text("time.t_end = %.6e s is within half a LIGGGHTS timestep (%.3e s) of the "
+                           "start: the run would make no step",
+                           settings_.t_end, dem_->dem_time_step()));
     }
   }
 
@@ -345,12 +338,10 @@ class Run::Impl {
     // A DEM step far below the gas step would make the run crawl (and N overflow an int).
     constexpr double kMaxSubsteps = 1e6;
     if (dt_target / dt_dem > kMaxSubsteps) {
-      char message[256];
-      std::snprintf(message, sizeof message,
-                    "at t = %.6e s the LIGGGHTS timestep %.3e s is more than %.0e times smaller "
-                    "than the gas step %.3e s: raise 'timestep' in the script",
-                    solver_.time(), dt_dem, kMaxSubsteps, dt_target);
-      throw std::runtime_error(message);
+      throw std::runtime_error(cfd::format_text(
+          "at t = %.6e s the LIGGGHTS timestep %.3e s is more than %.0e times smaller "
+          "than the gas step %.3e s: raise 'timestep' in the script",
+          solver_.time(), dt_dem, kMaxSubsteps, dt_target));
     }
     const int substeps =
         std::max(1, static_cast<int>(std::floor(dt_target / dt_dem * (1.0 + 1e-12))));
