@@ -4,10 +4,12 @@
 #include <sys/resource.h>
 #include <sys/statvfs.h>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "cfd/collective.hpp"
@@ -17,17 +19,32 @@ namespace cfd {
 
 namespace {
 
-constexpr const char* kFieldNames[] = {"rho", "u", "v", "p", "T", "alpha_g"};
+// The cell fields the outputs write, in the order of the snapshots and final_centerline.csv.
+struct OutputField {
+  const char* name;
+  const std::vector<double>& (GasSolver::*values)() const;
+};
+constexpr OutputField kFields[] = {{"rho", &GasSolver::rho}, {"u", &GasSolver::u},
+                                   {"v", &GasSolver::v},     {"p", &GasSolver::p},
+                                   {"T", &GasSolver::T},     {"alpha_g", &GasSolver::alpha_g}};
+constexpr int kFieldCount = static_cast<int>(std::size(kFields));
+// probes.csv's order of them (docs/outputs.md): p, T, u, v, rho, alpha_g.
+constexpr int kProbeOrder[kFieldCount] = {3, 4, 1, 2, 0, 5};
+
+// The solver's arrays of the fields in the order of kFields, or permuted by `order`.
+std::array<const std::vector<double>*, kFieldCount> field_arrays(const GasSolver& solver,
+                                                                 const int* order = nullptr) {
+  std::array<const std::vector<double>*, kFieldCount> arrays{};
+  for (int f = 0; f < kFieldCount; ++f)
+    arrays[f] = &(solver.*kFields[order ? order[f] : f].values)();
+  return arrays;
+}
 
 // The HDF5 file of snapshot `index`, relative to the output directory (the XDMF names it so).
 std::string snapshot_file(size_t index) {
   char name[64];
   std::snprintf(name, sizeof name, "fields_%04zu.h5", index);
   return name;
-}
-
-std::array<const std::vector<double>*, 6> field_arrays(const GasSolver& solver) {
-  return {&solver.rho(), &solver.u(), &solver.v(), &solver.p(), &solver.T(), &solver.alpha_g()};
 }
 
 // Collective: a failure on rank 0 is thrown on every rank.
@@ -106,14 +123,14 @@ ProbeRecorder::ProbeRecorder(const GasSolver& solver, std::vector<Probe> probes,
     local_cell_.push_back(solver.slab().owns_column(i) ? solver.index(i - solver.slab().i_begin, j)
                                                        : -1);
   }
-  values_.resize(6 * probes_.size());
+  values_.resize(kFieldCount * probes_.size());
   file_ = open_on_root(solver, path);
   run_collectively(solver.comm(), [&] {
     if (file_ == nullptr) return;
     std::fprintf(file_, "t");
     for (const auto& probe : probes_)
-      for (const char* field : {"p", "T", "u", "v", "rho", "alpha_g"})
-        std::fprintf(file_, ",%s_%s", probe.name.c_str(), field);
+      for (const int f : kProbeOrder)
+        std::fprintf(file_, ",%s_%s", probe.name.c_str(), kFields[f].name);
     std::fprintf(file_, "\n");
     flush_or_throw(file_, path_);
   });
@@ -125,11 +142,11 @@ ProbeRecorder::~ProbeRecorder() {
 
 void ProbeRecorder::record(const GasSolver& solver) {
   std::fill(values_.begin(), values_.end(), 0.0);
-  const std::array<const std::vector<double>*, 6> fields = {
-      &solver.p(), &solver.T(), &solver.u(), &solver.v(), &solver.rho(), &solver.alpha_g()};
+  const auto fields = field_arrays(solver, kProbeOrder);
   for (size_t k = 0; k < probes_.size(); ++k)
     if (local_cell_[k] >= 0)
-      for (int f = 0; f < 6; ++f) values_[6 * k + f] = (*fields[f])[local_cell_[k]];
+      for (int f = 0; f < kFieldCount; ++f)
+        values_[kFieldCount * k + f] = (*fields[f])[local_cell_[k]];
   // Exactly one rank owns each probe, so a sum gathers them.
   MPI_Reduce(solver.rank() == 0 ? MPI_IN_PLACE : values_.data(), values_.data(),
              static_cast<int>(values_.size()), MPI_DOUBLE, MPI_SUM, 0, solver.comm());
@@ -188,17 +205,18 @@ void RowHistory::record(const GasSolver& solver) {
 void write_centerline(const GasSolver& solver, const std::string& path) {
   const Grid& grid = solver.grid();
   const int j = std::min(grid.ny - 1, static_cast<int>(0.5 * grid.ny));  // nearest mid-height
-  constexpr int kColumns = 7;
+  constexpr int kColumns = 1 + kFieldCount;
   const auto fields = field_arrays(solver);
   const std::vector<double> all = gather_row(solver, kColumns, [&](int i, double* out) {
     out[0] = grid.x_centre(solver.slab().i_begin + i);
-    for (int f = 0; f < 6; ++f) out[1 + f] = (*fields[f])[solver.index(i, j)];
+    for (int f = 0; f < kFieldCount; ++f) out[1 + f] = (*fields[f])[solver.index(i, j)];
   });
   std::FILE* file = open_on_root(solver, path);
   run_collectively(solver.comm(), [&] {
     if (file == nullptr) return;
-    // Columns are (x, rho, u, v, p, T, alpha_g) as stored above.
-    std::fprintf(file, "x,rho,u,v,p,T,alpha_g\n");
+    std::fprintf(file, "x");
+    for (const OutputField& field : kFields) std::fprintf(file, ",%s", field.name);
+    std::fprintf(file, "\n");
     for (int i = 0; i < grid.nx; ++i) {
       for (int k = 0; k < kColumns; ++k)
         std::fprintf(file, k == 0 ? "%.10e" : ",%.10e", all[kColumns * i + k]);
@@ -242,11 +260,11 @@ void FieldWriter::write(const GasSolver& solver) {
   H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
   std::vector<double> buffer(count[0] * count[1]);
   const auto fields = field_arrays(solver);
-  for (int f = 0; f < 6; ++f) {
+  for (int f = 0; f < kFieldCount; ++f) {
     for (int j = 0; j < grid.ny; ++j)
       for (int i = 0; i < slab.nx_local; ++i)
         buffer[static_cast<size_t>(j) * slab.nx_local + i] = (*fields[f])[solver.index(i, j)];
-    hid_t dataset = H5Dcreate2(file, kFieldNames[f], H5T_NATIVE_DOUBLE, file_space, H5P_DEFAULT,
+    hid_t dataset = H5Dcreate2(file, kFields[f].name, H5T_NATIVE_DOUBLE, file_space, H5P_DEFAULT,
                                H5P_DEFAULT, H5P_DEFAULT);
     written &= dataset >= 0 && H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory_space, file_space,
                                         transfer, buffer.data()) >= 0;
@@ -294,10 +312,10 @@ void FieldWriter::write_xdmf(const Grid& grid) const {
          << "<DataItem Dimensions=\"2\" Format=\"XML\">" << grid.y_min << " " << grid.x_min
          << "</DataItem>\n<DataItem Dimensions=\"2\" Format=\"XML\">" << grid.dy() << " "
          << grid.dx() << "</DataItem>\n</Geometry>\n";
-    for (const char* field : kFieldNames)
-      xdmf << "<Attribute Name=\"" << field << "\" Center=\"Cell\"><DataItem Dimensions=\""
+    for (const OutputField& field : kFields)
+      xdmf << "<Attribute Name=\"" << field.name << "\" Center=\"Cell\"><DataItem Dimensions=\""
            << grid.ny << " " << grid.nx << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-           << name << ":/" << field << "</DataItem></Attribute>\n";
+           << name << ":/" << field.name << "</DataItem></Attribute>\n";
     xdmf << "</Grid>\n";
   }
   xdmf << "</Grid>\n</Domain>\n</Xdmf>\n";
