@@ -19,8 +19,15 @@ double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::str
   const double value = std::strtod(text, &end);
   // Decimal only: strtod also reads hexadecimal ("0x10" = 16), which no script means.
   const bool hexadecimal = std::strpbrk(text, "xX") != nullptr;
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value) || hexadecimal) {
+  if (end == text || *end != '\0' || hexadecimal) {
     const std::string msg = "keyword '" + keyword + "' expects a number, got '" + text + "'";
+    error->fix_error(FLERR, fix, msg.c_str());
+  }
+  // strtod flags results beyond the range of a double, above and below (subnormals included).
+  if (errno == ERANGE || !std::isfinite(value)) {
+    const std::string msg = "keyword '" + keyword + "': '" + text +
+                            "' is not a finite number within the range of a double (magnitude "
+                            "0 or between 2.2e-308 and 1.8e308)";
     error->fix_error(FLERR, fix, msg.c_str());
   }
   return value;

@@ -124,9 +124,10 @@ void FixGasDrag::record_instability(const int* index, int n, const double* K, co
   const int i = index[worst];
   const double number = update->dt * K[worst] / mass[worst];
   if (!warned_) {
+    char text[32];  // std::to_string's "%f" writes 1e300 with 301 digits
+    std::snprintf(text, sizeof text, "%.3g", number);
     const std::string msg = label() + ": step " + std::to_string(update->ntimestep) + ", parcel " +
-                            std::to_string(atom->tag[i]) +
-                            ": dt K/m_p = " + std::to_string(number) +
+                            std::to_string(atom->tag[i]) + ": dt K/m_p = " + text +
                             " >= 2, the explicit drag is unstable (reduce the timestep)";
     // LIGGGHTS prints warnings on rank 0 only (its screen and log); the parcel may be elsewhere.
     if (comm->me == 0) {
@@ -199,6 +200,7 @@ void FixGasDrag::refresh_block(const int* index, int n, const BlockGas& gas) {
                                     models::volume_fraction_correction(alpha[j], cap));
     beyond_limit |= dt * K[j] >= kStabilityLimit * mass[j];
   }
+  require_finite("drag coefficient K", index, n, K);
   if (beyond_limit) record_instability(index, n, K, mass);
   for (int j = 0; j < n; ++j) {
     double* c = current_row(index[j]);

@@ -1,7 +1,9 @@
 #include "liggghts_fixes/fix_gas_exchange.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 
@@ -403,6 +405,22 @@ void FixGasExchange::check_no_twin_on_new_parcels() {
       error->one(FLERR, msg.c_str());
     }
   }
+}
+
+void FixGasExchange::require_finite(const char* what, const int* index, int n,
+                                    const double* values) const {
+  bool all_finite = true;  // a loop without exits first: it vectorises, and this runs per block
+  for (int j = 0; j < n; ++j) all_finite &= std::fabs(values[j]) <= DBL_MAX;
+  if (all_finite) return;
+  int j = 0;
+  while (std::fabs(values[j]) <= DBL_MAX) ++j;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.3g", values[j]);
+  const std::string msg = label() + " at step " + std::to_string(update->ntimestep) + ": parcel " +
+                          std::to_string(atom->tag[index[j]]) + "'s " + what + " is " + value +
+                          ", not a finite number: its velocity or the gas at it (u, rho, p, T, "
+                          "mu) lies beyond what the correlations take";
+  error->one(FLERR, msg.c_str());
 }
 
 void FixGasExchange::check_sphere_masses() {

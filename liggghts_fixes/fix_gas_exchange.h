@@ -205,6 +205,11 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // adds its force to atom->f (the rows are marked evaluated afterwards).
   virtual void evaluate_fresh(const int* index, int n, const BlockGas& gas) = 0;
 
+  // Stops (an error of this rank) naming the fix, the step and the first parcel of index[0..n)
+  // whose refreshed `what` (values[j]) is not a finite number: its velocity or the gas at it lies
+  // beyond what the correlations take (a prescribed u of 1e200 m/s makes Re infinite), and the
+  // parcels would go on with NaN.
+  void require_finite(const char* what, const int* index, int n, const double* values) const;
   // Stops with an error naming the fix unless the parcel's mass is the real sphere's
   // rho_p 4/3 pi r^3 (LIGGGHTS gives 2-D parcels a disc mass unless told otherwise).
   void check_sphere_masses();

@@ -148,4 +148,12 @@ FixGasField* FixGasField::find(LAMMPS_NS::LAMMPS* instance, const char* id) {
   return dynamic_cast<FixGasField*>(instance->modify->fix[index]);
 }
 
+int FixGasField::modify_param(int /*narg*/, char** arg) {
+  const std::string msg = "fix_modify: unknown keyword '" + std::string(arg[0]) +
+                          "' (a gas field fix takes none; reset_exchange belongs to the gas/drag, "
+                          "gas/pressure_gradient and gas/heat/gunn fixes)";
+  error->fix_error(FLERR, this, msg.c_str());
+  return 0;
+}
+
 }  // namespace cfddem

@@ -31,6 +31,9 @@ class FixGasField : public LAMMPS_NS::Fix {
 
   int setmask() override { return 0; }  // does nothing on its own in the time step
   void init() override;
+  // Takes no fix_modify keyword of its own: says so, naming the fix and the keyword (LIGGGHTS
+  // would say only "Illegal fix_modify command").
+  int modify_param(int narg, char** arg) override;
 
   // ---- C++ interface for the coupling ------------------------------------------------------
   // Attach the field to sample (not owned; must outlive its use). nullptr detaches.

@@ -1,5 +1,7 @@
 #include "liggghts_fixes/fix_gas_heat_gunn.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -95,8 +97,24 @@ void FixGasHeatGunn::init() {
 
 double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
 
+void FixGasHeatGunn::check_temperatures() {
+  const double* T_p = temp_fix_->vector_atom;
+  double bad = HUGE_VAL;  // the smallest ID of a parcel whose Temp is no temperature
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if ((atom->mask[i] & groupbit) && !(T_p[i] > 0.0 && T_p[i] <= DBL_MAX))
+      bad = std::min(bad, static_cast<double>(atom->tag[i]));
+  }
+  double first_bad = HUGE_VAL;
+  MPI_Allreduce(&bad, &first_bad, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (first_bad == HUGE_VAL) return;
+  const std::string msg = "parcel " + std::to_string(static_cast<long long>(first_bad)) +
+                          " (and maybe others): its Temp is not a finite temperature > 0 (in K)";
+  error->fix_error(FLERR, this, msg.c_str());
+}
+
 void FixGasHeatGunn::setup(int /*vflag*/) {
   check_sphere_masses();
+  check_temperatures();
   update_decay();        // masses or dt may have been set between runs
   shared_re_ = nullptr;  // gas/drag's Re is of its last step, not of this set-up
   set_up_parcels(false);
@@ -168,6 +186,7 @@ void FixGasHeatGunn::refresh_block(const int* index, int n, const BlockGas& gas)
     G[j] = models::heat_conductance(Nu[j], kappa[j], diameter[j]);
     x[j] = models::relaxation_exponent(G[j], heat_capacity[j], dt_);
   }
+  require_finite("heat conductance G", index, n, G);
   models::relaxation_decays(n, x, decay);
   for (int j = 0; j < n; ++j) {
     double* c = current_row(index[j]);

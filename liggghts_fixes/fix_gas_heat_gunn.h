@@ -35,6 +35,9 @@ class FixGasHeatGunn : public FixGasExchange {
   void begin_step() override;
   // The decay factor exp(-dt/τ) - 1 of every evaluated parcel, for the present dt and masses.
   void update_decay();
+  // Stops with an error naming the first parcel of the group whose Temp is not finite and > 0
+  // (the script's property/atom Temp, or `set ... property/atom Temp`); collective.
+  void check_temperatures();
   void refresh_block(const int* index, int n, const BlockGas& gas) override;
   void evaluate_fresh(const int* index, int n, const BlockGas& gas) override;
   void step_block(int first, int last) override;

@@ -111,6 +111,20 @@ bad_argument_test(empty_group_warned "if \"1 > 0\" then \"group nobody id 99\" \
                   "WARNING: Fix gas/drag \\(id d3\\): its group 'nobody' holds no parcel, so the fix acts on none.*Loop time of")
 bad_argument_test(on_update_prescribed_warned "fix d3 all gas/drag gas every 5 on_update yes"
                   "WARNING: Fix gas/drag \\(id d3\\): keyword 'on_update yes' has no effect.*Loop time of")
+# From a fuzzing round: a gas beyond what the correlations take (u = 1e200 m/s: Re = inf) gave
+# the parcels NaN with exit 0; a Temp that is no temperature was integrated; fix_modify on a
+# field fix got LIGGGHTS' bare "Illegal fix_modify command"; an underflowing number was "not a
+# number".
+bad_argument_test(drag_not_finite "if \"1 > 0\" then \"fix gas2 all gas/field/prescribed u 1e200 0 0 p 1e5 T 300\" \"fix d3 all gas/drag gas2\""
+                  "Fix gas/drag \\(id d3\\) at step 0: parcel 1's drag coefficient K is inf, not a finite number")
+bad_argument_test(heat_not_finite "if \"1 > 0\" then \"fix gas2 all gas/field/prescribed u 1e200 0 0 p 1e5 T 300\" \"fix h3 all gas/heat/gunn gas2 cp 840 T0 300\""
+                  "Fix gas/heat/gunn \\(id h3\\) at step 0: parcel 1's heat conductance G is inf, not a finite number")
+bad_argument_test(heat_temp_negative "if \"1 > 0\" then \"fix Temp all property/atom Temp scalar yes no no -50\" \"fix h3 all gas/heat/gunn gas cp 840\""
+                  "Fix gas/heat/gunn \\(id h3\\): parcel 1 \\(and maybe others\\): its Temp is not a finite temperature > 0")
+bad_argument_test(field_fix_modify "fix_modify gas reset_exchange"
+                  "Fix gas/field/prescribed \\(id gas\\): fix_modify: unknown keyword 'reset_exchange'")
+bad_argument_test(number_underflows "fix gas2 all gas/field/prescribed u 1 0 0 p 1e5 T 300 nz 5e-324"
+                  "Fix gas/field/prescribed \\(id gas2\\): keyword 'nz': '5e-324' is not a finite number within the range of a double")
 # Parcels inserted during a run into the groups of two gas/drag fixes got both drags: the check
 # ran only at the set-up.
 add_test(NAME fixes.bad_argument.twin_on_inserted_parcels
