@@ -139,6 +139,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
     const ExitWatch watch(&on_silent_exit);
     lmp_->input->file(settings_.script.c_str());
   }
+  if (log_tail) log_tail->script_read = settings_.script;
   if (lmp_->domain->box_exist == 0)
     throw std::runtime_error("LIGGGHTS script '" + settings_.script +
                              "' did not create a simulation box");

@@ -81,8 +81,16 @@ std::FILE* open_liggghts_screen(LiggghtsScreen screen) {
     *reported = true;
     if (screen.log && screen.log->open) {
       const LiggghtsLogTail& log = *screen.log;
-      if (!log.last_command.empty())
-        std::cerr << "cfddem: LIGGGHTS: its command before the error: " << log.last_command << "\n";
+      if (!log.last_command.empty()) {
+        std::cerr << "cfddem: LIGGGHTS: its command before the error: " << log.last_command;
+        // An error in a `run` of cfddem's own names what the script set up, not the run.
+        if (!log.script_read.empty())
+          std::cerr << " (cfddem's own, after the script '" << log.script_read << "': the "
+                    << (log.last_command.rfind("run 0 ", 0) == 0 ? "set-up of the first run"
+                                                                 : "coupled run's DEM steps")
+                    << ")";
+        std::cerr << "\n";
+      }
       if (!log.last_line.empty() && log.last_line != log.last_command)
         std::cerr << "cfddem: LIGGGHTS: its log's last line: " << log.last_line << "\n";
     }

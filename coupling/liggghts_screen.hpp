@@ -25,6 +25,8 @@ struct LiggghtsLogTail {
   std::string last_line;     // the last complete non-empty line
   std::string last_command;  // the last line that is an echoed command (see is_echoed_command)
   bool open = true;          // false once LIGGGHTS has closed the stream (`log` command, end)
+  // The script, once LIGGGHTS has read all of it: the commands after it are cfddem's own runs.
+  std::string script_read;
 };
 
 struct LiggghtsScreen {

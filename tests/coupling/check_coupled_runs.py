@@ -425,6 +425,9 @@ def bad_inputs(build, out):
         (["dem.variables.commented_out=1"], "never uses variable 'commented_out'"),
         # The error quoted the output line of the command before it, not the command.
         (["dem.variables.density=-2460"], "its command before the error: set"),
+        # An error at the first run's set-up blamed cfddem's own `run 0 post no`, not the script.
+        (["dem.variables.sphere_mass=0"],
+         "its command before the error: run 0 post no (cfddem's own, after the script '"),
     ]
     for settings, expected in cases:
         result = run(build, os.path.join(out, str(abs(hash(expected)))), *settings, expect_exit=1,
