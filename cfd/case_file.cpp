@@ -96,6 +96,10 @@ void CaseFile::set_override(const std::string& assignment) {
     throw CaseError("--set " + assignment + ": key '" + key + "' has an empty part");
   if (assignment.find_first_of("\n\r") != std::string::npos)
     throw CaseError("--set " + assignment + ": must be on one line");
+  // The later value used to win without a word (as --out given twice, an error).
+  if (const auto earlier = overrides_.find(key); earlier != overrides_.end())
+    throw CaseError("command line: --set of key '" + key + "' given twice ('" + earlier->second +
+                    "', '" + assignment + "')");
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

@@ -339,6 +339,10 @@ BAD_INPUTS = [
      ["case.toml", "key 'initial.left'", "not a finite positive number"]),
     # The second --out silently won.
     ("--out twice", None, [CASE, "--out", "a", "--out", "b"], 1, ["--out given twice ('a', 'b')"]),
+    # The later --set of the same key silently won.
+    ("--set of the same key twice", None,
+     [CASE, "--set", "grid.nx=40", "--set", "grid.nx=41"], 1,
+     ["--set of key 'grid.nx' given twice ('grid.nx=40', 'grid.nx=41')"]),
 ]
 
 
