@@ -337,6 +337,13 @@ BAD_INPUTS = [
     ("initial state whose p overflows, 2 ranks", None,
      [CASE, "--set", "initial.left={ T = 1e300, rho = 1e10 }"], 2,
      ["case.toml", "key 'initial.left'", "not a finite positive number"]),
+    # rho u^2 / 2 overflows: the run stopped on a zero time step (or a NaN, exit 3), naming no key.
+    ("initial state whose energy overflows", None,
+     [CASE, "--set", "initial.left={ rho = 1.0, p = 1.0, u = 1e200 }"], 1,
+     ["case.toml", "key 'initial.left.u'", "energy", "not a finite number"]),
+    ("inflow state whose energy overflows", None,
+     [CASE, "--set", "boundary.x_min={ type = \"inflow\", state = { rho = 1, p = 1, u = 1.7976931348623157e308 } }"], 1,
+     ["case.toml", "key 'boundary.x_min.state.u'", "energy", "not a finite number"]),
     # The second --out silently won.
     ("--out twice", None, [CASE, "--out", "a", "--out", "b"], 1, ["--out given twice ('a', 'b')"]),
     # The later --set of the same key silently won.
