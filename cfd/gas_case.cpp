@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -296,6 +297,21 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
 
 }  // namespace
 
+namespace {
+
+// Whether one of the n cell centres centre(0) ... centre(n - 1) (spaced d from origin) lies in
+// [lo, hi], as PorosityBox::alpha_at tests a sharp box.
+template <typename Centre>
+bool has_centre_within(double lo, double hi, int n, double origin, double d, Centre centre) {
+  const double nearest = std::ceil((lo - origin) / d - 0.5);  // round-off: its neighbours too
+  const int first = static_cast<int>(std::clamp(nearest, 0.0, static_cast<double>(n)));
+  for (int i = std::max(first - 1, 0); i <= std::min(first + 1, n - 1); ++i)
+    if (centre(i) >= lo && centre(i) <= hi) return true;
+  return false;
+}
+
+}  // namespace
+
 GasCase read_gas_case(const CaseFile& file) {
   GasCase gas_case;
   GasSolverConfig& config = gas_case.solver;
@@ -353,6 +369,15 @@ GasCase read_gas_case(const CaseFile& file) {
       file.fail(key, "the box lies outside the domain [" + format_number(grid.x_min) + ", " +
                          format_number(grid.x_max) + "] x [" + format_number(grid.y_min) + ", " +
                          format_number(grid.y_max) + "]");
+    // So does a sharp box between two cell centres (alpha_g is taken at the centres).
+    if (box.edge_width == 0.0 &&
+        !(has_centre_within(box.x_min, box.x_max, grid.nx, grid.x_min, grid.dx(),
+                            [&](int i) { return grid.x_centre(i); }) &&
+          has_centre_within(box.y_min, box.y_max, grid.ny, grid.y_min, grid.dy(),
+                            [&](int j) { return grid.y_centre(j); })))
+      file.fail(key, "the box contains no cell centre of the grid (dx = " +
+                         format_number(grid.dx()) + ", dy = " + format_number(grid.dy()) +
+                         "): it would change nothing; widen it or give it an edge_width");
     gas_case.porosity.push_back(box);
   }
   return gas_case;

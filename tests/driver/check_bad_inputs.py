@@ -193,6 +193,10 @@ BAD_INPUTS = [
     ("porosity box outside the domain",
      append("[[porosity]]\nx_min = 2.0\nx_max = 3.0\nalpha_g = 0.5\n"), [CASE], 1,
      ["case.toml", "key 'porosity[0]'", "outside the domain"]),
+    # A sharp box between two cell centres (dx = 0.05) changed nothing, without a word.
+    ("porosity box between cell centres",
+     append("[[porosity]]\nx_min = 0.3\nx_max = 0.301\nalpha_g = 0.5\n"), [CASE], 1,
+     ["case.toml", "key 'porosity[0]'", "contains no cell centre"]),
     ("probe outside the domain", replace("middle = [0.5, 0.0]", "middle = [1.5, 0.0]"), [CASE], 1,
      ["case.toml", "key 'probes.middle'", "outside the domain"]),
     ("history row outside the domain", append("[output]\nrow_history_y = 7.0\n"), [CASE], 1,
