@@ -380,6 +380,29 @@ GasCase read_gas_case(const CaseFile& file) {
                          "): it would change nothing; widen it or give it an edge_width");
     gas_case.porosity.push_back(box);
   }
+  // Overlapping boxes multiply, and the product may underflow (two of 1e-200 give 0): the solver
+  // then refused alpha_g = 0 naming neither the file nor the boxes. Only a product of all the
+  // boxes' alpha_g that small needs the cells looked at.
+  constexpr double kSmallest = std::numeric_limits<double>::min();
+  double product = 1.0;
+  for (const PorosityBox& box : gas_case.porosity) product *= box.alpha_g;
+  const Grid& grid = config.grid;
+  for (int j = 0; !(product >= kSmallest) && j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const double x = grid.x_centre(i), y = grid.y_centre(j);
+      const double alpha = gas_case.alpha_g_at(x, y);
+      if (alpha >= kSmallest) continue;
+      std::string boxes, last;
+      for (size_t k = 0; k < gas_case.porosity.size(); ++k)
+        if (gas_case.porosity[k].alpha_at(x, y) < 1.0) {
+          last = "porosity[" + std::to_string(k) + "]";
+          boxes += (boxes.empty() ? "" : ", ") + last;
+        }
+      file.fail(last + ".alpha_g", "alpha_g at the cell centre (" + format_number(x) + ", " +
+                                       format_number(y) + "), the product of the alpha_g of " +
+                                       boxes + ", is " + format_number(alpha) +
+                                       ": it underflows (below " + format_number(kSmallest) + ")");
+    }
   return gas_case;
 }
 

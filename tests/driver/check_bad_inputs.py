@@ -197,6 +197,11 @@ BAD_INPUTS = [
     ("porosity box between cell centres",
      append("[[porosity]]\nx_min = 0.3\nx_max = 0.301\nalpha_g = 0.5\n"), [CASE], 1,
      ["case.toml", "key 'porosity[0]'", "contains no cell centre"]),
+    # The product of overlapping boxes underflowed to 0: the solver's error named no file or key.
+    ("porosity boxes whose product underflows",
+     append("[[porosity]]\nx_min = 0.1\nx_max = 0.2\nalpha_g = 1e-200\n"
+            "[[porosity]]\nx_min = 0.15\nx_max = 0.3\nalpha_g = 1e-200\n"), [CASE], 1,
+     ["case.toml", "key 'porosity[1].alpha_g'", "porosity[0], porosity[1]", "underflows"]),
     ("probe outside the domain", replace("middle = [0.5, 0.0]", "middle = [1.5, 0.0]"), [CASE], 1,
      ["case.toml", "key 'probes.middle'", "outside the domain"]),
     ("history row outside the domain", append("[output]\nrow_history_y = 7.0\n"), [CASE], 1,
