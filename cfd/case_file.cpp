@@ -56,21 +56,32 @@ toml::table parse_or_throw(const std::string& text, const std::string& name) {
 CaseFile::CaseFile(toml::table table, std::string name)
     : root_(std::move(table)), name_(std::move(name)) {}
 
-CaseFile::CaseFile(const std::string& path) : name_(path) {
+std::string read_input_file(const std::string& path, const std::string& what) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw CaseError(path + ": is a directory, not a case file");
+  const auto status = std::filesystem::status(path, error);
+  if (error) throw CaseError(path + ": cannot open " + what + " (" + error.message() + ")");
+  if (std::filesystem::is_directory(status))
+    throw CaseError(path + ": is a directory, not a " + what);
+  // A FIFO blocked the open for ever, a device may never end.
+  if (!std::filesystem::is_regular_file(status))
+    throw CaseError(path + ": not a regular file, not a " + what);
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw CaseError(path + ": cannot open case file");
-  // A case file is a few kB; a device that never ends (/dev/zero) must not be read for ever.
+  if (!file) throw CaseError(path + ": cannot open " + what);
+  // An input file is a few kB; /proc files look regular and may still be large or endless.
   constexpr size_t kMaxBytes = 16 << 20;
   std::string text;
   char chunk[1 << 16];
   while (file.read(chunk, sizeof chunk) || file.gcount() > 0) {
     text.append(chunk, static_cast<size_t>(file.gcount()));
-    if (text.size() > kMaxBytes) throw CaseError(path + ": larger than 16 MiB, not a case file");
+    if (text.size() > kMaxBytes) throw CaseError(path + ": larger than 16 MiB, not a " + what);
   }
-  root_ = parse_or_throw(text, path);
+  // A failed read (/proc/self/mem: EIO) used to be taken as the end of an empty file.
+  if (file.bad()) throw CaseError(path + ": cannot read " + what);
+  return text;
+}
+
+CaseFile::CaseFile(const std::string& path) : name_(path) {
+  root_ = parse_or_throw(read_input_file(path, "case file"), path);
 }
 
 CaseFile CaseFile::from_string(const std::string& toml_text, const std::string& name) {

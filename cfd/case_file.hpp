@@ -18,6 +18,10 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The text of input file `path` (`what` names its kind in messages: "case file"), at most
+/// 16 MiB; a CaseError naming the path if it is not a regular file or cannot be read.
+std::string read_input_file(const std::string& path, const std::string& what);
+
 class CaseFile {
  public:
   /// Parses `path`; throws CaseError on a missing file or a TOML syntax error (with line/column).

@@ -45,10 +45,8 @@ std::string without_comments(const std::string& text) {
 bool script_refers_to(const std::string& script, const std::string& name,
                       std::set<std::string>& seen) {
   if (!seen.insert(script).second) return false;
-  std::ifstream file(script);
-  std::ostringstream text;
-  text << file.rdbuf();
-  const std::string body = without_comments(text.str());
+  // Not read whole as it comes: an `include /dev/zero` ate the memory, a FIFO hung.
+  const std::string body = without_comments(cfd::read_input_file(script, "LIGGGHTS script"));
   // `form` followed by a character that cannot continue a name (${name} ends by itself).
   const auto refers = [&](const std::string& form) {
     for (size_t at = body.find(form); at != std::string::npos; at = body.find(form, at + 1)) {
@@ -67,7 +65,9 @@ bool script_refers_to(const std::string& script, const std::string& name,
     if (!(words >> command >> other) || (command != "include" && command != "jump") ||
         other == "SELF")
       continue;
-    if (other.find('$') != std::string::npos || !std::ifstream(other)) return true;
+    std::error_code missing;
+    if (other.find('$') != std::string::npos || !std::filesystem::exists(other, missing))
+      return true;
     if (script_refers_to(other, name, seen)) return true;
   }
   return false;
@@ -80,8 +80,12 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   const std::string script = file.get_string("dem.script");
   settings.script =
       (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
-  if (!std::filesystem::is_regular_file(settings.script) || !std::ifstream(settings.script))
-    file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'");
+  // The overload with an error code: a name too long or a symbolic-link loop threw a bare
+  // "filesystem error".
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(settings.script, error) || !std::ifstream(settings.script))
+    file.fail("dem.script", "cannot open LIGGGHTS script '" + settings.script + "'" +
+                                (error ? " (" + error.message() + ")" : ""));
   settings.interpolation =
       file.get_choice("dem.interpolation", {"triangle", "cell"}, "triangle") == "cell"
           ? Interpolation::cell
@@ -118,7 +122,15 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
     settings.variables[name] = file.get_scalar_text("dem.variables." + name);
     // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
     std::set<std::string> seen;
-    if (!script_refers_to(settings.script, name, seen))
+    bool used = false;
+    try {
+      used = script_refers_to(settings.script, name, seen);
+    } catch (const cfd::CaseError& unreadable) {
+      file.fail("dem.script", std::string("reading the LIGGGHTS script '") + settings.script +
+                                  "' and the files it includes for dem.variables." + name + ": " +
+                                  unreadable.what());
+    }
+    if (!used)
       file.fail("dem.variables." + name, "the LIGGGHTS script '" + settings.script +
                                              "' never uses variable '" + name + "' (no ${" + name +
                                              "} or v_" + name + " in it)");

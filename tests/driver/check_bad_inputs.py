@@ -228,7 +228,13 @@ BAD_INPUTS = [
      ["case.toml:3:", "TOML syntax error"]),
     # Was read for ever.
     ("/dev/zero as the case file", None, ["/dev/zero"], 1,
-     ["/dev/zero: larger than 16 MiB, not a case file"]),
+     ["/dev/zero: not a regular file, not a case file"]),
+    # The read failed (EIO) and was taken as the end of an empty file ("key 'grid.x_min': missing").
+    ("/proc/self/mem as the case file", None, ["/proc/self/mem"], 1,
+     ["/proc/self/mem: cannot read case file"]),
+    # A name too long for stat() gave a bare "filesystem error: status: File name too long".
+    ("dem.script with a name too long", None, [CASE, "--set", "dem.script=" + "x" * 300], 1,
+     ["case.toml", "key 'dem.script'", "cannot open LIGGGHTS script", "File name too long"]),
     ("missing case file", None, ["does_not_exist.toml"], 1,
      ["does_not_exist.toml", "cannot open case file"]),
     ("no case file on the command line", None, [], 1, ["no case file", "usage"]),
@@ -565,6 +571,42 @@ def main():
             or later != expected:
         failures.append(f"earlier outputs: first run exit {first.returncode} with {earlier}; "
                         f"second exit {second.returncode} left {later}, expected {expected}")
+    # Files that are not regular: a FIFO as the case file, or included by the LIGGGHTS script
+    # (read for the check of dem.variables), hung for ever; an included /dev/zero was read until
+    # the memory ran out (std::bad_alloc); a symbolic-link loop as dem.script gave a bare
+    # "filesystem error".
+    directory = os.path.join(args.workdir, "not_regular")
+    os.makedirs(directory)
+    fifo, zero = os.path.join(directory, "fifo"), "/dev/zero"
+    os.mkfifo(fifo)
+    os.symlink("loop", os.path.join(directory, "loop"))
+    case = os.path.join(directory, "case.toml")
+    with open(case, "w") as f:
+        f.write(BASE_CASE)
+    for script_name, included in (("in.fifo", fifo), ("in.zero", zero)):
+        with open(os.path.join(directory, script_name), "w") as f:
+            f.write(f"variable foo equal 1\ninclude {included}\n")
+    variable = ["--set", "dem.variables.bar=1"]  # not in the script: its includes are read
+    for name, arguments, expected in (
+            ("a FIFO as the case file", [fifo], [f"{fifo}: not a regular file, not a case file"]),
+            ("a FIFO included by dem.script", [case, "--set", "dem.script=in.fifo"] + variable,
+             ["key 'dem.script'", f"{fifo}: not a regular file, not a LIGGGHTS script"]),
+            ("/dev/zero included by dem.script", [case, "--set", "dem.script=in.zero"] + variable,
+             ["key 'dem.script'", f"{zero}: not a regular file, not a LIGGGHTS script"]),
+            ("a symbolic-link loop as dem.script", [case, "--set", "dem.script=loop"],
+             ["key 'dem.script'", "cannot open LIGGGHTS script", "symbolic links"])):
+        try:
+            result = subprocess.run(
+                [args.cfddem] + arguments + ["--out", os.path.join(directory, "out")],
+                capture_output=True, text=True, timeout=20, cwd=directory,
+                preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (two_gigabytes, two_gigabytes)))
+            code, output = result.returncode, result.stdout + result.stderr
+        except subprocess.TimeoutExpired:
+            code, output = None, "(no exit within 20 s: hang)"
+        print(f"{name:42} {str(code):>4}  {output.strip()[:150]}")
+        if code != 1 or any(s not in output for s in expected):
+            failures.append(f"{name}: exit code {code} (expected 1), message must contain "
+                            f"{expected}\n    output: {output.strip()[:600]}")
     # Asking for the usage is no error: it goes to stdout, exit 0, and nothing runs (it used to be
     # printed as "cfddem: error: usage: ..." with exit 1).
     directory = os.path.join(args.workdir, "help")
