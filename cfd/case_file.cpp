@@ -1,6 +1,7 @@
 #include "cfd/case_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -258,6 +259,33 @@ std::string CaseFile::get_string(const std::string& key) const {
 
 std::string CaseFile::get_string(const std::string& key, const std::string& fallback) const {
   return has(key) ? get_string(key) : fallback;
+}
+
+namespace {
+bool is_control(unsigned char c) { return std::iscntrl(c) != 0; }
+}  // namespace
+
+bool has_control_character(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), is_control);
+}
+
+void CaseFile::reject_control_characters(const std::string& key, const std::string& text) const {
+  const auto at = std::find_if(text.begin(), text.end(), is_control);
+  if (at != text.end())
+    fail(key, format_text("contains the control character U+%04X (at position %zu): not allowed "
+                          "in a path or a value passed on",
+                          static_cast<unsigned>(static_cast<unsigned char>(*at)),
+                          static_cast<size_t>(at - text.begin())));
+}
+
+std::string CaseFile::get_plain_string(const std::string& key) const {
+  std::string text = get_string(key);
+  reject_control_characters(key, text);
+  return text;
+}
+
+std::string CaseFile::get_plain_string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? get_plain_string(key) : fallback;
 }
 
 bool CaseFile::get_bool(const std::string& key, bool fallback) const {

@@ -22,6 +22,9 @@ class CaseError : public std::runtime_error {
 /// 16 MiB; a CaseError naming the path if it is not a regular file or cannot be read.
 std::string read_input_file(const std::string& path, const std::string& what);
 
+/// Whether `text` holds a control character (NUL, newline, tab, ...; iscntrl).
+bool has_control_character(const std::string& text);
+
 class CaseFile {
  public:
   /// Parses `path`; throws CaseError on a missing file or a TOML syntax error (with line/column).
@@ -44,6 +47,12 @@ class CaseFile {
   long get_int(const std::string& key, long fallback) const;
   std::string get_string(const std::string& key) const;
   std::string get_string(const std::string& key, const std::string& fallback) const;
+  /// A string without control characters: for paths and text passed on to C APIs, where a NUL
+  /// (\u0000) would cut it short.
+  std::string get_plain_string(const std::string& key) const;
+  std::string get_plain_string(const std::string& key, const std::string& fallback) const;
+  /// Fails naming `key` if `text` (its value) has a control character.
+  void reject_control_characters(const std::string& key, const std::string& text) const;
   bool get_bool(const std::string& key, bool fallback) const;
   /// A string, integer or float value as text (numbers with full precision), e.g. to pass on.
   std::string get_scalar_text(const std::string& key) const;

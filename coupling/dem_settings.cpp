@@ -77,7 +77,7 @@ bool script_refers_to(const std::string& script, const std::string& name,
 
 bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
   if (!file.has("dem")) return false;
-  const std::string script = file.get_string("dem.script");
+  const std::string script = file.get_plain_string("dem.script");
   settings.script =
       (!script.empty() && script[0] == '/') ? script : file.directory() + "/" + script;
   // The overload with an error code: a name too long or a symbolic-link loop threw a bare
@@ -120,6 +120,7 @@ bool read_dem_settings(const cfd::CaseFile& file, DemSettings& settings) {
                                      "': a LIGGGHTS variable name is letters, digits and "
                                      "underscores");
     settings.variables[name] = file.get_scalar_text("dem.variables." + name);
+    file.reject_control_characters("dem.variables." + name, settings.variables[name]);
     // LIGGGHTS accepts any -var; a misspelt name would leave the script's default in force.
     std::set<std::string> seen;
     bool used = false;

@@ -1,7 +1,6 @@
 #include "driver/run_settings.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -38,7 +37,7 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
   std::string stem = file.name();
   stem = stem.substr(stem.find_last_of('/') + 1);
   stem = stem.substr(0, stem.find_last_of('.'));
-  settings.output_dir = file.get_string("output.dir", "results/" + stem);
+  settings.output_dir = file.get_plain_string("output.dir", "results/" + stem);
   if (settings.output_dir.empty()) file.fail("output.dir", "must not be empty");
   if (!out_override.empty()) settings.output_dir = out_override;
   settings.probe_interval = file.get_double("output.probe_interval", 0.0);
@@ -86,9 +85,8 @@ RunSettings read_run_settings(const cfd::CaseFile& file, const std::string& out_
   for (const auto& name : file.table_keys("probes")) {
     // The name heads probes.csv's columns and is read back as a dotted key (where '[' starts an
     // array index: "a[0]" was reported missing).
-    const bool has_control_character =
-        std::any_of(name.begin(), name.end(), [](unsigned char c) { return std::iscntrl(c) != 0; });
-    if (name.empty() || name.find_first_of(".[],\"") != std::string::npos || has_control_character)
+    if (name.empty() || name.find_first_of(".[],\"") != std::string::npos ||
+        cfd::has_control_character(name))
       file.fail("probes", "probe name '" + name +
                               "': a name must be non-empty, without '.', '[', ']', ',', '\"' or "
                               "control characters (it heads columns of probes.csv)");

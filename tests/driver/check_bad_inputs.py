@@ -359,6 +359,16 @@ BAD_INPUTS = [
     ("inflow state whose energy overflows", None,
      [CASE, "--set", "boundary.x_min={ type = \"inflow\", state = { rho = 1, p = 1, u = 1.7976931348623157e308 } }"], 1,
      ["case.toml", "key 'boundary.x_min.state.u'", "energy", "not a finite number"]),
+    # A NUL (\u0000) cut the string where it reached a C API: output.dir "z2\u0000junk" made z2
+    # and failed with a message cut at the NUL, dem.script "in.x\u0000y" ran in.x, a
+    # dem.variables value reached LIGGGHTS cut short.
+    ("NUL in output.dir", append('[output]\ndir = "z2\\u0000junk"\n'), [CASE], 1,
+     ["case.toml", "key 'output.dir'", "control character U+0000"]),
+    ("NUL in dem.script", None, [CASE, "--set", 'dem.script="case.toml\\u0000x"'], 1,
+     ["case.toml", "key 'dem.script'", "control character U+0000"]),
+    ("NUL in a dem.variables value", None,
+     [CASE, "--set", "dem.script=case.toml", "--set", 'dem.variables.x="2460\\u0000junk"'], 1,
+     ["case.toml", "key 'dem.variables.x'", "control character U+0000"]),
     # The second --out silently won.
     ("--out twice", None, [CASE, "--out", "a", "--out", "b"], 1, ["--out given twice ('a', 'b')"]),
     # The later --set of the same key silently won.
