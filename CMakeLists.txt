@@ -17,6 +17,14 @@ endif()
 # loops vectorise (docs/fluxes.md). The code never reads errno.
 add_compile_options(-fopenmp-simd -fno-math-errno)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Sanitizers for all our targets, e.g. -DCFDDEM_SANITIZE=address,undefined (empty: none). Build
+# and test with ASAN_OPTIONS=detect_leaks=0:suppressions=<source>/tests/support/asan_liggghts.supp
+# (test discovery runs the tests, and OpenMPI's leaks from MPI_Init/MPI_Finalize would fail it).
+set(CFDDEM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for all targets (empty: none)")
+if(CFDDEM_SANITIZE)
+  add_compile_options(-fsanitize=${CFDDEM_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CFDDEM_SANITIZE})
+endif()
 
 # ---- dependencies: Debian packages only (scripts/setup.sh installs them) -------------------------
 find_package(MPI REQUIRED COMPONENTS CXX)
