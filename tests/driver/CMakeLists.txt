@@ -29,10 +29,15 @@ add_test(NAME driver_ranks_identical_periodic
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
                  --case ${VERIFICATION_CASES}/periodic_porous_drift.toml
                  --workdir ${DRIVER_TEST_WORK}/ranks_periodic --ranks 1 2 ${RANKS_COMPARISON})
+# An ASan build cannot start under an address-space limit (its shadow memory needs terabytes).
+set(BAD_INPUTS_OPTIONS "")
+if(CFDDEM_SANITIZE MATCHES "address")
+  set(BAD_INPUTS_OPTIONS --no-address-space-limit)
+endif()
 add_test(NAME driver_bad_inputs
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_bad_inputs.py
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
-                 --workdir ${DRIVER_TEST_WORK}/bad_inputs)
+                 --workdir ${DRIVER_TEST_WORK}/bad_inputs ${BAD_INPUTS_OPTIONS})
 add_test(NAME driver_unphysical_run
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_unphysical_run.py
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}

@@ -415,6 +415,10 @@ def main():
     parser.add_argument("--cfddem", required=True)
     parser.add_argument("--mpiexec", required=True)
     parser.add_argument("--workdir", required=True)
+    # AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, so
+    # a cfddem built with it cannot start under the address-space limit of the check below.
+    parser.add_argument("--no-address-space-limit", action="store_true",
+                        help="skip the check run under an address-space limit (an ASan build)")
     args = parser.parse_args()
     fresh_directory(args.workdir)
 
@@ -505,22 +509,26 @@ def main():
         failures.append("summary.json of a case whose path holds a tab, a quote, a backslash and \\x01")
     # A grid beyond the memory used to stop with only "std::bad_alloc". The address space is
     # limited to 2 GB, less than one field of this grid: the check needs no more memory than that.
-    directory = os.path.join(args.workdir, "grid_beyond_memory")
-    os.makedirs(directory)
-    with open(os.path.join(directory, "case.toml"), "w") as f:
-        f.write(BASE_CASE)
-    two_gigabytes = 2 << 30
-    result = subprocess.run(
-        [args.cfddem, os.path.join(directory, "case.toml"), "--set", "grid.nx=20000", "--set",
-         "grid.ny=20000", "--set", "grid.y_max=1", "--out", os.path.join(directory, "out")],
-        capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory,
-        preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (two_gigabytes, two_gigabytes)))
-    message = "grid.nx x grid.ny = 20000 x 20000 = 400000000 cells: the gas fields do not fit"
-    output = result.stdout + result.stderr
-    print(f"{'grid beyond the memory':42} {result.returncode:>4}  {output.strip()[:150]}")
-    if result.returncode != 1 or message not in output:
-        failures.append(f"grid beyond the memory: exit code {result.returncode} (expected 1), "
-                        f"message must contain {message!r}\n    output: {output.strip()}")
+    if args.no_address_space_limit:
+        print(f"{'grid beyond the memory':42} skipped (--no-address-space-limit)")
+    else:
+        directory = os.path.join(args.workdir, "grid_beyond_memory")
+        os.makedirs(directory)
+        with open(os.path.join(directory, "case.toml"), "w") as f:
+            f.write(BASE_CASE)
+        two_gigabytes = 2 << 30
+        result = subprocess.run(
+            [args.cfddem, os.path.join(directory, "case.toml"), "--set", "grid.nx=20000", "--set",
+             "grid.ny=20000", "--set", "grid.y_max=1", "--out", os.path.join(directory, "out")],
+            capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory,
+            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS,
+                                                  (two_gigabytes, two_gigabytes)))
+        message = "grid.nx x grid.ny = 20000 x 20000 = 400000000 cells: the gas fields do not fit"
+        output = result.stdout + result.stderr
+        print(f"{'grid beyond the memory':42} {result.returncode:>4}  {output.strip()[:150]}")
+        if result.returncode != 1 or message not in output:
+            failures.append(f"grid beyond the memory: exit code {result.returncode} (expected 1), "
+                            f"message must contain {message!r}\n    output: {output.strip()}")
     # A write that fails (here beyond a 4 MiB file-size limit; a full disk is the same) used to
     # crash in HDF5 at the exit (1 rank) or hang (2 ranks) with summary.json saying "completed",
     # and a text file cut off mid-number went unnoticed. The snapshot (4.9 MB at 10^5 cells)
