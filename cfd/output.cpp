@@ -35,8 +35,13 @@ constexpr int kProbeOrder[kFieldCount] = {3, 4, 1, 2, 0, 5};
 std::array<const std::vector<double>*, kFieldCount> field_arrays(const GasSolver& solver,
                                                                  const int* order = nullptr) {
   std::array<const std::vector<double>*, kFieldCount> arrays{};
-  for (int f = 0; f < kFieldCount; ++f)
-    arrays[f] = &(solver.*kFields[order ? order[f] : f].values)();
+  for (int f = 0; f < kFieldCount; ++f) {
+    // The element first, then the call: GCC 12's -fsanitize=bounds miscompiles a call through a
+    // member function pointer read from an array element, (obj.*array[i].member)(), with a
+    // garbage index (a false out-of-bounds report, or the wrong element called).
+    const OutputField& field = kFields[order ? order[f] : f];
+    arrays[f] = &(solver.*field.values)();
+  }
   return arrays;
 }
 
