@@ -507,8 +507,13 @@ def main():
           f"{'ok' if round_trip else 'summary.json does not give the path back'}")
     if result.returncode != 0 or not round_trip:
         failures.append("summary.json of a case whose path holds a tab, a quote, a backslash and \\x01")
-    # A grid beyond the memory used to stop with only "std::bad_alloc". The address space is
-    # limited to 2 GB, less than one field of this grid: the check needs no more memory than that.
+    # The runs below that could eat the memory have their address space limited to 2 GB (not in
+    # an ASan build: its shadow memory needs more).
+    def limit_address_space():
+        resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+    memory_limit = None if args.no_address_space_limit else limit_address_space
+    # A grid beyond the memory used to stop with only "std::bad_alloc". At 2 GB of address space,
+    # less than one field of this grid, the check needs no more memory than that.
     if args.no_address_space_limit:
         print(f"{'grid beyond the memory':42} skipped (--no-address-space-limit)")
     else:
@@ -516,13 +521,11 @@ def main():
         os.makedirs(directory)
         with open(os.path.join(directory, "case.toml"), "w") as f:
             f.write(BASE_CASE)
-        two_gigabytes = 2 << 30
         result = subprocess.run(
             [args.cfddem, os.path.join(directory, "case.toml"), "--set", "grid.nx=20000", "--set",
              "grid.ny=20000", "--set", "grid.y_max=1", "--out", os.path.join(directory, "out")],
             capture_output=True, text=True, timeout=TIMEOUT_SECONDS, cwd=directory,
-            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS,
-                                                  (two_gigabytes, two_gigabytes)))
+            preexec_fn=memory_limit)
         message = "grid.nx x grid.ny = 20000 x 20000 = 400000000 cells: the gas fields do not fit"
         output = result.stdout + result.stderr
         print(f"{'grid beyond the memory':42} {result.returncode:>4}  {output.strip()[:150]}")
@@ -616,8 +619,7 @@ def main():
         try:
             result = subprocess.run(
                 [args.cfddem] + arguments + ["--out", os.path.join(directory, "out")],
-                capture_output=True, text=True, timeout=20, cwd=directory,
-                preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (two_gigabytes, two_gigabytes)))
+                capture_output=True, text=True, timeout=20, cwd=directory, preexec_fn=memory_limit)
             code, output = result.returncode, result.stdout + result.stderr
         except subprocess.TimeoutExpired:
             code, output = None, "(no exit within 20 s: hang)"
