@@ -1,11 +1,15 @@
 #include "liggghts_fixes/fix_args.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 // clang-format off
+#include "atom.h"
 #include "error.h"
 #include "fix.h"
 // clang-format on
@@ -69,6 +73,23 @@ void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char
                             std::to_string(count) + (count == 1 ? " value" : " values");
     error->fix_error(FLERR, fix, msg.c_str());
   }
+}
+
+long first_parcel_where(const LAMMPS_NS::Atom* atom, MPI_Comm world, int groupbit,
+                        const std::function<bool(int)>& bad) {
+  long first = LONG_MAX;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if ((atom->mask[i] & groupbit) && bad(i))
+      first = std::min(first, static_cast<long>(atom->tag[i]));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_LONG, MPI_MIN, world);
+  return first == LONG_MAX ? -1 : first;
+}
+
+std::string message_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
 }
 
 void KeywordsSeen::require_first(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix,

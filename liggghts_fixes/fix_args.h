@@ -2,10 +2,14 @@
 // the keyword and the offending text (LIGGGHTS' own Error::fix_error format).
 #pragma once
 
+#include <mpi.h>
+
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
+class Atom;
 class Fix;
 class Error;
 }  // namespace LAMMPS_NS
@@ -37,6 +41,14 @@ class KeywordsSeen {
  private:
   std::vector<std::string> seen_;
 };
+
+// The smallest ID of the parcels in `groupbit`, over all ranks of `world` (collective), for which
+// bad(i) holds (i a local atom index), or -1 if there is none: for errors that name the parcel.
+long first_parcel_where(const LAMMPS_NS::Atom* atom, MPI_Comm world, int groupbit,
+                        const std::function<bool(int)>& bad);
+
+// A number in a message, "%.3g" (std::to_string's "%f" writes 1e300 with 301 digits).
+std::string message_number(double value);
 
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,

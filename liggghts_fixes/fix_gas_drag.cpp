@@ -124,10 +124,9 @@ void FixGasDrag::record_instability(const int* index, int n, const double* K, co
   const int i = index[worst];
   const double number = update->dt * K[worst] / mass[worst];
   if (!warned_) {
-    char text[32];  // std::to_string's "%f" writes 1e300 with 301 digits
-    std::snprintf(text, sizeof text, "%.3g", number);
     const std::string msg = label() + ": step " + std::to_string(update->ntimestep) + ", parcel " +
-                            std::to_string(atom->tag[i]) + ": dt K/m_p = " + text +
+                            std::to_string(atom->tag[i]) +
+                            ": dt K/m_p = " + message_number(number) +
                             " >= 2, the explicit drag is unstable (reduce the timestep)";
     // LIGGGHTS prints warnings on rank 0 only (its screen and log); the parcel may be elsewhere.
     if (comm->me == 0) {

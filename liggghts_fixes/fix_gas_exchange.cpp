@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <utility>
 
@@ -414,10 +413,9 @@ void FixGasExchange::require_finite(const char* what, const int* index, int n,
   if (all_finite) return;
   int j = 0;
   while (std::fabs(values[j]) <= DBL_MAX) ++j;
-  char value[32];
-  std::snprintf(value, sizeof value, "%.3g", values[j]);
   const std::string msg = label() + " at step " + std::to_string(update->ntimestep) + ": parcel " +
-                          std::to_string(atom->tag[index[j]]) + "'s " + what + " is " + value +
+                          std::to_string(atom->tag[index[j]]) + "'s " + what + " is " +
+                          message_number(values[j]) +
                           ", not a finite number: its velocity or the gas at it (u, rho, p, T, "
                           "mu) lies beyond what the correlations take";
   error->one(FLERR, msg.c_str());
@@ -425,17 +423,12 @@ void FixGasExchange::require_finite(const char* what, const int* index, int n,
 
 void FixGasExchange::check_sphere_masses() {
   if (!atom->density_flag) return;
-  double bad = HUGE_VAL;  // the smallest ID of a parcel without the sphere mass
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
+  const long first_bad = first_parcel_where(atom, world, groupbit, [this](int i) {
     const double sphere_mass = atom->density[i] * models::sphere_volume(atom->radius[i]);
-    if (std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass)
-      bad = std::min(bad, static_cast<double>(atom->tag[i]));
-  }
-  double first_bad = HUGE_VAL;
-  MPI_Allreduce(&bad, &first_bad, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (first_bad != HUGE_VAL) {
-    const std::string msg = "parcel " + std::to_string(static_cast<long long>(first_bad)) +
+    return std::fabs(atom->rmass[i] - sphere_mass) > 1e-9 * sphere_mass;
+  });
+  if (first_bad >= 0) {
+    const std::string msg = "parcel " + std::to_string(first_bad) +
                             " (and maybe others): its mass is not the sphere mass "
                             "density*4/3*pi*r^3 (in a 2-D run LIGGGHTS uses the disc mass: set "
                             "the mass explicitly, see docs/liggghts_fixes.md 'Parcels in 2-D')";

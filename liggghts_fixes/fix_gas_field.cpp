@@ -79,12 +79,9 @@ void FixGasField::init() {
 void FixGasField::require_positive_nz(int parcels_groupbit) {
   if (!nz_fix_) return;
   const double* nz = nz_fix_->vector_atom;
-  const int* mask = atom->mask;
-  long bad_parcel = -1;  // the ID of one parcel with a bad n_z
-  for (int i = 0; i < atom->nlocal && bad_parcel < 0; ++i)
-    if ((mask[i] & parcels_groupbit) && !(nz[i] > 0.0 && std::isfinite(nz[i])))
-      bad_parcel = static_cast<long>(atom->tag[i]);
-  MPI_Allreduce(MPI_IN_PLACE, &bad_parcel, 1, MPI_LONG, MPI_MAX, world);
+  const long bad_parcel = first_parcel_where(atom, world, parcels_groupbit, [nz](int i) {
+    return !(nz[i] > 0.0 && std::isfinite(nz[i]));
+  });
   if (bad_parcel < 0) return;
   const std::string msg = "nz property '" + nz_property_ +
                           "' must be a finite number > 0 for every parcel, and parcel " +

@@ -1,6 +1,5 @@
 #include "liggghts_fixes/fix_gas_heat_gunn.h"
 
-#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -99,15 +98,10 @@ double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vect
 
 void FixGasHeatGunn::check_temperatures() {
   const double* T_p = temp_fix_->vector_atom;
-  double bad = HUGE_VAL;  // the smallest ID of a parcel whose Temp is no temperature
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if ((atom->mask[i] & groupbit) && !(T_p[i] > 0.0 && T_p[i] <= DBL_MAX))
-      bad = std::min(bad, static_cast<double>(atom->tag[i]));
-  }
-  double first_bad = HUGE_VAL;
-  MPI_Allreduce(&bad, &first_bad, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (first_bad == HUGE_VAL) return;
-  const std::string msg = "parcel " + std::to_string(static_cast<long long>(first_bad)) +
+  const long first_bad = first_parcel_where(
+      atom, world, groupbit, [T_p](int i) { return !(T_p[i] > 0.0 && T_p[i] <= DBL_MAX); });
+  if (first_bad < 0) return;
+  const std::string msg = "parcel " + std::to_string(first_bad) +
                           " (and maybe others): its Temp is not a finite temperature > 0 (in K)";
   error->fix_error(FLERR, this, msg.c_str());
 }
