@@ -356,6 +356,11 @@ BAD_INPUTS = [
     ("initial state whose energy overflows", None,
      [CASE, "--set", "initial.left={ rho = 1.0, p = 1.0, u = 1e200 }"], 1,
      ["case.toml", "key 'initial.left.u'", "energy", "not a finite number"]),
+    # Its energy is finite, its energy flux u (E + p) is not: the run stopped on a zero time step
+    # naming no key (or, with a tiny t_end, on a NaN pressure at t = 1e-153 s, exit 3).
+    ("initial state whose energy flux overflows", None,
+     [CASE, "--set", "initial.left={ rho = 1.0, p = 1.0, u = 1e150 }"], 1,
+     ["case.toml", "key 'initial.left.u'", "energy flux", "not a finite number"]),
     ("inflow state whose energy overflows", None,
      [CASE, "--set", "boundary.x_min={ type = \"inflow\", state = { rho = 1, p = 1, u = 1.7976931348623157e308 } }"], 1,
      ["case.toml", "key 'boundary.x_min.state.u'", "energy", "not a finite number"]),
