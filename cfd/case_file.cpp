@@ -108,10 +108,19 @@ void CaseFile::set_override(const std::string& assignment) {
     throw CaseError("--set " + assignment + ": key '" + key + "' has an empty part");
   if (assignment.find_first_of("\n\r") != std::string::npos)
     throw CaseError("--set " + assignment + ": must be on one line");
-  // The later value used to win without a word (as --out given twice, an error).
+  // The later value used to win without a word (as --out given twice, an error); so did a table
+  // set whole after one of its keys ("grid.nx=40" then "grid={nx=41, ...}").
   if (const auto earlier = overrides_.find(key); earlier != overrides_.end())
     throw CaseError("command line: --set of key '" + key + "' given twice ('" + earlier->second +
                     "', '" + assignment + "')");
+  const auto inside = [](const std::string& outer, const std::string& inner) {
+    return inner.size() > outer.size() && inner.compare(0, outer.size(), outer) == 0 &&
+           inner[outer.size()] == '.';
+  };
+  for (const auto& [earlier_key, earlier] : overrides_)
+    if (inside(earlier_key, key) || inside(key, earlier_key))
+      throw CaseError("command line: --set of key '" + key + "' overlaps the --set of '" +
+                      earlier_key + "' ('" + earlier + "', '" + assignment + "')");
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

@@ -380,6 +380,14 @@ BAD_INPUTS = [
     ("--set of the same key twice", None,
      [CASE, "--set", "grid.nx=40", "--set", "grid.nx=41"], 1,
      ["--set of key 'grid.nx' given twice ('grid.nx=40', 'grid.nx=41')"]),
+    # The table set whole after one of its keys replaced it without a word (grid.nx = 41 ran);
+    # in the other order the key changed the table's value.
+    ("--set of a key and then of its table", None,
+     [CASE, "--set", "grid.nx=40", "--set", "grid={ nx = 41, x_min = 0.0, x_max = 1.0 }"], 1,
+     ["--set of key 'grid' overlaps the --set of 'grid.nx'"]),
+    ("--set of a table and then of its key", None,
+     [CASE, "--set", "grid={ nx = 41, x_min = 0.0, x_max = 1.0 }", "--set", "grid.nx=40"], 1,
+     ["--set of key 'grid.nx' overlaps the --set of 'grid'"]),
 ]
 
 
