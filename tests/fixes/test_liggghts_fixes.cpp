@@ -145,6 +145,12 @@ std::vector<std::string> parcel(int tag, double x, double y, double z, double vx
           "set atom " + t + " vx " + g17(vx) + " vy " + g17(vy)};
 }
 
+// The 3-D box of preamble() with parcel 1 at rest at the origin.
+void add_one_parcel_at_rest(Dem& dem, double dt) {
+  dem.cmds(preamble(3, 0.05, dt));
+  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+}
+
 // The 3-D box of preamble() with parcels 1 and 2 at rest at y = 0.01 and y = -0.02.
 void add_two_parcels_at_rest(Dem& dem) {
   dem.cmds(preamble(3, 0.05, 1e-7));
@@ -154,6 +160,16 @@ void add_two_parcels_at_rest(Dem& dem) {
 
 // Post-shock state of a Mach 1.66 shock into 101325 Pa / 293 K air (DESIGN.md §4).
 const char* kPostShock = "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419";
+
+// The gas a gas/field/prescribed field gives at its reference point.
+cfddem::GasAtPoint prescribed_state(const cfddem::GasField* field) {
+  return dynamic_cast<const cfddem::models::PrescribedGasField&>(*field).state_at_reference();
+}
+
+// The gas of the prescribed field fix `gas` at its reference point.
+cfddem::GasAtPoint prescribed_gas(Dem& dem) {
+  return prescribed_state(cfddem::FixGasField::find(dem.lmp(), "gas")->field());
+}
 
 }  // namespace
 
@@ -291,8 +307,7 @@ TEST_P(SingleParcel, VelocityAndTemperatureMatchOdeReference) {
       cfddem::FixGasField::find(dem.lmp(), refresh.gas_step > 0 ? "reference" : "gas")->field();
   cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
   if (refresh.gas_step > 0) gas->attach(field);
-  const cfddem::GasAtPoint g =
-      dynamic_cast<const cfddem::models::PrescribedGasField*>(field)->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_state(field);
 
   OdeState s{{0.0, 0.0, 0.0}, 293.0};
   const OdeState a0 = ode_rhs(s, g);
@@ -382,8 +397,7 @@ INSTANTIATE_TEST_SUITE_P(RefreshInterval, SingleParcel,
 TEST(SplitRuns, EqualOneRunBitForBit) {
   auto run = [](const std::vector<int>& pieces) {
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, 1e-7));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, 1e-7);
     dem.cmds({kPostShock, "fix drag all gas/drag gas",
               "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere"});
     for (int n : pieces) dem.cmd("run " + std::to_string(n) + " pre no post no");
@@ -406,8 +420,7 @@ TEST(SplitRuns, EqualOneRunBitForBit) {
 TEST(SplitRuns, ExchangeResetsBetweenRunsLeaveTheMotionUnchanged) {
   auto run = [](const std::vector<int>& pieces, bool reset) {
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, 1e-7));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, 1e-7);
     dem.cmds({std::string(kPostShock) + " grad_p -1e5 0 0", "fix drag all gas/drag gas every 5",
               "fix pg all gas/pressure_gradient gas",
               "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere"});
@@ -544,8 +557,7 @@ TEST_P(Exchange, EqualsNzTimesPerParticleValuesSummedOverSteps) {
   const bool per_atom_nz = GetParam();
   const double dt = 1e-7;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, dt));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, dt);
   for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 50.0, -3.0)) dem.cmd(l);
   for (const auto& l : parcel(3, 0.0, 0.01, 0.0, -20.0, 8.0)) dem.cmd(l);
   std::vector<double> nz{1447.0, 1447.0, 1447.0};
@@ -648,8 +660,7 @@ INSTANTIATE_TEST_SUITE_P(Multiplicity, Exchange, ::testing::Values(false, true))
 namespace {
 // Parcel 1 at rest and parcel 2 at 10 m/s in the post-shock gas (n_z 1447), with `drag_fix`.
 void two_parcels_in_post_shock_gas(Dem& dem, const std::string& drag_fix) {
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   for (const auto& l : parcel(2, 0.01, 0.0, 0.0, 10.0, 0.0)) dem.cmd(l);
   dem.cmds({std::string(kPostShock) + " nz 1447", drag_fix, "fix integr all nve/sphere"});
 }
@@ -738,8 +749,7 @@ TEST(Refresh, ResizedParcelIsEvaluatedAfreshAtTheSetUp) {
   const double mu = 2.4e-5, small_diameter = kRadius;  // half the diameter
   for (const char* every : {"1", "100"}) {
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, 1e-7));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, 1e-7);
     dem.cmds(
         {std::string(kPostShock) + " mu " + g17(mu),
          std::string("fix drag all gas/drag gas law stokes volume_fraction off every ") + every,
@@ -757,8 +767,7 @@ TEST(Refresh, ResizedParcelIsEvaluatedAfreshAtTheSetUp) {
 // G (T_g - T_p) (energy / dt made Q, and every later exchange sum, NaN).
 TEST(HeatGunn, ZeroTimestepGivesTheRateAndLeavesTheSumsFinite) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 300", "fix integr all nve/sphere",
             "run 2", "timestep 0", "run 2"});
   const double Q = dem.fix_column("heat", 0)[0], G = dem.fix_column("heat", 2)[0];
@@ -777,8 +786,7 @@ TEST(HeatGunn, ZeroTimestepGivesTheRateAndLeavesTheSumsFinite) {
 TEST(ExternalField, RedefinedFieldIsUsedAtOnce) {
   for (const char* every : {"1", "1000"}) {
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, 1e-7));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, 1e-7);
     dem.cmds({kPostShock, std::string("fix drag all gas/drag gas every ") + every,
               "fix heat all gas/heat/gunn gas cp 840 T0 300 every " + std::string(every),
               "fix integr all nve/sphere", "run 100",
@@ -800,8 +808,7 @@ TEST(ExternalField, RedefinedFieldIsUsedAtOnce) {
 // (thermo, dumps) are the heat rate G (T_g - T_p) of the gas they are in, not zero.
 TEST(HeatGunn, OutputsAtTheSetUpAreThoseOfTheGas) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293", "run 0"});
   const double Q = dem.fix_column("heat", 0)[0], Nu = dem.fix_column("heat", 1)[0];
   const double G = dem.fix_column("heat", 2)[0];
@@ -848,9 +855,7 @@ TEST(Exchange, ParcelsInsertedDuringARunAreEvaluatedOnArrival) {
   LAMMPS_NS::Atom* atom = dem.lmp()->atom;
   ASSERT_EQ(atom->natoms, 12);
   auto* drag = cfddem::FixGasExchange::find(dem.lmp(), "drag");
-  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
-                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
-                                   ->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_gas(dem);
   const double Re_at_rest = g.rho * g.u[0] * 2.0 * kRadius / g.mu;
   for (int tag = 1; tag <= 12; ++tag) {
     const int i = atom->map(tag);
@@ -872,8 +877,7 @@ TEST(Exchange, ParcelsInsertedDuringARunAreEvaluatedOnArrival) {
 // between runs must renew it, refresh due or not (every 10, the second run starts mid-interval).
 TEST(HeatGunn, StepFactorFollowsATimestepChange) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293 every 10",
             "fix integr all nve/sphere", "run 5", "timestep 3e-7", "run 2"});
   auto* heat = cfddem::FixGasExchange::find(dem.lmp(), "heat");
@@ -895,8 +899,7 @@ TEST(HeatGunn, StepFactorFollowsATimestepChange) {
 TEST(HeatGunn, StepFactorFollowsATimestepChangeDuringARun) {
   const double dt = 3e-7;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293 every 10",
             "fix integr all nve/sphere",
             "fix dtr all dt/reset 1 1e-9 " + g17(dt) + " 1.0 units box", "run 5"});
@@ -917,8 +920,7 @@ TEST(HeatGunn, StepFactorFollowsATimestepChangeDuringARun) {
 TEST(HeatGunn, LargeStepFactorIsTheExactExponential) {
   const double dt = 5e-3;  // dt/τ ≈ 0.1 for a Table 1 parcel in the post-shock gas
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, dt));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, dt);
   dem.cmds({kPostShock, "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere",
             "run 3"});
   const double* c = cfddem::FixGasExchange::find(dem.lmp(), "heat")->array_atom[0];
@@ -932,8 +934,7 @@ TEST(HeatGunn, LargeStepFactorIsTheExactExponential) {
 TEST(CoarseGraining, MotionIndependentOfNz) {
   auto run = [](const char* nz) {
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, 1e-7));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, 1e-7);
     dem.cmds({std::string(kPostShock) + " grad_p -1e5 0 0 nz " + nz, "fix drag all gas/drag gas",
               "fix pg all gas/pressure_gradient gas", "fix integr all nve/sphere", "run 300"});
     return std::make_pair(dem.velocities()[0], dem.exchange_column("drag", 0)[0]);
@@ -1285,13 +1286,10 @@ TEST(Refresh, StoredCoefficientsAreTheModels) {
 TEST(HeatGunn, TakesReFromTheDragOnlyOnItsRefreshSteps) {
   const double dt = 1e-7;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, dt));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, dt);
   dem.cmds({kPostShock, "fix drag all gas/drag gas every 2",
             "fix heat all gas/heat/gunn gas cp 840 T0 293", "fix integr all nve/sphere", "run 0"});
-  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
-                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
-                                   ->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_gas(dem);
   const auto& nusselt = cfddem::models::tabulated_gunn_nusselt();
   for (int step = 1; step <= 4; ++step) {
     dem.cmd("run 1 pre no post no");
@@ -1318,13 +1316,10 @@ TEST(RefreshInterval, CoefficientAtThePredictedMidIntervalVelocity) {
   const double dt = 1e-7;
   const int every = 10;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, dt));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, dt);
   dem.cmds({kPostShock, "fix drag all gas/drag gas every " + std::to_string(every),
             "fix integr all nve/sphere", "run 0"});
-  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
-                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
-                                   ->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_gas(dem);
   std::vector<double> previous = dem.velocities();  // at the set-up's refresh
   for (const int step : {every, 2 * every}) {
     dem.cmd("run " + std::to_string(every) + " pre no post no");
@@ -1351,13 +1346,11 @@ TEST(RefreshInterval, OnUpdateCoefficientAtThePredictedMidRunVelocity) {
   const double dt = 1e-7;
   const int run_steps = 10;
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, dt));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, dt);
   dem.cmds({kPostShock, "fix drag all gas/drag gas every 1000 on_update yes",
             "fix integr all nve/sphere", "run 0"});
   cfddem::FixGasField* gas = cfddem::FixGasField::find(dem.lmp(), "gas");
-  const cfddem::GasAtPoint g =
-      dynamic_cast<const cfddem::models::PrescribedGasField*>(gas->field())->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_state(gas->field());
   std::vector<double> previous = dem.velocities();  // the set-up's refresh, at step 0
   long previous_step = 0;
   for (int run = 1; run <= 3; ++run) {
@@ -1385,13 +1378,10 @@ TEST(RefreshInterval, OnUpdateCoefficientAtThePredictedMidRunVelocity) {
 // gas at 200 m/s: Re and M at the set-up are those of the current u_p, to round-off.
 TEST(RefreshInterval, RedefinedFieldIsEvaluatedAtTheParcelsOwnVelocity) {
   Dem dem(MPI_COMM_WORLD);
-  dem.cmds(preamble(3, 0.05, 1e-7));
-  for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+  add_one_parcel_at_rest(dem, 1e-7);
   dem.cmds({kPostShock, "fix drag all gas/drag gas every 10", "fix integr all nve/sphere", "run 15",
             "fix gas all gas/field/prescribed u 200 0 0 p 308900 T 419", "run 0"});
-  const cfddem::GasAtPoint g = dynamic_cast<const cfddem::models::PrescribedGasField*>(
-                                   cfddem::FixGasField::find(dem.lmp(), "gas")->field())
-                                   ->state_at_reference();
+  const cfddem::GasAtPoint g = prescribed_gas(dem);
   ASSERT_EQ(g.u[0], 200.0);
   const std::vector<double> v = dem.velocities();
   ASSERT_GT(v[0], 0.05);  // accelerated since the refresh at step 10: there is a change to misuse
@@ -1407,8 +1397,7 @@ TEST(DragStability, ReportedFromTwoOn) {
     const double K = 3.0 * kPi * mu * d, volume = kPi / 6.0 * d * d * d;
     const double density = dt * K / (number * volume);
     Dem dem(MPI_COMM_WORLD);
-    dem.cmds(preamble(3, 0.05, dt));
-    for (const auto& l : parcel(1, 0.0, 0.0, 0.0, 0.0, 0.0)) dem.cmd(l);
+    add_one_parcel_at_rest(dem, dt);
     dem.cmds({"set atom 1 density " + g17(density), "set atom 1 mass " + g17(density * volume),
               "fix gas all gas/field/prescribed u 10 0 0 p 1e5 T 300 mu " + g17(mu),
               "fix drag all gas/drag gas law stokes volume_fraction off",
