@@ -50,6 +50,10 @@ long first_parcel_where(const LAMMPS_NS::Atom* atom, MPI_Comm world, int groupbi
 // A number in a message, "%.3g" (std::to_string's "%f" writes 1e300 with 301 digits).
 std::string message_number(double value);
 
+// Stops with "unknown keyword 'K' (this fix takes A, B, ...)": `accepted` lists the fix's keywords.
+void reject_unknown_keyword(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* keyword,
+                            const char* accepted);
+
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,
                     int count);

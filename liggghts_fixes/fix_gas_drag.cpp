@@ -33,10 +33,9 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
       continue;
     }
     const std::string key = arg[iarg];
-    if (key != "law" && key != "phi_cap" && key != "volume_fraction") {
-      const std::string msg = "unknown keyword '" + key + "'";
-      error->fix_error(FLERR, this, msg.c_str());
-    }
+    if (key != "law" && key != "phi_cap" && key != "volume_fraction")
+      reject_unknown_keyword(error, this, arg[iarg],
+                             "law, phi_cap, volume_fraction, every and on_update");
     require_values(error, this, narg, arg, iarg, 1);
     const std::string value = arg[iarg + 1];
     if (key == "law") {

@@ -30,10 +30,7 @@ FixGasField::FixGasField(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     given.require_first(error, this, arg[iarg]);
     int used = parse_nz_keyword(narg, arg, iarg);
     if (used == 0) used = parse_sample_keyword(narg, arg, iarg);
-    if (used == 0) {
-      const std::string msg = std::string("unknown keyword '") + arg[iarg] + "'";
-      error->fix_error(FLERR, this, msg.c_str());
-    }
+    if (used == 0) reject_unknown_keyword(error, this, arg[iarg], "nz and sample");
     iarg += used;
   }
 }

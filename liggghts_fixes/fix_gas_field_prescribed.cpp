@@ -67,8 +67,9 @@ FixGasFieldPrescribed::FixGasFieldPrescribed(LAMMPS_NS::LAMMPS* instance, int na
     } else if (key == "R") {
       R = positive(1);
     } else {
-      const std::string msg = "unknown keyword '" + key + "'";
-      error->fix_error(FLERR, this, msg.c_str());
+      reject_unknown_keyword(error, this, arg[iarg],
+                             "u, p, T, grad_p, x_ref, rho, alpha_g, mu, kappa, sound_speed, cp, "
+                             "gamma, R and nz");
     }
     iarg += 2;
   }

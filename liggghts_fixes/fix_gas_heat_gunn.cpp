@@ -31,10 +31,8 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
     given.require_first(error, this, arg[iarg]);
     if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
-    if (key != "cp" && key != "T0" && key != "prandtl") {
-      const std::string msg = "unknown keyword '" + key + "'";
-      error->fix_error(FLERR, this, msg.c_str());
-    }
+    if (key != "cp" && key != "T0" && key != "prandtl")
+      reject_unknown_keyword(error, this, arg[iarg], "cp, T0, prandtl, every and on_update");
     require_values(error, this, narg, arg, iarg, 1);
     if (key == "cp") {
       cp_particle_ = parse_positive(error, this, key, arg[iarg + 1]);

@@ -37,6 +37,13 @@ example_test(curtain_2d_two_ranks ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 
              --allow-run-as-root --oversubscribe $<TARGET_FILE:liggghts_cfddem>
              -in ${EXAMPLES}/in.curtain_2d -var steps 300 -log none -echo none)
 
+# The fixes' pages against the fixes: every example line runs, and each style's keywords (from its
+# "unknown keyword" error) are the ones its Syntax section documents.
+add_test(NAME fixes.docs_match_the_fixes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_fix_docs.py
+                 $<TARGET_FILE:liggghts_cfddem> ${CFDDEM_ROOT}/docs)
+set_tests_properties(fixes.docs_match_the_fixes PROPERTIES LABELS fixes TIMEOUT 120)
+
 # Bad arguments: LIGGGHTS-style errors that name the fix and the argument.
 set(BAD_ARGS_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.bad_argument)
 # Arguments after `expected` go to liggghts_cfddem (e.g. -var units cgs).
@@ -57,7 +64,7 @@ bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
                   "Fix gas/drag \\(id drag\\): expects the ID of a gas/field/\\* fix defined before it as first argument, got 'nosuchfield'")
 # An unknown last keyword is unknown (it was reported as lacking a value).
 bad_argument_test(drag_unknown_last "fix drag all gas/drag gas bogus"
-                  "Fix gas/drag \\(id drag\\): unknown keyword 'bogus'")
+                  "Fix gas/drag \\(id drag\\): unknown keyword 'bogus' \\(this fix takes law, phi_cap, volume_fraction, every and on_update\\)")
 bad_argument_test(heat_unknown_last "fix heat all gas/heat/gunn gas cp 840 bogus"
                   "Fix gas/heat/gunn \\(id heat\\): unknown keyword 'bogus'")
 # The field ID left out: the error must say so, not blame the keyword after the first.
