@@ -326,7 +326,8 @@ std::vector<double> CaseFile::get_double_array(const std::string& key) const {
     if (auto value = element.value<double>())
       values.push_back(*value);
     else
-      fail(key, "expected an array of numbers, found a " + type_name(element));
+      fail(key, "expected an array of numbers, found an element of type " + type_name(element) +
+                    " (element " + std::to_string(values.size()) + ")");
   }
   return values;
 }

@@ -38,6 +38,11 @@ add_test(NAME driver_bad_inputs
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_bad_inputs.py
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
                  --workdir ${DRIVER_TEST_WORK}/bad_inputs ${BAD_INPUTS_OPTIONS})
+# docs/case_file.md against the reader: every key it lists is read, every key read by name is listed.
+add_test(NAME driver_case_file_doc
+         COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_case_file_doc.py
+                 --cfddem $<TARGET_FILE:cfddem> --root ${CMAKE_SOURCE_DIR}
+                 --workdir ${DRIVER_TEST_WORK}/case_file_doc)
 add_test(NAME driver_unphysical_run
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_unphysical_run.py
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
@@ -54,4 +59,5 @@ add_test(NAME driver_output_times
                  --workdir ${DRIVER_TEST_WORK}/output_times)
 set_tests_properties(driver_ranks_identical_shock_over_porous_box driver_ranks_identical_thermally_perfect
                      driver_ranks_identical_periodic driver_bad_inputs driver_unphysical_run
-                     driver_unphysical_run_2_ranks driver_output_times PROPERTIES TIMEOUT 300)
+                     driver_unphysical_run_2_ranks driver_output_times driver_case_file_doc
+                     PROPERTIES TIMEOUT 300)
