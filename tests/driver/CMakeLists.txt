@@ -43,6 +43,11 @@ add_test(NAME driver_case_file_doc
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_case_file_doc.py
                  --cfddem $<TARGET_FILE:cfddem> --root ${CMAKE_SOURCE_DIR}
                  --workdir ${DRIVER_TEST_WORK}/case_file_doc)
+# docs/outputs.md against a coupled run's files: the files, their CSV headers, summary.json's keys.
+add_test(NAME driver_outputs_doc
+         COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_outputs_doc.py
+                 --cfddem $<TARGET_FILE:cfddem> --root ${CMAKE_SOURCE_DIR}
+                 --workdir ${DRIVER_TEST_WORK}/outputs_doc)
 add_test(NAME driver_unphysical_run
          COMMAND ${VERIFICATION_PYTHON} ${DRIVER_TEST_SCRIPTS}/check_unphysical_run.py
                  --cfddem $<TARGET_FILE:cfddem> --mpiexec ${MPIEXEC_EXECUTABLE}
@@ -59,5 +64,5 @@ add_test(NAME driver_output_times
                  --workdir ${DRIVER_TEST_WORK}/output_times)
 set_tests_properties(driver_ranks_identical_shock_over_porous_box driver_ranks_identical_thermally_perfect
                      driver_ranks_identical_periodic driver_bad_inputs driver_unphysical_run
-                     driver_unphysical_run_2_ranks driver_output_times driver_case_file_doc
+                     driver_unphysical_run_2_ranks driver_output_times driver_case_file_doc driver_outputs_doc
                      PROPERTIES TIMEOUT 300)

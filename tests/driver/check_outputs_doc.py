@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""docs/outputs.md against the files a run writes.
+
+One coupled run that writes every documented file (the smallest coupled case with an impact
+time, a row history and LIGGGHTS dumps). Then:
+1. each file of the table exists, and the CSV headers the table gives (`a,b,c`, with NAME_*
+   expanded for each probe) are the files' own, in order; the XDMF names the fields given;
+2. the keys of summary.json (and of its wall_seconds_by_phase) are exactly the ones its section
+   documents, with `{a,b}` and `<side>` expanded: none undocumented, none documented and missing.
+
+usage: check_outputs_doc.py --cfddem EXE --root REPO --workdir DIR
+"""
+
+import argparse
+import glob
+import itertools
+import json
+import pathlib
+import re
+import subprocess
+import sys
+
+from cfddem_run import fresh_directory
+
+CASE = "cases/coupled_small/coupled_small.toml"
+SETTINGS = ["initial.impact_x=0.0", "output.row_history_y=0.01", "dem.dump_interval=1e-4"]
+SIDES = ("x_min", "x_max", "y_min", "y_max")
+# Backticked words of the summary section that are values or symbols of the text, not keys.
+NOT_KEYS = {"completed", "impact_x", "f_gp", "s_gp", "q_gp"}
+
+
+def expand(token):
+    """`gas_{mass,energy}_{start,end}` -> the four names; `<side>` -> the four sides."""
+    token = token.replace("<side>", "{" + ",".join(SIDES) + "}")
+    parts = re.split(r"\{([^}]*)\}", token)
+    choices = [[p] if k % 2 == 0 else p.split(",") for k, p in enumerate(parts)]
+    return {"".join(c) for c in itertools.product(*choices)}
+
+
+def documented_summary_keys(reference):
+    section = reference.split("## summary.json", 1)[1]
+    keys = set()
+    for token in re.findall(r"`([^`]+)`", section):
+        for name in re.split(r",\s*(?![^{]*\})", token):  # not the commas inside {}
+            keys.update(key for key in expand(name) if re.fullmatch(r"[a-z][a-z0-9_]*", key))
+    return keys - NOT_KEYS
+
+
+def file_rows(reference):
+    """{file name: its row's text} of the files table."""
+    rows = {}
+    for first, rest in re.findall(r"^\| (`[^|]+`) \| (.+) \|$", reference, re.M):
+        for name in re.findall(r"`([^`]+)`", first):
+            rows[name] = rest
+    return rows
+
+
+def header_of(row):
+    """The first backticked comma list of a row: the documented header."""
+    for token in re.findall(r"`([^`]+)`", row):
+        if "," in token and " " not in token:
+            return token.split(",")
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--cfddem", required=True)
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--workdir", required=True)
+    args = parser.parse_args()
+    root = pathlib.Path(args.root).resolve()
+    workdir = pathlib.Path(args.workdir).resolve()
+    fresh_directory(str(workdir))
+    out = workdir / "out"
+    command = [args.cfddem, str(root / CASE), "--out", str(out)]
+    for setting in SETTINGS:
+        command += ["--set", setting]
+    result = subprocess.run(command, cwd=workdir, capture_output=True, text=True, timeout=300)
+    if result.returncode != 0:
+        print(result.stdout[-2000:], result.stderr[-2000:])
+        print("FAIL: the run did not complete")
+        return 1
+    reference = (root / "docs" / "outputs.md").read_text()
+    failures = []
+
+    rows = file_rows(reference)
+    with open(root / CASE) as f:
+        probes = re.findall(r"^(\w+) = \[", f.read().split("[probes]", 1)[1], re.M)
+    for name, row in rows.items():
+        pattern = re.sub(r"N+", lambda m: "[0-9]" * len(m.group(0)), name)
+        found = sorted(glob.glob(str(out / pattern)))
+        if not found:
+            failures.append(f"documented file '{name}' was not written")
+            continue
+        header = header_of(row)
+        if header is None or not name.endswith(".csv") or name == "row_history.csv":
+            continue
+        if name == "probes.csv":
+            columns = [c for c in header if c != "t" and c.startswith("NAME_")]
+            header = ["t"] + [p + c[len("NAME"):] for p in probes for c in columns]
+        with open(found[0]) as f:
+            written = f.readline().strip().split(",")
+        if written != header:
+            failures.append(f"{name}: header {written}, documented {header}")
+    with open(out / "row_history.csv") as f:
+        x_line, t_line = f.readline().split(","), f.readline().split(",")
+    if x_line[0] != "x" or len(t_line) != len(x_line) or float(t_line[0]) != 0.0:
+        failures.append("row_history.csv: not 'x,<x_0>,...' then 't,<p_0>,...' (t = 0 first)")
+    fields = header_of(rows["fields.xdmf"])
+    xdmf = (out / "fields.xdmf").read_text()
+    named = set(re.findall(r'<Attribute Name="(\w+)"', xdmf))
+    if set(fields) != named:
+        failures.append(f"fields.xdmf names the fields {sorted(named)}, documented {fields}")
+
+    summary = json.loads((out / "summary.json").read_text())
+    written = set(summary) | set(summary["wall_seconds_by_phase"])
+    documented = documented_summary_keys(reference)
+    for key in sorted(written - documented):
+        failures.append(f"summary.json key '{key}' is not documented")
+    for key in sorted(documented - written):
+        failures.append(f"documented summary.json key '{key}' was not written")
+
+    for failure in failures:
+        print("FAIL:", failure)
+    print(f"{len(rows)} files and {len(documented)} summary keys checked; {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
