@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "cfd/gas_case.hpp"
 #include "cfd/output.hpp"
 #include "coupling/dem_coupling.hpp"
+#include "driver/code_version.hpp"
 #include "driver/run.hpp"
 #include "driver/run_settings.hpp"
 
@@ -26,7 +28,8 @@ constexpr int kExitUnphysical = 3;
 struct CommandLine {
   std::string case_path, out_dir;
   std::vector<std::string> overrides;
-  bool help = false;  // -h / --help: print the usage, run nothing
+  bool help = false;     // -h / --help: print the usage, run nothing
+  bool version = false;  // --version: print the code's version, run nothing
 };
 
 const char* kUsage =
@@ -34,6 +37,7 @@ const char* kUsage =
     "  --set key=value   override any case-file key, e.g. --set grid.nx=400\n"
     "  --out DIR         write the outputs to DIR (default: output.dir or results/CASE)\n"
     "  -h, --help        print this and exit\n"
+    "  --version         print the code's version (git describe at build time) and exit\n"
     "Every case-file key is in docs/case_file.md; exit 1: bad input, 3: the gas went unphysical.\n";
 
 CommandLine parse_command_line(int argc, char** argv) {
@@ -52,6 +56,8 @@ CommandLine parse_command_line(int argc, char** argv) {
       line.out_dir = argv[++k];
     else if (arg == "-h" || arg == "--help")
       line.help = true;
+    else if (arg == "--version")
+      line.version = true;
     else if (!arg.empty() && arg[0] == '-')
       throw cfd::CaseError("command line: unknown option '" + arg + "'\n" + kUsage);
     else if (line.case_path.empty())
@@ -60,7 +66,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       throw cfd::CaseError("command line: more than one case file ('" + line.case_path + "', '" +
                            arg + "')");
   }
-  if (line.case_path.empty() && !line.help)
+  if (line.case_path.empty() && !line.help && !line.version)
     throw cfd::CaseError(std::string("command line: no case file\n") + kUsage);
   return line;
 }
@@ -77,8 +83,9 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   try {
     const CommandLine line = parse_command_line(argc, argv);
-    if (line.help) {
-      if (rank == 0) std::cout << kUsage;
+    if (line.help || line.version) {
+      if (rank == 0)
+        std::cout << (line.help ? kUsage : std::string("cfddem ") + driver::kCodeVersion + "\n");
       MPI_Finalize();
       return 0;
     }
@@ -93,6 +100,9 @@ int main(int argc, char** argv) {
     if (rank == 0)
       for (const std::string& warning : settings.warnings)
         std::cerr << "cfddem: warning: " << warning << "\n";
+    settings.code_version = driver::kCodeVersion;
+    settings.case_file = std::filesystem::absolute(line.case_path).lexically_normal().string();
+    settings.overrides = line.overrides;
     coupling::DemSettings dem;
     const bool coupled = coupling::read_dem_settings(file, dem);
     if (coupled && !gas_case.porosity.empty())

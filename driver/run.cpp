@@ -421,6 +421,7 @@ class Run::Impl {
       JsonSummary summary;
       summary.add("status", status);
       summary.add_strings("warnings", all_warnings());
+      add_provenance(summary);
       summary.add("started_utc", started_utc_);
       summary.add("cfd_steps", solver_.steps());
       summary.add("t_end", solver_.time());
@@ -429,6 +430,13 @@ class Run::Impl {
       std::filesystem::rename(written, path("summary.json"));
     } catch (...) {  // the error itself is on stderr already
     }
+  }
+
+  // What the run was made from: the code's version, the case file and the --set assignments.
+  void add_provenance(JsonSummary& summary) const {
+    summary.add("code_version", settings_.code_version);
+    summary.add("case_file", settings_.case_file);
+    summary.add_strings("overrides", settings_.overrides);
   }
 
   // `status`: completed, unphysical: <message> or error: <message>.
@@ -535,6 +543,7 @@ class Run::Impl {
     JsonSummary summary;
     summary.add("status", status);
     summary.add_strings("warnings", all_warnings());
+    add_provenance(summary);
     summary.add("wall_seconds", wall_seconds_);
     summary.add("started_utc", started_utc_);
     if (load_at_start_ >= 0.0) summary.add("load_average_1min_at_start", load_at_start_);

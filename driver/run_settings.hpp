@@ -22,6 +22,10 @@ struct RunSettings {
   double row_history_interval = -1.0;  // ... every this many seconds (< 0: off; 0: every step)
   double t_impact = -1.0;              // from the case, < 0 if none
   std::vector<std::string> warnings;   // about these settings (printed by main)
+  // What the run was made from, for summary.json (set by main): the code's version (git describe
+  // at build time), the case file's absolute path and the --set assignments in their order.
+  std::string code_version, case_file;
+  std::vector<std::string> overrides;
 };
 
 /// An output `interval` (of `key`) that would write more than `max_files` files (snapshots,

@@ -6,7 +6,8 @@ time, a row history and LIGGGHTS dumps). Then:
 1. each file of the table exists, and the CSV headers the table gives (`a,b,c`, with NAME_*
    expanded for each probe) are the files' own, in order; the XDMF names the fields given;
 2. the keys of summary.json (and of its wall_seconds_by_phase) are exactly the ones its section
-   documents, with `{a,b}` and `<side>` expanded: none undocumented, none documented and missing.
+   documents, with `{a,b}` and `<side>` expanded: none undocumented, none documented and missing;
+3. code_version is what `cfddem --version` prints, case_file and overrides what the run was given.
 
 usage: check_outputs_doc.py --cfddem EXE --root REPO --workdir DIR
 """
@@ -26,7 +27,7 @@ CASE = "cases/coupled_small/coupled_small.toml"
 SETTINGS = ["initial.impact_x=0.0", "output.row_history_y=0.01", "dem.dump_interval=1e-4"]
 SIDES = ("x_min", "x_max", "y_min", "y_max")
 # Backticked words of the summary section that are values or symbols of the text, not keys.
-NOT_KEYS = {"completed", "impact_x", "f_gp", "s_gp", "q_gp"}
+NOT_KEYS = {"completed", "unknown", "impact_x", "f_gp", "s_gp", "q_gp"}
 
 
 def expand(token):
@@ -42,7 +43,9 @@ def documented_summary_keys(reference):
     keys = set()
     for token in re.findall(r"`([^`]+)`", section):
         for name in re.split(r",\s*(?![^{]*\})", token):  # not the commas inside {}
-            keys.update(key for key in expand(name) if re.fullmatch(r"[a-z][a-z0-9_]*", key))
+            # (an example commit, such as a0c5a9a4e0f4, is no key)
+            keys.update(key for key in expand(name) if re.fullmatch(r"[a-z][a-z0-9_]*", key)
+                        and not re.fullmatch(r"[0-9a-f]{7,}", key))
     return keys - NOT_KEYS
 
 
@@ -120,6 +123,17 @@ def main():
         failures.append(f"summary.json key '{key}' is not documented")
     for key in sorted(documented - written):
         failures.append(f"documented summary.json key '{key}' was not written")
+
+    # What the run was made from (outputs.md): the version --version prints, the case, the --sets.
+    version = subprocess.run([args.cfddem, "--version"], capture_output=True, text=True).stdout
+    if not re.fullmatch(r"cfddem ([0-9a-f]{7,}(-dirty)?|unknown)\n", version):
+        failures.append(f"cfddem --version printed {version!r}")
+    elif summary.get("code_version") != version.split()[1]:
+        failures.append(f"code_version {summary.get('code_version')!r}, --version {version!r}")
+    if pathlib.Path(summary.get("case_file", "")).resolve() != root / CASE:
+        failures.append(f"case_file {summary.get('case_file')!r}, run with {root / CASE}")
+    if summary.get("overrides") != SETTINGS:
+        failures.append(f"overrides {summary.get('overrides')!r}, run with {SETTINGS}")
 
     for failure in failures:
         print("FAIL:", failure)
