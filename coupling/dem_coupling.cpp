@@ -21,6 +21,7 @@
 #include "irregular.h"
 #include "lammps.h"
 #include "modify.h"
+#include "universe.h"
 #include "update.h"
 // clang-format on
 
@@ -215,6 +216,8 @@ DemCoupling::~DemCoupling() {
 }
 
 double DemCoupling::dem_time_step() const { return lmp_->update->dt; }
+
+std::string DemCoupling::liggghts_version() const { return lmp_->universe->version; }
 
 CouplingTimers DemCoupling::timers() const {
   const double sampling = field_->seconds();

@@ -83,6 +83,8 @@ class DemCoupling {
   DemCoupling& operator=(const DemCoupling&) = delete;
 
   double dem_time_step() const;
+  // LIGGGHTS' own version string (e.g. "Version LIGGGHTS-PUBLIC 3.8.0, ..."), for the run record.
+  std::string liggghts_version() const;
   /// Sets LIGGGHTS up (`run 0`): forces of the initial state, with the gas state already set.
   void start();
   /// Stops (cfd::UnphysicalState, on every rank) if gas/drag found a parcel beyond the stability

@@ -491,6 +491,7 @@ class Run::Impl {
                                 const coupling::ExchangeTotals& exchange,
                                 const coupling::ExchangeTotals& before_impact,
                                 const coupling::CouplingTimers& coupling_timers) const {
+    summary.add("liggghts_version", dem_->liggghts_version());
     summary.add("dem_steps", dem_->dem_steps());
     summary.add("dem_time_step", dem_->dem_time_step());
     summary.add("parcels_start", particles_start_.parcels);
