@@ -1,6 +1,7 @@
 #include "driver/summary.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -16,9 +17,47 @@ std::string json_number(double value) {
   return text;
 }
 
+// Length of the well-formed UTF-8 sequence at text[k] (Unicode 15, table 3-7), 0 if there is
+// none: JSON text is UTF-8, and a path or --set value may hold any bytes.
+size_t utf8_length(const std::string& text, size_t k) {
+  const auto byte = [&](size_t j) { return static_cast<unsigned char>(text[j]); };
+  const unsigned lead = byte(k);
+  if (lead < 0x80) return 1;
+  size_t length = 0;
+  unsigned low = 0x80, high = 0xBF;  // the range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;   // no overlong forms
+    if (lead == 0xED) high = 0x9F;  // no surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;  // nothing beyond U+10FFFF
+  } else {
+    return 0;
+  }
+  if (k + length > text.size() || byte(k + 1) < low || byte(k + 1) > high) return 0;
+  for (size_t j = k + 2; j < k + length; ++j)
+    if (byte(j) < 0x80 || byte(j) > 0xBF) return 0;
+  return length;
+}
+
 std::string json_string(const std::string& value) {
   std::string quoted = "\"";
-  for (const char ch : value) {
+  for (size_t k = 0; k < value.size(); ++k) {
+    const char ch = value[k];
+    if (static_cast<unsigned char>(ch) >= 0x80) {
+      const size_t length = utf8_length(value, k);
+      if (length == 0) {
+        quoted += "\\ufffd";  // a byte that is not UTF-8: the replacement character
+      } else {
+        quoted.append(value, k, length);
+        k += length - 1;
+      }
+      continue;
+    }
     switch (ch) {
       case '"':
         quoted += "\\\"";

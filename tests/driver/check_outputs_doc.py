@@ -7,7 +7,8 @@ time, a row history and LIGGGHTS dumps). Then:
    expanded for each probe) are the files' own, in order; the XDMF names the fields given;
 2. the keys of summary.json (and of its wall_seconds_by_phase) are exactly the ones its section
    documents, with `{a,b}` and `<side>` expanded: none undocumented, none documented and missing;
-3. code_version is what `cfddem --version` prints, case_file and overrides what the run was given.
+3. code_version is what `cfddem --version` prints, case_file and overrides what the run was given,
+   and summary.json stays UTF-8 when a --set value is not.
 
 usage: check_outputs_doc.py --cfddem EXE --root REPO --workdir DIR
 """
@@ -16,6 +17,7 @@ import argparse
 import glob
 import itertools
 import json
+import os
 import pathlib
 import re
 import subprocess
@@ -134,6 +136,19 @@ def main():
         failures.append(f"case_file {summary.get('case_file')!r}, run with {root / CASE}")
     if summary.get("overrides") != SETTINGS:
         failures.append(f"overrides {summary.get('overrides')!r}, run with {SETTINGS}")
+
+    # summary.json is JSON (UTF-8) also when an input is not UTF-8: a --set value with a stray
+    # byte (here an output.dir that --out overrides) was written raw, and json.load failed.
+    stray = os.fsdecode(b"output.dir=a\xffb\xe2\x82\xac")
+    odd = workdir / "odd"
+    subprocess.run([args.cfddem, str(root / "cases/riemann/sod.toml"), "--out", str(odd),
+                    "--set", stray], cwd=workdir, capture_output=True, timeout=60)
+    try:
+        overrides = json.loads((odd / "summary.json").read_bytes().decode("utf-8"))["overrides"]
+        if overrides != ["output.dir=a\ufffdb\u20ac"]:
+            failures.append(f"a --set that is not UTF-8 recorded as {overrides!r}")
+    except (OSError, ValueError) as error:
+        failures.append(f"summary.json of a run with a --set that is not UTF-8: {error}")
 
     for failure in failures:
         print("FAIL:", failure)
