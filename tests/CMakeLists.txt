@@ -36,6 +36,10 @@ add_test(NAME scripts.plot_shock_curtain COMMAND /usr/bin/python3 ${CMAKE_SOURCE
 add_test(NAME scripts.model_sensitivity COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_model_sensitivity.py)
 add_test(NAME scripts.plot_gas_run COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_plot_gas_run.py)
 # The folder layout is the architecture: no #include crosses it the wrong way.
+# docs/tutorial.md: its commands run as written and its quoted figures are the runs'.
+add_test(NAME scripts.tutorial COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_tutorial.py
+                                       ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(scripts.tutorial PROPERTIES TIMEOUT 300)
 add_test(NAME scripts.layering COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/check_layering.py ${LIGGGHTS_INCLUDE_DIR})
 
 # The reduced shock / particle-curtain scene and the physics it must show (a few seconds), and
