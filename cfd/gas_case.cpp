@@ -94,19 +94,20 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
   state.u = file.get_double(key + ".u", 0.0);
   state.v = file.get_double(key + ".v", 0.0);
   // A velocity beyond ~1e154 made rho (e + |u|^2 / 2) overflow, and one beyond ~1e102 the energy
-  // flux u (E + p): the run then stopped on a zero time step or a NaN, naming no key.
+  // flux u (E + p): the run then stopped on a zero time step or a NaN, naming no key. The error
+  // names the faster velocity (or the state, when its internal energy is the culprit).
   const double e =
       std::visit([&](const auto& g) { return g.internal_energy(state.p / (state.rho * R)); }, gas);
   const double E = state.rho * (e + 0.5 * (state.u * state.u + state.v * state.v));
-  const std::string fastest = !std::isfinite(state.rho * e)            ? key
+  const std::string culprit = !std::isfinite(state.rho * e)            ? key
                               : std::abs(state.u) >= std::abs(state.v) ? key + ".u"
                                                                        : key + ".v";
   if (!std::isfinite(E))
-    file.fail(fastest, "the state's energy rho (e + (u^2 + v^2) / 2), " + format_number(E) +
+    file.fail(culprit, "the state's energy rho (e + (u^2 + v^2) / 2), " + format_number(E) +
                            ", is not a finite number");
   const double energy_flux = std::max(std::abs(state.u), std::abs(state.v)) * (E + state.p);
   if (!std::isfinite(energy_flux))
-    file.fail(fastest, "the state's energy flux max(|u|, |v|) (E + p), " +
+    file.fail(culprit, "the state's energy flux max(|u|, |v|) (E + p), " +
                            format_number(energy_flux) + ", is not a finite number");
   return state;
 }
