@@ -1,6 +1,8 @@
 """How the driver checks start cfddem: in a fresh directory, on N ranks through mpiexec, with a
 time limit so that a hang fails the check instead of stalling ctest."""
+import argparse
 import os
+import pathlib
 import shutil
 import subprocess
 import sys
@@ -30,6 +32,19 @@ def run_to_success(command, seconds, label):
     if result.returncode != 0:
         sys.exit(f"FAIL: {label}: exit code {result.returncode}\n{result.stdout}\n{result.stderr}")
     return result
+
+
+def repository_check_arguments():
+    """--cfddem EXE --root REPO --workdir DIR, for the checks of the docs against cfddem: the
+    executable, the repository and an emptied work directory, as absolute paths."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--cfddem", required=True)
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--workdir", required=True)
+    args = parser.parse_args()
+    workdir = pathlib.Path(args.workdir).resolve()
+    fresh_directory(str(workdir))
+    return args.cfddem, pathlib.Path(args.root).resolve(), workdir
 
 
 def fresh_directory(path):

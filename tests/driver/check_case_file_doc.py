@@ -11,13 +11,12 @@
 usage: check_case_file_doc.py --cfddem EXE --root REPO --workdir DIR
 """
 
-import argparse
-import pathlib
 import re
 import subprocess
 import sys
 
-from cfddem_run import fresh_directory
+from cfddem_run import repository_check_arguments
+from verdict import verdict
 
 GAS_ONLY_CASE = "cases/riemann/sod.toml"
 COUPLED_CASE = "cases/coupled_small/coupled_small.toml"
@@ -76,14 +75,7 @@ def keys_read_by_name(root):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--cfddem", required=True)
-    parser.add_argument("--root", required=True)
-    parser.add_argument("--workdir", required=True)
-    args = parser.parse_args()
-    root = pathlib.Path(args.root).resolve()
-    workdir = pathlib.Path(args.workdir).resolve()
-    fresh_directory(str(workdir))
+    cfddem, root, workdir = repository_check_arguments()
     reference = (root / "docs" / "case_file.md").read_text()
     documented = documented_keys(reference)
     failures = []
@@ -92,7 +84,7 @@ def main():
 
     for key in sorted(documented):
         case = case_of(key)
-        command = [args.cfddem, str(root / case), "--out", str(workdir / "out"),
+        command = [cfddem, str(root / case), "--out", str(workdir / "out"),
                    "--set", f"{key}={WRONG_TYPE}"] + context(key)
         result = subprocess.run(command, cwd=workdir, capture_output=True, text=True,
                                 errors="replace", timeout=60)
@@ -105,10 +97,8 @@ def main():
         if key.rstrip(".") not in documented and f"`{key.rstrip('.')}" not in reference:
             failures.append(f"key '{key}' is read by the sources but not in docs/case_file.md")
 
-    for failure in failures:
-        print("FAIL:", failure)
-    print(f"{len(documented)} documented keys tried; {len(failures)} failures")
-    return 1 if failures else 0
+    print(f"{len(documented)} documented keys tried")
+    return verdict(failures)
 
 
 if __name__ == "__main__":

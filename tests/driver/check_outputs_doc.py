@@ -13,7 +13,6 @@ time, a row history and LIGGGHTS dumps). Then:
 usage: check_outputs_doc.py --cfddem EXE --root REPO --workdir DIR
 """
 
-import argparse
 import glob
 import itertools
 import json
@@ -23,7 +22,8 @@ import re
 import subprocess
 import sys
 
-from cfddem_run import fresh_directory
+from cfddem_run import repository_check_arguments
+from verdict import verdict
 
 CASE = "cases/coupled_small/coupled_small.toml"
 SETTINGS = ["initial.impact_x=0.0", "output.row_history_y=0.01", "dem.dump_interval=1e-4"]
@@ -69,16 +69,9 @@ def header_of(row):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--cfddem", required=True)
-    parser.add_argument("--root", required=True)
-    parser.add_argument("--workdir", required=True)
-    args = parser.parse_args()
-    root = pathlib.Path(args.root).resolve()
-    workdir = pathlib.Path(args.workdir).resolve()
-    fresh_directory(str(workdir))
+    cfddem, root, workdir = repository_check_arguments()
     out = workdir / "out"
-    command = [args.cfddem, str(root / CASE), "--out", str(out)]
+    command = [cfddem, str(root / CASE), "--out", str(out)]
     for setting in SETTINGS:
         command += ["--set", setting]
     result = subprocess.run(command, cwd=workdir, capture_output=True, text=True, timeout=300)
@@ -127,7 +120,7 @@ def main():
         failures.append(f"documented summary.json key '{key}' was not written")
 
     # What the run was made from (outputs.md): the version --version prints, the case, the --sets.
-    version = subprocess.run([args.cfddem, "--version"], capture_output=True, text=True).stdout
+    version = subprocess.run([cfddem, "--version"], capture_output=True, text=True).stdout
     if not re.fullmatch(r"cfddem ([0-9a-f]{7,}(-dirty)?|unknown)\n", version):
         failures.append(f"cfddem --version printed {version!r}")
     elif summary.get("code_version") != version.split()[1]:
@@ -141,7 +134,7 @@ def main():
     # byte (here an output.dir that --out overrides) was written raw, and json.load failed.
     stray = os.fsdecode(b"output.dir=a\xffb\xe2\x82\xac")
     odd = workdir / "odd"
-    subprocess.run([args.cfddem, str(root / "cases/riemann/sod.toml"), "--out", str(odd),
+    subprocess.run([cfddem, str(root / "cases/riemann/sod.toml"), "--out", str(odd),
                     "--set", stray], cwd=workdir, capture_output=True, timeout=60)
     try:
         overrides = json.loads((odd / "summary.json").read_bytes().decode("utf-8"))["overrides"]
@@ -150,10 +143,8 @@ def main():
     except (OSError, ValueError) as error:
         failures.append(f"summary.json of a run with a --set that is not UTF-8: {error}")
 
-    for failure in failures:
-        print("FAIL:", failure)
-    print(f"{len(rows)} files and {len(documented)} summary keys checked; {len(failures)} failures")
-    return 1 if failures else 0
+    print(f"{len(rows)} files and {len(documented)} summary keys checked")
+    return verdict(failures)
 
 
 if __name__ == "__main__":

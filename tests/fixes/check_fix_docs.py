@@ -18,27 +18,11 @@ import subprocess
 import sys
 import tempfile
 
-PREAMBLE = """units si
-atom_style granular
-atom_modify map array
-boundary p p p
-newton off
-communicate single vel yes
-region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
-create_box 1 box
-neighbor 0.0002 bin
-fix m1 all property/global kn peratomtypepair 1 1.0e5
-fix m2 all property/global kt peratomtypepair 1 1.0e4
-fix m3 all property/global gamman_abs peratomtypepair 1 4.34e-2
-fix m4 all property/global gammat_abs peratomtypepair 1 1.46e-2
-fix m5 all property/global coefficientFriction peratomtypepair 1 0.6
-pair_style gran model hooke/stiffness tangential history absolute_damping on
-pair_coeff * *
-timestep 1e-7
-create_atoms 1 single 0 0 0 units box
-set atom 1 diameter 0.0009 density 2460
-fix integr all nve/sphere
-"""
+# The one-parcel box of the bad-argument tests, up to its gas field.
+BAD_ARGUMENT_SCRIPT = pathlib.Path(__file__).resolve().parent / "inputs" / "in.bad_argument"
+PREAMBLE = (BAD_ARGUMENT_SCRIPT.read_text().split("\nfix             gas ")[0] +
+            "\nfix integr all nve/sphere\n")
+assert "${bad}" not in PREAMBLE, f"{BAD_ARGUMENT_SCRIPT}: no gas field line to stop at"
 DEFAULT_FIELD = "fix gas all gas/field/prescribed u 302.4 0 0 p 308900 T 419"
 
 # A style, and the arguments before its keywords, to provoke its "unknown keyword" error.
