@@ -85,6 +85,21 @@ TEST(LingDrag, SupersonicBlendRisesUpToMachOnePointSevenFive) {
   }
 }
 
+// Check values where the blends are most sensitive to their own coefficients: at M = 0.9 the three
+// ξ polynomials differ most (so the Lagrange nodes in ln Re matter), and just above M = 1 the
+// exp((1 - M)/0.01..) terms of η are still 10-20 % of f (they are < 1e-7 by M = 1.2, where the
+// check value above is). Re = 1e3 and 3e4 weight η's three nodes differently, so each of the
+// three terms shows. Values from a separate double-precision evaluation of Parmar et al.'s
+// fits (one that reproduces the check values above), to 8 significant digits: hence 1e-6, far
+// below the 1e-4 to 1e-3 by which a node moved by 0.1 or a decay constant off by 10 % shifts Φ.
+TEST(LingDrag, CheckValuesWhereTheBlendsBend) {
+  expect_relative(5.4955113, ling_drag_factor(1e2, 0.9), 1e-6);
+  expect_relative(244.97772, ling_drag_factor(1e4, 0.9), 1e-6);
+  expect_relative(37.612745, ling_drag_factor(1e3, 1.02), 1e-6);
+  expect_relative(999.9769, ling_drag_factor(3e4, 1.02), 1e-6);
+  expect_relative(6.3767597, ling_drag_factor(1e2, 1.05), 1e-6);
+}
+
 TEST(VolumeFraction, SanganiFormAndCap) {
   EXPECT_DOUBLE_EQ(volume_fraction_factor(0.0, 0.3), 1.0);
   expect_relative((1.0 + 0.4) / std::pow(0.8, 3), volume_fraction_factor(0.2, 0.3), 1e-14);
@@ -152,6 +167,22 @@ TEST(PrescribedField, UniformStateLinearPressure) {
   // Sutherland fits reproduce the air values of DESIGN.md at 300 K.
   EXPECT_NEAR(sutherland_viscosity_air(300.0), 1.846e-5, 0.01e-5);
   EXPECT_NEAR(sutherland_conductivity_air(300.0), 0.0263, 0.0005);
+}
+
+// The Sutherland forms of the prescribed field, written out here from their documented constants
+// (prescribed_gas_field.h): mu = 1.716e-5 (T/273.15)^1.5 (273.15 + 110.4)/(T + 110.4),
+// kappa = 0.0241 (T/273.15)^1.5 (273.15 + 194)/(T + 194). The 300 K check above is almost blind to
+// S (S off by 10 % moves mu(300 K) by 0.2 %, inside its 0.5 % band); away from T0 it is not
+// (1.8 % at 1000 K), so they are compared over 200-2000 K to round-off (1e-13 relative: one pow,
+// a few multiplications).
+TEST(PrescribedField, SutherlandFormsOverTheirRange) {
+  for (const double T : {200.0, 273.15, 419.0, 1000.0, 2000.0}) {
+    const double ratio = std::pow(T / 273.15, 1.5);
+    expect_relative(1.716e-5 * ratio * (273.15 + 110.4) / (T + 110.4), sutherland_viscosity_air(T),
+                    1e-13);
+    expect_relative(0.0241 * ratio * (273.15 + 194.0) / (T + 194.0), sutherland_conductivity_air(T),
+                    1e-13);
+  }
 }
 
 // The fixes evaluate Φ and Nu from tables (tabulated_models.h); the exact models stay the
