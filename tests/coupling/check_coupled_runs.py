@@ -84,7 +84,8 @@ def pressure_gradient_momentum_exact(build, out):
     """A shock through the small curtain with alpha_g feedback off (alpha_g = 1): the gas gives
     up the pressure-gradient impulse too (with feedback, the alpha_g grad p term is its
     reaction), so gas + parcels + what entered through the sides close to round-off in x. It did
-    not: the imbalance was the whole pressure-gradient impulse."""
+    not: the imbalance was the whole pressure-gradient impulse. Its work likewise goes into the gas
+    energy source."""
     run(build, out, "dem.alpha_g_feedback=false", case=SMALL)
     s = summary(out)
     change = lambda key: s[key + "_end"] - s[key + "_start"]
@@ -97,6 +98,15 @@ def pressure_gradient_momentum_exact(build, out):
     check(pgrad > 0.1 * exchanged, f"pressure-gradient impulse {pgrad:.4e} N s/m")
     check(abs(residual) <= 1e-10 * exchanged,
           f"x-momentum residual {residual:.3e} N s/m of {exchanged:.4e} exchanged")
+    # The same for energy: without alpha_g there is no -p d(alpha_g)/dt to stand in for the
+    # pressure-gradient work, so the gas energy source must be minus heat + drag work + that work.
+    # Measured 1.3e-14 of the pressure-gradient work (round-off of the sums); a deposit without it
+    # misses all of it (2 % of the source).
+    work = s["exchange_pressure_gradient_work"]
+    energy = s["gas_source_energy"] + s["exchange_heat"] + s["exchange_drag_work"] + work
+    check(abs(work) > 0.0 and abs(energy) <= 1e-10 * abs(work),
+          f"gas energy source + heat + drag and pressure-gradient work {energy:.3e} J/m "
+          f"= {abs(energy) / abs(work):.1e} of the pressure-gradient work (bound 1e-10)")
 
 
 def drag_momentum_with_alpha(build, out):
