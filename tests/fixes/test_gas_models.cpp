@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "liggghts_fixes/models/drag_models.h"
@@ -17,6 +18,15 @@ namespace {
 
 void expect_relative(double expected, double actual, double tol) {
   EXPECT_NEAR(actual, expected, tol * std::fabs(expected)) << "expected " << expected;
+}
+
+// The vectorised block evaluations against one parcel at a time: the same arithmetic, but with
+// -march=native GCC may fuse a multiply-add in one loop and not the other (it did, at Re = 42,
+// M = 1, with a coefficient of the fits changed), so equal to 4 units in the last place.
+void expect_same_to_rounding(double one_by_one, double block) {
+  EXPECT_NEAR(block, one_by_one,
+              4.0 * std::numeric_limits<double>::epsilon() * std::fabs(one_by_one))
+      << "one by one " << one_by_one;
 }
 
 }  // namespace
@@ -242,8 +252,9 @@ TEST(TabulatedModels, ExactModelsFromTheTopOfTheTable) {
 }
 
 TEST(TabulatedModels, BlockEvaluationMatchesOneByOne) {
-  // The drag fix evaluates Φ a block at a time (a vectorised blend for M <= 1): same values as
-  // one parcel at a time, across the Mach ranges, the range ends and outside the table.
+  // The drag fix evaluates Φ a block at a time (a vectorised blend for M <= 1): the values of
+  // one parcel at a time, to rounding, across the Mach ranges, the range ends and outside the
+  // table.
   const TabulatedDragFactor& table = tabulated_drag_factor();
   std::vector<double> Re, M;
   for (double r : {0.0, 1e-4, 0.37, 3.0, 42.0, 850.0, 2.2e4, 2e6}) {
@@ -257,7 +268,7 @@ TEST(TabulatedModels, BlockEvaluationMatchesOneByOne) {
     std::vector<double> Phi(Re.size());
     table.evaluate(law, n, Re.data(), M.data(), Phi.data());
     for (int j = 0; j < n; ++j) {
-      EXPECT_EQ(Phi[j], table(law, Re[j], M[j])) << "Re " << Re[j] << " M " << M[j];
+      expect_same_to_rounding(table(law, Re[j], M[j]), Phi[j]);
     }
   }
 }
@@ -283,7 +294,7 @@ TEST(TabulatedModels, GunnNusseltMatchesExactModel) {
 
 TEST(TabulatedModels, NusseltBlockEvaluationMatchesOneByOne) {
   // The heat fix evaluates Nu a block at a time (look-ups, then a vectorised correlation): the
-  // same values as one parcel at a time, also at the range ends and outside the table.
+  // values of one parcel at a time, to rounding, also at the range ends and outside the table.
   const TabulatedGunnNusselt& table = tabulated_gunn_nusselt();
   std::vector<double> alpha, Re, cbrt_Pr;
   for (double r : {0.0, 1e-4, 9.8e-4, 0.37, 3.0, 42.0, 850.0, 2.2e4, 1.05e6, 2e6}) {
@@ -299,6 +310,6 @@ TEST(TabulatedModels, NusseltBlockEvaluationMatchesOneByOne) {
   std::vector<double> Nu(Re.size());
   table.evaluate(n, alpha.data(), Re.data(), cbrt_Pr.data(), Nu.data());
   for (int j = 0; j < n; ++j) {
-    EXPECT_EQ(Nu[j], table(alpha[j], Re[j], cbrt_Pr[j])) << "Re " << Re[j] << " alpha " << alpha[j];
+    expect_same_to_rounding(table(alpha[j], Re[j], cbrt_Pr[j]), Nu[j]);
   }
 }
