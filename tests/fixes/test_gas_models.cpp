@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "liggghts_fixes/models/drag_models.h"
@@ -29,15 +30,27 @@ void expect_same_to_rounding(double one_by_one, double block) {
       << "one by one " << one_by_one;
 }
 
+// Φ(Re, M) = expected, to `tol` relative, for each {Re, M, expected}.
+struct DragCheckValue {
+  double Re, M, expected;
+};
+void expect_drag_check_values(const std::vector<DragCheckValue>& values, double tol) {
+  for (const DragCheckValue& v : values) {
+    SCOPED_TRACE("Re " + std::to_string(v.Re) + " M " + std::to_string(v.M));
+    expect_relative(v.expected, ling_drag_factor(v.Re, v.M), tol);
+  }
+}
+
 }  // namespace
 
 TEST(LingDrag, CheckValuesOfDesignNotes) {
-  expect_relative(4.5574, ling_drag_factor(100.0, 0.0), 1e-4);
-  expect_relative(20.523, ling_drag_factor(1000.0, 0.3), 1e-4);
-  expect_relative(651.39, ling_drag_factor(3e4, 0.74), 1e-4);
-  expect_relative(947.57, ling_drag_factor(3e4, 1.0), 1e-4);
-  expect_relative(1089.6, ling_drag_factor(3e4, 1.2), 1e-4);
-  expect_relative(1174.9, ling_drag_factor(3e4, 1.75), 1e-4);
+  expect_drag_check_values({{100.0, 0.0, 4.5574},
+                            {1000.0, 0.3, 20.523},
+                            {3e4, 0.74, 651.39},
+                            {3e4, 1.0, 947.57},
+                            {3e4, 1.2, 1089.6},
+                            {3e4, 1.75, 1174.9}},
+                           1e-4);
 }
 
 // The published fits are continuous only to the precision of their rounded coefficients
@@ -103,11 +116,12 @@ TEST(LingDrag, SupersonicBlendRisesUpToMachOnePointSevenFive) {
 // fits (one that reproduces the check values above), to 8 significant digits: hence 1e-6, far
 // below the 1e-4 to 1e-3 by which a node moved by 0.1 or a decay constant off by 10 % shifts Φ.
 TEST(LingDrag, CheckValuesWhereTheBlendsBend) {
-  expect_relative(5.4955113, ling_drag_factor(1e2, 0.9), 1e-6);
-  expect_relative(244.97772, ling_drag_factor(1e4, 0.9), 1e-6);
-  expect_relative(37.612745, ling_drag_factor(1e3, 1.02), 1e-6);
-  expect_relative(999.9769, ling_drag_factor(3e4, 1.02), 1e-6);
-  expect_relative(6.3767597, ling_drag_factor(1e2, 1.05), 1e-6);
+  expect_drag_check_values({{1e2, 0.9, 5.4955113},
+                            {1e4, 0.9, 244.97772},
+                            {1e3, 1.02, 37.612745},
+                            {3e4, 1.02, 999.9769},
+                            {1e2, 1.05, 6.3767597}},
+                           1e-6);
 }
 
 TEST(VolumeFraction, SanganiFormAndCap) {
