@@ -93,7 +93,7 @@ std::string message_number(double value) {
 }
 
 void reject_unknown_keyword(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* keyword,
-                            const char* accepted) {
+                            const std::string& accepted) {
   const std::string msg =
       std::string("unknown keyword '") + keyword + "' (this fix takes " + accepted + ")";
   error->fix_error(FLERR, fix, msg.c_str());

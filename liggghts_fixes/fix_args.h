@@ -52,7 +52,7 @@ std::string message_number(double value);
 
 // Stops with "unknown keyword 'K' (this fix takes A, B, ...)": `accepted` lists the fix's keywords.
 void reject_unknown_keyword(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* keyword,
-                            const char* accepted);
+                            const std::string& accepted);
 
 // Requires that `count` values follow the keyword arg[iarg]; stops otherwise.
 void require_values(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, int narg, char** arg, int iarg,

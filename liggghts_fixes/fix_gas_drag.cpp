@@ -34,8 +34,7 @@ FixGasDrag::FixGasDrag(LAMMPS_NS::LAMMPS* instance, int narg, char** arg)
     }
     const std::string key = arg[iarg];
     if (key != "law" && key != "phi_cap" && key != "volume_fraction")
-      reject_unknown_keyword(error, this, arg[iarg],
-                             "law, phi_cap, volume_fraction, every and on_update");
+      reject_unknown_keyword(arg[iarg], "law, phi_cap, volume_fraction");
     require_values(error, this, narg, arg, iarg, 1);
     const std::string value = arg[iarg + 1];
     if (key == "law") {

@@ -312,6 +312,11 @@ int FixGasExchange::parse_refresh_keyword(int narg, char** arg, int iarg) {
   return 2;
 }
 
+void FixGasExchange::reject_unknown_keyword(const char* keyword, const std::string& own) {
+  cfddem::reject_unknown_keyword(error, this, keyword,
+                                 (own.empty() ? "" : own + ", ") + "every and on_update");
+}
+
 bool FixGasExchange::refresh_scheduled() const {
   // Tied to the global step number and to updates every rank sees, so every rank refreshes on
   // the same steps.

@@ -95,6 +95,9 @@ class FixGasExchange : public LAMMPS_NS::Fix {
   // Parses `every N` or `on_update yes|no` at arg[iarg]; returns the arguments consumed (0: not
   // one of these keywords).
   int parse_refresh_keyword(int narg, char** arg, int iarg);
+  // Stops naming `keyword` and the keywords this fix takes: `own` (e.g. "law, phi_cap"; may be
+  // empty), then those of parse_refresh_keyword.
+  void reject_unknown_keyword(const char* keyword, const std::string& own);
   // True on the DEM steps where the gas is re-sampled and the coefficients (drag K, conductance G,
   // pressure-gradient force) are re-evaluated: every `every` steps (default: every step) and,
   // with `on_update yes`, at the first step after the gas field was updated. Decided at the start

@@ -32,7 +32,7 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
     if (parse_refresh_keyword(narg, arg, iarg)) continue;
     const std::string key = arg[iarg];
     if (key != "cp" && key != "T0" && key != "prandtl")
-      reject_unknown_keyword(error, this, arg[iarg], "cp, T0, prandtl, every and on_update");
+      reject_unknown_keyword(arg[iarg], "cp, T0, prandtl");
     require_values(error, this, narg, arg, iarg, 1);
     if (key == "cp") {
       cp_particle_ = parse_positive(error, this, key, arg[iarg + 1]);

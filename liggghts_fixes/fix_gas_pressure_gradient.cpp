@@ -19,7 +19,7 @@ FixGasPressureGradient::FixGasPressureGradient(LAMMPS_NS::LAMMPS* instance, int 
   for (int iarg = kFirstKeyword; iarg < narg;) {
     given.require_first(error, this, arg[iarg]);
     const int used = parse_refresh_keyword(narg, arg, iarg);
-    if (used == 0) reject_unknown_keyword(error, this, arg[iarg], "every and on_update");
+    if (used == 0) reject_unknown_keyword(arg[iarg], "");
     iarg += used;
   }
 }

@@ -197,7 +197,7 @@ TEST(PrescribedField, UniformStateLinearPressure) {
 // (prescribed_gas_field.h): mu = 1.716e-5 (T/273.15)^1.5 (273.15 + 110.4)/(T + 110.4),
 // kappa = 0.0241 (T/273.15)^1.5 (273.15 + 194)/(T + 194). The 300 K check above is almost blind to
 // S (S off by 10 % moves mu(300 K) by 0.2 %, inside its 0.5 % band); away from T0 it is not
-// (1.8 % at 1000 K), so they are compared over 200-2000 K to round-off (1e-13 relative: one pow,
+// (1.9 % at 1000 K), so they are compared over 200-2000 K to round-off (1e-13 relative: one pow,
 // a few multiplications).
 TEST(PrescribedField, SutherlandFormsOverTheirRange) {
   for (const double T : {200.0, 273.15, 419.0, 1000.0, 2000.0}) {
