@@ -179,15 +179,18 @@ TEST(ExactRiemann, LeftRarefactionFanIsSimpleWave) {
   EXPECT_NEAR(just_inside_tail.p, star.p, 1e-8);
 }
 
+// a and b are mirror images of each other (x -> -x): the same rho and p, opposite u.
+void expect_mirror_images(const PrimitiveState1D& a, const PrimitiveState1D& b, double tol) {
+  EXPECT_NEAR(a.rho, b.rho, tol);
+  EXPECT_NEAR(a.u, -b.u, tol);
+  EXPECT_NEAR(a.p, b.p, tol);
+}
+
 TEST(ExactRiemann, SymmetricDoubleRarefactionIsMirrorSymmetric) {
   const ExactRiemannSolver solver({1.0, -2.0, 0.4}, {1.0, 2.0, 0.4}, kGamma);
   EXPECT_EQ(solver.star_velocity(), 0.0);
   for (double xi = 0.05; xi < 3.0; xi += 0.1) {
-    const PrimitiveState1D right_side = solver.sample(xi);
-    const PrimitiveState1D left_side = solver.sample(-xi);
-    EXPECT_NEAR(left_side.rho, right_side.rho, 1e-14);
-    EXPECT_NEAR(left_side.u, -right_side.u, 1e-14);
-    EXPECT_NEAR(left_side.p, right_side.p, 1e-14);
+    expect_mirror_images(solver.sample(-xi), solver.sample(xi), 1e-14);
   }
 }
 
@@ -199,11 +202,7 @@ TEST(ExactRiemann, MirroredProblemGivesMirroredSolution) {
   EXPECT_NEAR(mirrored.star_pressure(), solver.star_pressure(), 1e-13);
   EXPECT_NEAR(mirrored.star_velocity(), -solver.star_velocity(), 1e-13);
   for (double xi = -4.0; xi < 4.0; xi += 0.0731) {
-    const PrimitiveState1D a = solver.sample(xi);
-    const PrimitiveState1D b = mirrored.sample(-xi);
-    EXPECT_NEAR(a.rho, b.rho, 1e-12);
-    EXPECT_NEAR(a.u, -b.u, 1e-12);
-    EXPECT_NEAR(a.p, b.p, 1e-12);
+    expect_mirror_images(solver.sample(xi), mirrored.sample(-xi), 1e-12);
   }
 }
 

@@ -70,6 +70,12 @@ void expect_flux_near(const Flux& actual, const Flux& expected, const Flux& scal
   EXPECT_NEAR(actual.energy, expected.energy, rel_tol * scale.energy);
 }
 
+// A flux evaluated by hand from O(1) states: every component to 1e-15 (a few units in the last
+// place).
+void expect_hand_flux(const Flux& actual, const Flux& by_hand) {
+  expect_flux_near(actual, by_hand, Flux{1.0, 1.0, 1.0, 1.0}, 1e-15);
+}
+
 struct Normal {
   double nx, ny;
 };
@@ -350,10 +356,7 @@ TEST(Flux, Slau2HandEvaluatedCompression) {
   // beta+(0.5) = 0.84375, beta-(0.5) = 0.15625, so the velocity term vanishes:
   // p~ = 0.75 + 0.5 * 0.6875 * 0.5 = 0.921875.
   const Flux F = cfd::slau2_flux(L, R, 1.0, 0.0);
-  EXPECT_DOUBLE_EQ(F.mass, 0.5625);
-  EXPECT_DOUBLE_EQ(F.mom_x, 0.5625 * 0.5 + 0.921875);
-  EXPECT_DOUBLE_EQ(F.mom_y, 0.0);
-  EXPECT_DOUBLE_EQ(F.energy, 0.5625 * 3.0);
+  expect_hand_flux(F, {0.5625, 0.5625 * 0.5 + 0.921875, 0.0, 0.5625 * 3.0});
 }
 
 TEST(Flux, Slau2HandEvaluatedExpansion) {
@@ -367,10 +370,7 @@ TEST(Flux, Slau2HandEvaluatedExpansion) {
   // p~ = 1 + sqrt(0.15625) (0.47265625 - 1) * 1 * 1.
   const double p_face = 1.0 - std::sqrt(0.15625) * 0.52734375;
   const Flux F = cfd::slau2_flux(L, R, 1.0, 0.0);
-  EXPECT_DOUBLE_EQ(F.mass, -0.109375);
-  EXPECT_DOUBLE_EQ(F.mom_x, -0.109375 * 0.25 + p_face);
-  EXPECT_DOUBLE_EQ(F.mom_y, 0.0);
-  EXPECT_DOUBLE_EQ(F.energy, -0.109375 * 2.0);
+  expect_hand_flux(F, {-0.109375, -0.109375 * 0.25 + p_face, 0.0, -0.109375 * 2.0});
 }
 
 TEST(Flux, Slau2HandEvaluatedUnequalSoundSpeeds) {
@@ -380,10 +380,7 @@ TEST(Flux, Slau2HandEvaluatedUnequalSoundSpeeds) {
   // chi = 0.25, |Vn_bar| = 1: mdot = (1 (1 + 1) + 3 (1 - 1) - (0.25/2)(1 - 2))/2 = 1.0625;
   // p~ = 1.5 + 0.5 (0.84375 - 0.15625)(2 - 1) = 1.84375.
   const Flux F = cfd::slau2_flux(L, R, 1.0, 0.0);
-  EXPECT_DOUBLE_EQ(F.mass, 1.0625);
-  EXPECT_DOUBLE_EQ(F.mom_x, 1.0625 * 1.0 + 1.84375);
-  EXPECT_DOUBLE_EQ(F.mom_y, 0.0);
-  EXPECT_DOUBLE_EQ(F.energy, 1.0625 * 3.0);
+  expect_hand_flux(F, {1.0625, 1.0625 * 1.0 + 1.84375, 0.0, 1.0625 * 3.0});
 }
 
 // The speed scale of SLAU2 is the whole velocity, sqrt((|V_L|^2 + |V_R|^2)/2) (Kitamura & Shima
@@ -396,20 +393,14 @@ TEST(Flux, Slau2HandEvaluatedWithTangentialVelocity) {
   const FaceState L{1.0, 0.3, 0.4, 1.0, 1.0, 3.0};
   const FaceState R{1.0, 0.3, 0.4, 0.5, 1.0, 2.0};
   const Flux F = cfd::slau2_flux(L, R, 1.0, 0.0);
-  EXPECT_NEAR(F.mass, 0.3625, 1e-15);
-  EXPECT_NEAR(F.mom_x, 0.3625 * 0.3 + 0.859125, 1e-15);
-  EXPECT_NEAR(F.mom_y, 0.3625 * 0.4, 1e-15);
-  EXPECT_NEAR(F.energy, 0.3625 * 3.0, 1e-15);
+  expect_hand_flux(F, {0.3625, 0.3625 * 0.3 + 0.859125, 0.3625 * 0.4, 0.3625 * 3.0});
   // Symmetric expansion at equal p: m_L = -0.3, m_R = 0.3, so mdot = 0, and
   // beta+(-0.3) = beta-(0.3) = 0.28175: p~ = 1 + 0.5 (0.5635 - 1) 1 1 = 0.78175 (the normal
   // speeds alone would give 1 - 0.3 * 0.4365 = 0.86905).
   const FaceState E_L{1.0, -0.3, 0.4, 1.0, 1.0, 3.0};
   const FaceState E_R{1.0, 0.3, -0.4, 1.0, 1.0, 3.0};
   const Flux G = cfd::slau2_flux(E_L, E_R, 1.0, 0.0);
-  EXPECT_NEAR(G.mass, 0.0, 1e-15);
-  EXPECT_NEAR(G.mom_x, 0.78175, 1e-15);
-  EXPECT_NEAR(G.mom_y, 0.0, 1e-15);
-  EXPECT_NEAR(G.energy, 0.0, 1e-15);
+  expect_hand_flux(G, {0.0, 0.78175, 0.0, 0.0});
 }
 
 // --- HLLC and Rusanov evaluated by hand -------------------------------------------------------
@@ -425,19 +416,13 @@ TEST(Flux, HllcHandEvaluated) {
   // E*_L: rho*E* = 0.8 (4 + 0.25 (0.25 + 1/(-1))) = 3.05. Flux of the star state:
   // (rho* S*, rho* S*^2 + p*, rho* S* v, S* (rho*E* + p*)) = (0.2, 0.8, 0.4, 0.95).
   const Flux F = cfd::hllc_flux(kHandLeft, kHandRight, 1.0, 0.0);
-  EXPECT_NEAR(F.mass, 0.2, 1e-15);
-  EXPECT_NEAR(F.mom_x, 0.8, 1e-15);
-  EXPECT_NEAR(F.mom_y, 0.4, 1e-15);
-  EXPECT_NEAR(F.energy, 0.95, 1e-15);
+  expect_hand_flux(F, {0.2, 0.8, 0.4, 0.95});
 }
 
 TEST(Flux, RusanovHandEvaluated) {
   // s_max = 1; central part (0, 0.75, 0, 0); U_R - U_L = (0, 0, -2, 2 - 4).
   const Flux F = cfd::rusanov_flux(kHandLeft, kHandRight, 1.0, 0.0);
-  EXPECT_DOUBLE_EQ(F.mass, 0.0);
-  EXPECT_DOUBLE_EQ(F.mom_x, 0.75);
-  EXPECT_DOUBLE_EQ(F.mom_y, 1.0);
-  EXPECT_DOUBLE_EQ(F.energy, 1.0);
+  expect_hand_flux(F, {0.0, 0.75, 1.0, 1.0});
 }
 
 }  // namespace
