@@ -64,11 +64,28 @@ class StencilBuilder {
   StencilBuilder(const cfd::GasSolver& solver, Interpolation method,
                  PressureGradient grad_p = PressureGradient::interpolant)
       : solver_(solver), method_(method), grad_p_(grad_p) {}
-  /// Stencil of point (x, y); returns false if the point is outside this rank's reach (its slab
-  /// plus one ghost column) or outside the domain in y.
+  /// Stencil of point (x, y); returns false if the point is outside this rank's reach: its slab
+  /// plus one ghost column in x, the domain in y, plus a ghost row beyond a periodic y side.
   bool build(double x, double y, CellStencil& stencil) const;
+  /// Whether (x, y) lies outside the gas domain across a side that is not periodic. Across a
+  /// periodic side a parcel is still in the gas: LIGGGHTS wraps it back only at its next
+  /// re-neighbouring, and until then the ghosts there hold the wrapped cells and deposits into
+  /// them are folded across the side (GasSolver::fold_ghost_deposits). A one-row gas has no
+  /// y extent: y never puts a point outside it.
+  bool beyond_a_non_periodic_side(double x, double y) const;
+  /// (x, y) moved onto the gas domain across its non-periodic sides (a parcel that has just left
+  /// sees the gas at the side), and in y onto the row of a one-row gas; unchanged across periodic
+  /// sides.
+  std::array<double, 2> onto_the_domain(double x, double y) const;
 
  private:
+  bool periodic_x() const {
+    return solver_.config().boundary[cfd::kXMin].type == cfd::BoundaryType::periodic;
+  }
+  bool periodic_y() const {
+    return !solver_.grid().is_1d() &&
+           solver_.config().boundary[cfd::kYMin].type == cfd::BoundaryType::periodic;
+  }
   void set_central_gradient(CellStencil& s) const;
 
   const cfd::GasSolver& solver_;
@@ -84,10 +101,19 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
   // Position in local cell units: cell i spans [i, i + 1), its centre at i + 0.5.
   const double gx = (x - grid.x_min) / dx - slab.i_begin;
   const double gy = (y - grid.y_min) / dy;
-  if (!(gx >= -1.0 && gx <= slab.nx_local + 1.0 && gy >= 0.0 && gy <= grid.ny)) return false;
+  const double y_reach = periodic_y() ? 1.0 : 0.0;
+  if (!(gx >= -1.0 && gx <= slab.nx_local + 1.0 && gy >= -y_reach && gy <= grid.ny + y_reach))
+    return false;
 
   if (method_ == Interpolation::cell) {
-    const int i = static_cast<int>(std::floor(gx)), j = std::min(grid.ny - 1, static_cast<int>(gy));
+    // Cell i spans [i, i + 1); a point on a non-periodic edge of the domain belongs to the edge
+    // cell, not to the ghost beyond (a mirror image at a wall, the imposed state at an inflow).
+    int i = static_cast<int>(std::floor(gx)), j = static_cast<int>(std::floor(gy));
+    if (!periodic_x()) {
+      if (slab.i_begin == 0) i = std::max(i, 0);
+      if (slab.i_begin + slab.nx_local == grid.nx) i = std::min(i, slab.nx_local - 1);
+    }
+    if (!periodic_y()) j = std::clamp(j, 0, grid.ny - 1);
     s.count = 1;
     s.cell[0] = solver_.index(i, j);
     s.weight[0] = 1.0;
@@ -144,16 +170,31 @@ inline bool StencilBuilder::build(double x, double y, CellStencil& s) const {
   return true;
 }
 
+inline bool StencilBuilder::beyond_a_non_periodic_side(double x, double y) const {
+  const cfd::Grid& grid = solver_.grid();
+  return (!periodic_x() && (x < grid.x_min || x > grid.x_max)) ||
+         (!grid.is_1d() && !periodic_y() && (y < grid.y_min || y > grid.y_max));
+}
+
+inline std::array<double, 2> StencilBuilder::onto_the_domain(double x, double y) const {
+  const cfd::Grid& grid = solver_.grid();
+  return {periodic_x() ? x : std::clamp(x, grid.x_min, grid.x_max),
+          periodic_y() ? y : std::clamp(y, grid.y_min, grid.y_max)};
+}
+
 // Each stencil cell's central differences, through the ghosts next to it (the first ghost layer's
 // use the second), times its weight; in one row, d/dx only. A point up to a cell beyond the slab
-// (a parcel LIGGGHTS has not yet migrated) has stencil cells in the outer ghost column, which has
-// no neighbour outward: there the one-sided difference (exact for linear fields too).
+// (a parcel LIGGGHTS has not yet migrated) or beyond a periodic y side (one it has not yet
+// wrapped) has stencil cells in the outer ghost column or row, which has no neighbour outward:
+// there the one-sided difference (exact for linear fields too).
 inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
   const cfd::Grid& grid = solver_.grid();
   const double half_inv_dx = 0.5 / grid.dx(), half_inv_dy = 0.5 / grid.dy();
   const int row = solver_.row_stride();
-  // A cell's column within its row: 0 and row - 1 are the outermost ghost columns.
+  // A cell's column within its row: 0 and row - 1 are the outermost ghost columns; its row:
+  // 0 and rows - 1 the outermost ghost rows.
   const int first_column = 0, last_column = row - 1;
+  const int last_row = grid.ny + 2 * cfd::kGhostLayers - 1;
   int n = 0;
   auto add = [&](int cell, double d_dx, double d_dy) {
     s.gradient_cell[n] = cell;
@@ -170,8 +211,11 @@ inline void StencilBuilder::set_central_gradient(CellStencil& s) const {
     add(right, x_weight, 0.0);
     add(left, -x_weight, 0.0);
     if (!grid.is_1d()) {
-      add(c + row, 0.0, w * half_inv_dy);
-      add(c - row, 0.0, -w * half_inv_dy);
+      const int row_of_c = c / row;
+      const int up = row_of_c == last_row ? c : c + row, down = row_of_c == 0 ? c : c - row;
+      const double y_weight = (up - down == 2 * row ? half_inv_dy : 2.0 * half_inv_dy) * w;
+      add(up, 0.0, y_weight);
+      add(down, 0.0, -y_weight);
     }
   }
   s.gradient_count = n;

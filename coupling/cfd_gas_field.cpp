@@ -11,13 +11,11 @@ namespace coupling {
 
 void CfdGasField::sample(int n, const double* x, cfddem::GasAtPoint* out) const {
   const double t0 = MPI_Wtime();
-  const cfd::Grid& grid = solver_.grid();
   std::visit(
       [&](const auto& gas) {
         CellStencil stencil;
         for (int k = 0; k < n; ++k) {
-          const double px = std::clamp(x[3 * k], grid.x_min, grid.x_max);
-          const double py = std::clamp(x[3 * k + 1], grid.y_min, grid.y_max);
+          const auto [px, py] = stencils_.onto_the_domain(x[3 * k], x[3 * k + 1]);
           if (!stencils_.build(px, py, stencil)) {
             std::ostringstream message;
             message << "parcel at (" << x[3 * k] << ", " << x[3 * k + 1]

@@ -17,8 +17,10 @@ class CfdGasField : public cfddem::GasField {
   CfdGasField(const cfd::GasSolver& solver, Interpolation method, PressureGradient grad_p,
               const std::vector<double>& alpha_g)
       : solver_(solver), stencils_(solver, method, grad_p), alpha_g_(alpha_g) {}
-  /// Points outside the domain are clamped onto it (a parcel that has just left still sees the
-  /// gas at the edge); a point beyond this rank's slab and halo is an error: std::runtime_error on
+  /// Points outside the domain across a non-periodic side are moved onto it (a parcel that has
+  /// just left still sees the gas at the edge), those beyond a periodic side see the wrapped gas
+  /// (StencilBuilder::onto_the_domain); a point beyond this rank's slab and halo is an error:
+  /// std::runtime_error on
   /// one rank, a message and MPI_Abort on several (the others wait inside LIGGGHTS' step).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
   const StencilBuilder& stencils() const { return stencils_; }

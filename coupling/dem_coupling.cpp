@@ -396,11 +396,12 @@ void DemCoupling::check_decomposition() const {
 }
 
 bool DemCoupling::add_to_deposits(int i, double fx, double fy, double power) {
-  const cfd::Grid& grid = solver_.grid();
+  const StencilBuilder& stencils = field_->stencils();
   const double* x = lmp_->atom->x[i];
-  if (x[0] < grid.x_min || x[0] > grid.x_max || x[1] < grid.y_min || x[1] > grid.y_max) return true;
+  if (stencils.beyond_a_non_periodic_side(x[0], x[1])) return true;
+  const auto [px, py] = stencils.onto_the_domain(x[0], x[1]);  // where it sampled the gas
   CellStencil stencil;
-  if (!field_->stencils().build(x[0], x[1], stencil)) return false;
+  if (!stencils.build(px, py, stencil)) return false;
   deposits_.add(stencil,
                 field_fixes_[0]->nz(i) * cfddem::models::sphere_volume(lmp_->atom->radius[i]), fx,
                 fy, power);

@@ -125,7 +125,9 @@ class DemCoupling {
   // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).
   bool gas_feels_alpha_g() const { return settings_.two_way && settings_.alpha_g_feedback; }
   // Parcel i's volume and exchange (fx, fy, power: per unit time) into deposits_ with its
-  // stencil, unless it is outside the gas domain; false if it is beyond this rank's slab and halo.
+  // stencil, unless it is outside the gas domain across a non-periodic side (beyond a periodic
+  // one it is deposited where it is: the ghosts fold across); false if it is beyond this rank's
+  // slab and halo.
   bool add_to_deposits(int i, double fx, double fy, double power);
   void compute_alpha_g();
   void alpha_g_from_parcel_volume();

@@ -80,6 +80,25 @@ def drag_momentum_exact(build, out):
               f"{axis}: momentum change {end - start:.3e} vs exchanged {transferred:.3e}")
 
 
+def momentum_exact_across_periodic_sides(build, out):
+    """Parcels moving at (50, -40) m/s cross the periodic sides in x and y, on 1 and 2 ranks:
+    LIGGGHTS wraps them back only when it re-neighbours, so at the end of some sub-cycles parcels
+    stand up to half the skin beyond a side. They are deposited there, into the ghosts folded
+    across the side (they used to be left out, which broke the balance by 6.5e-4 of the
+    exchange), so gas + parcel momentum is still conserved to round-off."""
+    for ranks in (1, 2):
+        where = os.path.join(out, f"np{ranks}")
+        run(build, where, "dem.alpha_g_feedback=false", "initial.state.v=-30.0",
+            "dem.variables.vx0=50.0", "dem.variables.vy0=-40.0", ranks=ranks)
+        s = summary(where)
+        for axis in "xy":
+            start, end = momentum_balance(s, axis)
+            transferred = abs(s[f"exchange_drag_impulse_{axis}"])
+            check(abs(end - start) <= 1e-10 * transferred,
+                  f"{ranks} rank(s), {axis}: momentum change {end - start:.3e} vs exchanged "
+                  f"{transferred:.3e}")
+
+
 def pressure_gradient_momentum_exact(build, out):
     """A shock through the small curtain with alpha_g feedback off (alpha_g = 1): the gas gives
     up the pressure-gradient impulse too (with feedback, the alpha_g grad p term is its
@@ -575,7 +594,8 @@ def sample_on_update(build, out):
     ranks_dilute(build, os.path.join(out, "ranks"))
 
 
-CHECKS = {f.__name__: f for f in (drag_momentum_exact, pressure_gradient_momentum_exact,
+CHECKS = {f.__name__: f for f in (drag_momentum_exact, momentum_exact_across_periodic_sides,
+                                  pressure_gradient_momentum_exact,
                                   pressure_gradient_momentum_central, pressure_gradient_deposited,
                                   drag_momentum_with_alpha, heat_exact, energy_total,
                                   static_bed, dilute_cloud_ode, ranks_dilute, ranks_uneven_slabs, ranks_colliding,

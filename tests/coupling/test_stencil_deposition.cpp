@@ -158,6 +158,56 @@ TEST(CellStencil, GradientExactUpToACellBeyondTheSlab) {
   }
 }
 
+// Up to a cell beyond a periodic y side (a parcel LIGGGHTS has not yet wrapped), too: the central
+// form's outer ghost row takes the one-sided difference (there is no row beyond it).
+TEST(CellStencil, GradientExactUpToACellBeyondAPeriodicYSide) {
+  cfd::GasSolverConfig config = box_config(40, 20);
+  for (auto& bc : config.boundary) bc.type = cfd::BoundaryType::periodic;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  const cfd::Grid& g = solver.grid();
+  const auto [x_lo, x_hi] = slab_x_range(solver);
+  for (auto grad_p :
+       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
+    const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
+    for (double beyond : {0.1, 0.49, 0.51, 0.75, 0.99}) {
+      for (double y : {g.y_min - beyond * g.dy(), g.y_max + beyond * g.dy()}) {
+        const double x = x_lo + 0.37 * (x_hi - x_lo);
+        EXPECT_FALSE(builder.beyond_a_non_periodic_side(x, y));
+        coupling::CellStencil stencil;
+        ASSERT_TRUE(builder.build(x, y, stencil)) << "y = " << y;
+        EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0) << "y = " << y;
+        double dpdx, dpdy;
+        stencil.gradient(field.data(), dpdx, dpdy);
+        EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a)) << "y = " << y;
+        EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b)) << "y = " << y;
+      }
+    }
+    coupling::CellStencil stencil;
+    EXPECT_FALSE(builder.build(x_lo, g.y_max + 1.01 * g.dy(), stencil));
+  }
+}
+
+// Which points are outside the gas: beyond a wall or an outflow, not beyond a periodic side.
+TEST(CellStencil, OnlyNonPeriodicSidesBoundTheGas) {
+  cfd::GasSolverConfig config = box_config(40, 20);
+  config.boundary[cfd::kXMin].type = config.boundary[cfd::kXMax].type = cfd::BoundaryType::periodic;
+  config.boundary[cfd::kYMin].type = config.boundary[cfd::kYMax].type = cfd::BoundaryType::wall;
+  cfd::GasSolver solver(config, MPI_COMM_WORLD);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
+  const cfd::Grid& g = solver.grid();
+  const double dx = g.dx(), dy = g.dy(), y = 0.5 * (g.y_min + g.y_max);
+  EXPECT_FALSE(builder.beyond_a_non_periodic_side(g.x_max + 0.5 * dx, y));
+  EXPECT_FALSE(builder.beyond_a_non_periodic_side(g.x_min - 0.5 * dx, y));
+  EXPECT_TRUE(builder.beyond_a_non_periodic_side(g.x_min, g.y_max + 0.1 * dy));
+  EXPECT_TRUE(builder.beyond_a_non_periodic_side(g.x_min, g.y_min - 0.1 * dy));
+  EXPECT_FALSE(builder.beyond_a_non_periodic_side(g.x_max, g.y_max));
+  const auto [px, py] = builder.onto_the_domain(g.x_max + 0.5 * dx, g.y_max + 0.5 * dy);
+  EXPECT_EQ(px, g.x_max + 0.5 * dx);  // left for the periodic ghosts
+  EXPECT_EQ(py, g.y_max);             // onto the wall
+}
+
 // The central form is the stencil weights times each cell's central differences, whatever the
 // field: on a field that is not linear it differs from the interpolant's gradient.
 TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
@@ -192,6 +242,31 @@ TEST(CellStencil, CentralGradientIsTheWeightedCellDifferences) {
 
 TEST(CellStencil, CellInterpolationTakesTheContainingCell) {
   expect_cell_stencil_takes_the_containing_cell(cfd::GasSolver(box_config(40, 20), MPI_COMM_WORLD));
+}
+
+// A point on the domain's edge belongs to the edge cell at a wall (its ghost is the mirror image,
+// with u reversed), to the wrapped cell beyond a periodic side.
+TEST(CellStencil, CellInterpolationOnTheDomainEdge) {
+  for (auto sides : {cfd::BoundaryType::wall, cfd::BoundaryType::periodic}) {
+    cfd::GasSolverConfig config = box_config(40, 20);
+    for (auto& bc : config.boundary) bc.type = sides;
+    cfd::GasSolver solver(config, MPI_COMM_WORLD);
+    const coupling::StencilBuilder builder(solver, coupling::Interpolation::cell);
+    const cfd::Grid& g = solver.grid();
+    const cfd::Slab& slab = solver.slab();
+    const bool periodic = sides == cfd::BoundaryType::periodic;
+    const int beyond_x = periodic ? slab.nx_local : slab.nx_local - 1;
+    const int beyond_y = periodic ? g.ny : g.ny - 1;
+    coupling::CellStencil stencil;
+    const double y = g.y_centre(3);
+    if (slab.i_begin + slab.nx_local == g.nx) {  // this rank has the x_max side
+      ASSERT_TRUE(builder.build(g.x_max, y, stencil));
+      EXPECT_EQ(stencil.cell[0], solver.index(beyond_x, 3)) << "x = x_max";
+    }
+    const double x = g.x_centre(slab.i_begin);
+    ASSERT_TRUE(builder.build(x, g.y_max, stencil));
+    EXPECT_EQ(stencil.cell[0], solver.index(0, beyond_y)) << "y = y_max";
+  }
 }
 
 // What the parcels see (CfdGasField): rho, u, v, p, grad p and alpha_g interpolated from the
@@ -394,14 +469,17 @@ void check_deposition_is_adjoint(coupling::Interpolation method, cfd::BoundaryTy
   const cfd::Grid& g = solver.grid();
   double sums[2] = {0.0, 0.0};  // parcels: sum q f(x_p); cells: sum D_c f_c
   coupling::CellStencil stencil;
+  // Beyond a periodic side parcels not yet wrapped by LIGGGHTS: up to 0.9 of a cell.
+  const double beyond = sides == cfd::BoundaryType::periodic ? 0.9 : 0.0;
   for (int n = 0; n < 500; ++n) {
     // Every fifth parcel within half a cell of a side, where the stencils reach the ghosts.
     const bool edge = n % 5 == 0;
-    const double x = edge && n % 2 == 0 ? (n % 4 == 0 ? x_lo : x_hi - 1e-12)
-                                        : x_lo + (x_hi - x_lo) * unit(random);
-    const double y = edge && n % 2 == 1 ? (n % 3 == 0 ? 0.5 * g.dy() * unit(random)
-                                                      : 0.2 - 0.5 * g.dy() * unit(random))
-                                        : 0.2 * unit(random);
+    const double x = edge && n % 2 == 0
+                         ? (n % 4 == 0 ? x_lo - beyond * g.dx() * unit(random)
+                                       : x_hi - 1e-12 + beyond * g.dx() * unit(random))
+                         : x_lo + (x_hi - x_lo) * unit(random);
+    const double y_low = ((0.5 + beyond) * unit(random) - beyond) * g.dy();
+    const double y = edge && n % 2 == 1 ? (n % 3 == 0 ? y_low : 0.2 - y_low) : 0.2 * unit(random);
     const double q = unit(random) - 0.3;
     ASSERT_TRUE(builder.build(x, y, stencil));
     deposits.add(stencil, q, 0.0, 0.0, 0.0);
