@@ -17,14 +17,16 @@
 namespace cfddem {
 
 double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
-                    const char* text) {
+                    const char* text, const std::string& or_else) {
+  const std::string alternative = or_else.empty() ? "" : " or " + or_else;
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text, &end);
   // Decimal only: strtod also reads hexadecimal ("0x10" = 16), which no script means.
   const bool hexadecimal = std::strpbrk(text, "xX") != nullptr;
   if (end == text || *end != '\0' || hexadecimal) {
-    const std::string msg = "keyword '" + keyword + "' expects a number, got '" + text + "'";
+    const std::string msg =
+        "keyword '" + keyword + "' expects a number" + alternative + ", got '" + text + "'";
     error->fix_error(FLERR, fix, msg.c_str());
   }
   // strtod flags results beyond the range of a double, above and below (subnormals included).
@@ -45,12 +47,12 @@ void require_si_units(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const char* 
 }
 
 double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
-                      const char* text, bool allow_zero) {
-  const double value = parse_number(error, fix, keyword, text);
+                      const char* text, bool allow_zero, const std::string& or_else) {
+  const double value = parse_number(error, fix, keyword, text, or_else);
   if (value < 0.0 || (!allow_zero && value == 0.0)) {
     const std::string msg = "keyword '" + keyword + "' expects a " +
-                            (allow_zero ? "non-negative" : "positive") + " number, got '" + text +
-                            "'";
+                            (allow_zero ? "non-negative" : "positive") + " number" +
+                            (or_else.empty() ? "" : " or " + or_else) + ", got '" + text + "'";
     error->fix_error(FLERR, fix, msg.c_str());
   }
   return value;

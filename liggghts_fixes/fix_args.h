@@ -16,13 +16,14 @@ class Error;
 
 namespace cfddem {
 
-// Stops the run via error->fix_error (collective) unless `text` is a finite number.
+// Stops the run via error->fix_error (collective) unless `text` is a finite number. `or_else`
+// names what else the keyword takes (e.g. "'gas'"), for the message; the caller checks for it.
 double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
-                    const char* text);
+                    const char* text, const std::string& or_else = "");
 
 // As parse_number, and also requires value > 0 (or >= 0 with allow_zero).
 double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
-                      const char* text, bool allow_zero = false);
+                      const char* text, bool allow_zero = false, const std::string& or_else = "");
 
 // true for "yes", false for "no"; stops otherwise.
 bool parse_yes_no(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,

@@ -41,7 +41,7 @@ FixGasHeatGunn::FixGasHeatGunn(LAMMPS_NS::LAMMPS* instance, int narg, char** arg
     } else {  // prandtl
       prandtl_ = std::string(arg[iarg + 1]) == "gas"
                      ? -1.0
-                     : parse_positive(error, this, key, arg[iarg + 1]);
+                     : parse_positive(error, this, key, arg[iarg + 1], false, "'gas'");
     }
   }
   if (cp_particle_ <= 0.0) {

@@ -58,6 +58,9 @@ bad_argument_test(drag_law "fix drag all gas/drag gas law magic"
                   "Fix gas/drag \\(id drag\\): keyword 'law' expects ling")
 bad_argument_test(drag_cap "fix drag all gas/drag gas phi_cap abc"
                   "Fix gas/drag \\(id drag\\): keyword 'phi_cap' expects a number, got 'abc'")
+# `prandtl` takes a number or `gas`; a misspelt `gas` was said to want a number only.
+bad_argument_test(heat_prandtl_word "fix heat all gas/heat/gunn gas cp 840 prandtl gass"
+                  "Fix gas/heat/gunn \\(id heat\\): keyword 'prandtl' expects a number or 'gas', got 'gass'")
 bad_argument_test(heat_cp_hexadecimal "fix heat all gas/heat/gunn gas cp 0x10 T0 300"
                   "Fix gas/heat/gunn \\(id heat\\): keyword 'cp' expects a number, got '0x10'")
 bad_argument_test(drag_field "fix drag all gas/drag nosuchfield"
