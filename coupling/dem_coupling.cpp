@@ -238,7 +238,9 @@ void DemCoupling::find_fixes() {
     const auto take = [&](auto*& slot) {
       if (slot != nullptr)
         throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': more than one " +
-                                 style + " fix");
+                                 style + " fix (" + slot->id + ", " + id +
+                                 "): a coupled run deposits the exchange of one fix of each gas "
+                                 "style; give one fix the union of their groups");
       slot = dynamic_cast<std::remove_reference_t<decltype(slot)>>(fix);
     };
     if (style == "gas/drag") take(drag_);

@@ -428,6 +428,9 @@ def bad_inputs(build, out):
         (["dem.variables.dt=1e-30"], "more than 1e+06 times smaller than the gas step"),
         # Only the first field's n_z entered the gas.
         (["dem.variables.second_field=1"], "more than one gas/field/external fix"),
+        # Said only "more than one gas/drag fix": now which two, why, and what to do.
+        (["dem.variables.second_drag=1"], "more than one gas/drag fix (drag, drag2): a coupled "
+                                          "run deposits the exchange of one fix of each gas style"),
         # LIGGGHTS takes any -var: a misspelt name left the script's default in force.
         (["dem.variables.densty=10"], "key 'dem.variables.densty': the LIGGGHTS script"),
         (["dem.script=."], "cannot open LIGGGHTS script"),
