@@ -13,6 +13,11 @@ namespace cfd {
 
 namespace {
 
+// "an integer", "a float".
+std::string with_article(const std::string& noun) {
+  return (std::string("aeiou").find(noun.front()) != std::string::npos ? "an " : "a ") + noun;
+}
+
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::table:
@@ -135,8 +140,14 @@ void CaseFile::set_override(const std::string& assignment) {
       table->insert_or_assign(parts[k], toml::table{});
       child = table->get(parts[k]);
     }
-    if (!child->is_table())
-      throw CaseError("--set " + assignment + ": '" + parts[k] + "' is not a table");
+    if (!child->is_table()) {
+      const bool array_of_tables = child->is_array_of_tables();
+      throw CaseError(name_ + " (--set " + assignment + "): '" + parts[k] + "' is " +
+                      (array_of_tables ? "an array of tables ([[" + parts[k] +
+                                             "]]), whose entries --set cannot reach: edit them in "
+                                             "the file"
+                                       : with_article(type_name(*child)) + ", not a table"));
+    }
     table = child->as_table();
   }
   table->insert_or_assign(parts.back(), *parsed.get("v"));
@@ -187,6 +198,25 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
+
+std::string lower_case(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// The path of a key in `table` (prefix: its own path) that reads as `key` but for letter case.
+std::string same_but_for_case(const toml::table& table, const std::string& prefix,
+                              const std::string& key) {
+  for (const auto& [name, value] : table) {
+    const std::string own(name.str());
+    const std::string path = prefix.empty() ? own : prefix + "." + own;
+    if (lower_case(path) == lower_case(key)) return path;
+    if (const toml::table* inner = value.as_table();
+        inner != nullptr && lower_case(key).rfind(lower_case(path) + ".", 0) == 0)
+      if (std::string found = same_but_for_case(*inner, path, key); !found.empty()) return found;
+  }
+  return "";
+}
 }  // namespace
 
 const toml::node& CaseFile::require(const std::string& key) const {
@@ -206,6 +236,11 @@ const toml::node& CaseFile::require(const std::string& key) const {
         hint += (hint.empty() ? "; the file has '" : "', '") +
                 (table.empty() ? other : table + "." + other);
     }
+  if (hint.empty()) {  // [DEM] for [dem]: TOML keys are case-sensitive
+    const std::string other = same_but_for_case(root_, "", key);
+    if (!other.empty() && other != key)
+      fail(key, "missing (required); the file has '" + other + "': keys are case-sensitive");
+  }
   fail(key, "missing (required)" + (hint.empty() ? "" : hint + "': misspelt?"));
 }
 

@@ -207,6 +207,34 @@ NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const Ga
   try {
     return std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
   } catch (const std::exception& error) {
+    // Thermally perfect air's iteration fails where the post-shock T runs into the extrapolated
+    // cp(T) far beyond the fitted range: say so, and from which Mach number on (bisection on
+    // the shocks below, whose iterations converge).
+    if (const auto* air = std::get_if<ThermallyPerfectAir>(&gas)) {
+      constexpr double T_max = ThermallyPerfectAir::kMaxFittedTemperature;
+      const auto beyond_range = [&](double m) {
+        try {
+          return !(moving_normal_shock(*air, m, p1, T1).post.T <= T_max);
+        } catch (const std::exception&) {
+          return true;
+        }
+      };
+      if (beyond_range(mach)) {
+        double below = 1.0, above = mach;
+        while (above - below > 1e-3 * above) {
+          const double middle = 0.5 * (below + above);
+          (beyond_range(middle) ? above : below) = middle;
+        }
+        file.fail(mach_key,
+                  "no shock with this Mach number: behind it T would exceed thermally "
+                  "perfect air's range (up to " +
+                      format_number(T_max) +
+                      " K, where its NASA-7 polynomials were fitted), which it does "
+                      "from Mach " +
+                      format_number(std::round(100.0 * below) / 100.0) +
+                      " on for this ambient state");
+      }
+    }
     file.fail(mach_key, "no shock with this Mach number and ambient state for the gas model (" +
                             std::string(error.what()) + ")");
   }

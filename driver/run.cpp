@@ -197,6 +197,7 @@ class Run::Impl {
         }
       }
       wall_seconds_ = MPI_Wtime() - wall_start;
+      warn_if_ended_by_max_steps();
       write_outputs(false);
       print_progress(wall_seconds_);
     } catch (const cfd::UnphysicalState& error) {
@@ -297,11 +298,24 @@ class Run::Impl {
         solver_.time(), dt_cfl, settings_.t_end, steps, kMaxSteps));
   }
 
-  bool finished() const {
-    if (settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps) return true;
+  bool finished() const { return reached_max_steps() || reached_t_end(); }
+  bool reached_max_steps() const {
+    return settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps;
+  }
+  bool reached_t_end() const {
     // A coupled run moves in whole DEM steps: it is done when less than half of one is left.
     const double tolerance = dem_ ? 0.5 * dem_->dem_time_step() : 1e-14 * settings_.t_end;
     return settings_.t_end - solver_.time() <= tolerance;
+  }
+
+  // A run that time.max_steps ended before time.t_end is complete as asked, but its outputs end
+  // early: a warning says so (printed, and in summary.json's warnings).
+  void warn_if_ended_by_max_steps() {
+    if (reached_t_end()) return;
+    warnings_.push_back(cfd::format_text(
+        "time.max_steps = %ld ended the run at t = %.6e s, before time.t_end = %.6e s",
+        settings_.max_steps, solver_.time(), settings_.t_end));
+    if (solver_.rank() == 0) std::cerr << "cfddem: warning: " << warnings_.back() << "\n";
   }
 
   // The LIGGGHTS timestep must fit into the gas step the CFL condition allows.
@@ -321,7 +335,7 @@ class Run::Impl {
   void require_a_coupled_step() const {
     if (!dem_) return;
     require_dem_step_within(solver_.stable_time_step());
-    if (finished() && !(settings_.max_steps > 0 && solver_.steps() >= settings_.max_steps)) {
+    if (reached_t_end()) {
       throw std::runtime_error(
           cfd::format_text("time.t_end = %.6e s is within half a LIGGGHTS timestep (%.3e s) of the "
                            "start: the run would make no step",

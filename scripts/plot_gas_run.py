@@ -7,11 +7,16 @@ import csv
 import sys
 from pathlib import Path
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as missing:
+    sys.exit(f"plot_gas_run.py: needs numpy and matplotlib ({missing}): apt install python3-numpy "
+             "python3-matplotlib (scripts/setup.sh does), and run it with Debian's /usr/bin/python3 "
+             "if another python3 comes first on PATH")
 
 
 class RunError(Exception):

@@ -180,6 +180,12 @@ BAD_INPUTS = [
      [CASE, "--set", "initial={ type = \"shock\", mach = 14, x_shock = 0.5, "
                      "ambient = { p = 1.0e5, T = 300.0 } }"], 1,
      ["key 'initial.mach'", "post-shock T", "range 200-6000 K"]),
+    # Beyond Mach ~ 15 the iteration itself failed ("did not converge, last density ratio 3e14"):
+    # the post-shock T runs into the extrapolated cp there. It now says so, and from which Mach.
+    ("thermally perfect shock far beyond range", thermally_perfect,
+     [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=15",
+      "--set", "boundary.x_min.p_ambient=1.0e5", "--set", "boundary.x_min.T_ambient=300.0"], 1,
+     ["key 'boundary.x_min.mach'", "exceed thermally perfect air's range", "from Mach 11."]),
     ("porosity alpha_g > 1",
      append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 1.5\n"), [CASE], 1,
      ["key 'porosity[0].alpha_g'", "(0, 1]"]),
@@ -262,7 +268,15 @@ BAD_INPUTS = [
     ("--set of an unknown key", None, [CASE, "--set", "numerics.flux_name=hllc"], 1,
      ["unknown key 'numerics.flux_name'"]),
     ("--set into a non-table", None, [CASE, "--set", "grid.nx.cells=3"], 1,
-     ["--set grid.nx.cells=3", "'nx' is not a table"]),
+     ["case.toml (--set grid.nx.cells=3)", "'nx' is an integer, not a table"]),
+    # A table spelt [DEM] beside a [dem.variables]: "dem.script missing" did not say why.
+    ("a table in the wrong case", append("[DEM]\nscript = \"in.x\"\n[dem.variables]\na = 1\n"),
+     [CASE], 1, ["key 'dem.script': missing (required); the file has 'DEM.script': keys are "
+                 "case-sensitive"]),
+    # Said only "'porosity' is not a table", naming neither the file nor why.
+    ("--set into an array of tables", append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 0.5\n"),
+     [CASE, "--set", "porosity.alpha_g=0.6"], 1,
+     ["case.toml (--set porosity.alpha_g=0.6)", "'porosity' is an array of tables ([[porosity]])"]),
     # Used to be silently ignored (the key 'porosity[0]' became a new, unread table).
     ("--set into an array of tables",
      append("[[porosity]]\nx_min = 0.2\nx_max = 0.4\nalpha_g = 0.5\n"),
@@ -420,6 +434,11 @@ WARNED_INPUTS = [
          "type = \"shock\"\nmach = 2.0\nx_shock = 0.2\nimpact_x = 0.5\n"
          "ambient = { rho = 1.0, p = 1.0 }")(text)),
      [CASE], ["key 'output.field_times_after_impact': 1 of the times lie after the end"], []),
+    # A run cut short by time.max_steps read as completed, with no word that it ended early.
+    ("max_steps before t_end", replace("t_end = 0.01", "t_end = 1.0\nmax_steps = 3"), [CASE],
+     ["time.max_steps = 3 ended the run at t = ", "before time.t_end = 1.000000e+00 s"], []),
+    ("max_steps beyond t_end", replace("t_end = 0.01", "t_end = 0.01\nmax_steps = 100000"), [CASE],
+     [], ["warning"]),
 ]
 
 
