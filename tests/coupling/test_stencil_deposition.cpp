@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <variant>
@@ -133,60 +134,62 @@ TEST(CellStencil, OneRowInterpolationIsLinearInX) {
     expect_triangle_interpolation_exact(1, f, 3, 500, grad_p);
 }
 
+// Triangle interpolation of a linear field at the given points, both gradient forms: value and
+// gradient exact.
+void expect_linear_field_exact_at(const cfd::GasSolver& solver,
+                                  const std::vector<std::array<double, 2>>& points) {
+  const LinearField f;
+  const std::vector<double> field = linear_field_with_ghosts(solver, f);
+  for (auto grad_p :
+       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
+    const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
+    for (const auto& [x, y] : points) {
+      coupling::CellStencil stencil;
+      ASSERT_TRUE(builder.build(x, y, stencil)) << "at (" << x << ", " << y << ")";
+      EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0);
+      double dpdx, dpdy;
+      stencil.gradient(field.data(), dpdx, dpdy);
+      EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a)) << "at (" << x << ", " << y << ")";
+      EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b)) << "at (" << x << ", " << y << ")";
+    }
+  }
+}
+
+constexpr double kBeyond[] = {0.1, 0.49, 0.51, 0.75, 0.99};  // cells beyond an edge
+
 // Up to a cell beyond the slab edge (a parcel not yet migrated), both forms stay exact for a
 // linear field: the central form's outer ghost column takes the one-sided difference (it used to
 // read a cell of the next row there).
 TEST(CellStencil, GradientExactUpToACellBeyondTheSlab) {
   cfd::GasSolver solver(box_config(40, 20), MPI_COMM_WORLD);
-  const LinearField f;
-  const std::vector<double> field = linear_field_with_ghosts(solver, f);
   const cfd::Grid& g = solver.grid();
   const auto [x_lo, x_hi] = slab_x_range(solver);
-  for (auto grad_p :
-       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
-    const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
-    for (double beyond : {0.1, 0.49, 0.51, 0.75, 0.99}) {
-      for (double x : {x_lo - beyond * g.dx(), x_hi + beyond * g.dx()}) {
-        coupling::CellStencil stencil;
-        ASSERT_TRUE(builder.build(x, 0.1 + 0.3 * g.dy(), stencil));
-        double dpdx, dpdy;
-        stencil.gradient(field.data(), dpdx, dpdy);
-        EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a)) << "x = " << x;
-        EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b)) << "x = " << x;
-      }
-    }
-  }
+  std::vector<std::array<double, 2>> points;
+  for (double beyond : kBeyond)
+    for (double x : {x_lo - beyond * g.dx(), x_hi + beyond * g.dx()})
+      points.push_back({x, 0.1 + 0.3 * g.dy()});
+  expect_linear_field_exact_at(solver, points);
 }
 
 // Up to a cell beyond a periodic y side (a parcel LIGGGHTS has not yet wrapped), too: the central
-// form's outer ghost row takes the one-sided difference (there is no row beyond it).
+// form's outer ghost row takes the one-sided difference (there is no row beyond it). Further out
+// the point is beyond reach.
 TEST(CellStencil, GradientExactUpToACellBeyondAPeriodicYSide) {
   cfd::GasSolverConfig config = box_config(40, 20);
   for (auto& bc : config.boundary) bc.type = cfd::BoundaryType::periodic;
   cfd::GasSolver solver(config, MPI_COMM_WORLD);
-  const LinearField f;
-  const std::vector<double> field = linear_field_with_ghosts(solver, f);
   const cfd::Grid& g = solver.grid();
   const auto [x_lo, x_hi] = slab_x_range(solver);
-  for (auto grad_p :
-       {coupling::PressureGradient::interpolant, coupling::PressureGradient::central}) {
-    const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle, grad_p);
-    for (double beyond : {0.1, 0.49, 0.51, 0.75, 0.99}) {
-      for (double y : {g.y_min - beyond * g.dy(), g.y_max + beyond * g.dy()}) {
-        const double x = x_lo + 0.37 * (x_hi - x_lo);
-        EXPECT_FALSE(builder.beyond_a_non_periodic_side(x, y));
-        coupling::CellStencil stencil;
-        ASSERT_TRUE(builder.build(x, y, stencil)) << "y = " << y;
-        EXPECT_NEAR(stencil.value(field.data()), f(x, y), 1e-9 * f.p0) << "y = " << y;
-        double dpdx, dpdy;
-        stencil.gradient(field.data(), dpdx, dpdy);
-        EXPECT_NEAR(dpdx, f.a, 1e-7 * std::abs(f.a)) << "y = " << y;
-        EXPECT_NEAR(dpdy, f.b, 1e-7 * std::abs(f.b)) << "y = " << y;
-      }
-    }
-    coupling::CellStencil stencil;
-    EXPECT_FALSE(builder.build(x_lo, g.y_max + 1.01 * g.dy(), stencil));
-  }
+  const double x = x_lo + 0.37 * (x_hi - x_lo);
+  std::vector<std::array<double, 2>> points;
+  for (double beyond : kBeyond)
+    for (double y : {g.y_min - beyond * g.dy(), g.y_max + beyond * g.dy()})
+      points.push_back({x, y});
+  expect_linear_field_exact_at(solver, points);
+  const coupling::StencilBuilder builder(solver, coupling::Interpolation::triangle);
+  for (const auto& [px, py] : points) EXPECT_FALSE(builder.beyond_a_non_periodic_side(px, py));
+  coupling::CellStencil stencil;
+  EXPECT_FALSE(builder.build(x, g.y_max + 1.01 * g.dy(), stencil));
 }
 
 // Which points are outside the gas: beyond a wall or an outflow, not beyond a periodic side.
