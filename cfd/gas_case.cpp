@@ -343,6 +343,30 @@ bool has_centre_within(double lo, double hi, int n, double origin, double d, Cen
   return false;
 }
 
+// An initial shock is meant to be fed by its own post-shock state through the x_min side (the
+// paper's scene); an inflow there that differs (a Mach or ambient typed twice, differently)
+// starts a second wave at x_min. Legal, but said.
+void warn_if_inflow_is_not_the_shock(const CaseFile& file, const GasSolverConfig& config,
+                                     const std::function<GasPrimitive(double, double)>& initial,
+                                     std::vector<std::string>& warnings) {
+  const BoundaryCondition& inflow = config.boundary[kXMin];
+  if (file.get_string("initial.type", "uniform") != "shock" || inflow.type != BoundaryType::inflow)
+    return;
+  const GasPrimitive post = initial(config.grid.x_min, config.grid.y_min);
+  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
+  if (!differs(inflow.state.rho, post.rho) && !differs(inflow.state.u, post.u) &&
+      !differs(inflow.state.p, post.p) && inflow.state.v == post.v)
+    return;
+  warnings.push_back(
+      file.name() + ": key 'boundary.x_min': its inflow state (rho = " +
+      format_number(inflow.state.rho) + " kg/m^3, u = " + format_number(inflow.state.u) +
+      " m/s, p = " + format_number(inflow.state.p) +
+      " Pa) is not the initial shock's post-shock state (rho = " + format_number(post.rho) +
+      ", u = " + format_number(post.u) + ", p = " + format_number(post.p) +
+      "), so a second wave starts at x_min; for the shock alone give the boundary the same mach "
+      "and ambient state as [initial]");
+}
+
 }  // namespace
 
 GasCase read_gas_case(const CaseFile& file) {
@@ -366,6 +390,7 @@ GasCase read_gas_case(const CaseFile& file) {
       file.fail(std::string("boundary.") + side_name(2 * axis + 1) + ".type",
                 "periodic must be set on both opposite sides");
   gas_case.initial_state = read_initial_state(file, config.gas, config.grid, gas_case.t_impact);
+  warn_if_inflow_is_not_the_shock(file, config, gas_case.initial_state, gas_case.warnings);
   if (file.has("parallel.x_cuts")) config.x_cuts = file.get_double_array("parallel.x_cuts");
   for (size_t k = 0; k < config.x_cuts.size(); ++k)
     if (!(config.x_cuts[k] > config.grid.x_min && config.x_cuts[k] < config.grid.x_max) ||

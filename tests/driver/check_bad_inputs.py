@@ -405,6 +405,20 @@ BAD_INPUTS = [
 ]
 
 
+def mach_2_shock_fed_by_shock_inflow(inflow_mach):
+    """The base case with a Mach 2 shock from x = 0.2 into (rho, p) = (1, 1) instead of Sod's
+    states, and x_min a shock_inflow of Mach inflow_mach into the same ambient (T = p/(rho R) = 1)."""
+    def edit(text):
+        text = replace("[boundary.x_min]\ntype = \"outflow\"",
+                       f"[boundary.x_min]\ntype = \"shock_inflow\"\nmach = {inflow_mach}\n"
+                       "p_ambient = 1.0\nT_ambient = 1.0")(text)
+        return replace("type = \"riemann\"\nx_split = 0.5\nleft = { rho = 1.0, p = 1.0 }\n"
+                       "right = { rho = 0.125, p = 0.1 }",
+                       "type = \"shock\"\nmach = 2.0\nx_shock = 0.2\n"
+                       "ambient = { rho = 1.0, p = 1.0 }")(text)
+    return edit
+
+
 # Inputs that run (exit 0) but must warn, or must not: (name, edit, arguments, substrings that
 # must be in the output, substrings that must not).
 WARNED_INPUTS = [
@@ -434,6 +448,12 @@ WARNED_INPUTS = [
          "type = \"shock\"\nmach = 2.0\nx_shock = 0.2\nimpact_x = 0.5\n"
          "ambient = { rho = 1.0, p = 1.0 }")(text)),
      [CASE], ["key 'output.field_times_after_impact': 1 of the times lie after the end"], []),
+    # An initial shock fed through x_min by another shock's post-shock state (a Mach typed twice,
+    # differently) started a second wave there without a word; fed by its own, no warning.
+    ("shock inflow unlike the initial shock", mach_2_shock_fed_by_shock_inflow(2.5), [CASE],
+     ["key 'boundary.x_min': its inflow state", "is not the initial shock's post-shock state"], []),
+    ("shock inflow of the initial shock", mach_2_shock_fed_by_shock_inflow(2.0), [CASE], [],
+     ["warning"]),
     # A run cut short by time.max_steps read as completed, with no word that it ended early.
     ("max_steps before t_end", replace("t_end = 0.01", "t_end = 1.0\nmax_steps = 3"), [CASE],
      ["time.max_steps = 3 ended the run at t = ", "before time.t_end = 1.000000e+00 s"], []),
