@@ -209,7 +209,7 @@ std::string same_but_for_case(const toml::table& table, const std::string& prefi
                               const std::string& key) {
   for (const auto& [name, value] : table) {
     const std::string own(name.str());
-    const std::string path = prefix.empty() ? own : prefix + "." + own;
+    std::string path = prefix.empty() ? own : prefix + "." + own;
     if (lower_case(path) == lower_case(key)) return path;
     if (const toml::table* inner = value.as_table();
         inner != nullptr && lower_case(key).rfind(lower_case(path) + ".", 0) == 0)
