@@ -46,11 +46,13 @@ def main(results):
     line = read_csv(results / "final_centerline.csv",
                     " (a run that stopped early writes no final centre line)")
     names = sorted({key[: -len("_p")] for key in probes if key.endswith("_p")})
+    # SI units, as the files have them (the axes' own exponent labels scale them): a fixed kPa
+    # read "0.0003 kPa" for Sod's p of order 1.
     fig, ax = plt.subplots(figsize=(7, 4))
     for name in names:
-        ax.plot(probes["t"] * 1e3, probes[name + "_p"] / 1e3, label=name)
-    ax.set_xlabel("t [ms]")
-    ax.set_ylabel("p [kPa]")
+        ax.plot(probes["t"], probes[name + "_p"], label=name)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("p [Pa]")
     ax.set_title("Probe pressures")
     ax.legend()
     ax.grid(alpha=0.3)
