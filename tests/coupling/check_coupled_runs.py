@@ -85,7 +85,8 @@ def momentum_exact_across_periodic_sides(build, out):
     LIGGGHTS wraps them back only when it re-neighbours, so at the end of some sub-cycles parcels
     stand up to half the skin beyond a side. They are deposited there, into the ghosts folded
     across the side (they used to be left out, which broke the balance by 6.5e-4 of the
-    exchange), so gas + parcel momentum is still conserved to round-off."""
+    exchange), so gas + parcel momentum is still conserved to round-off. With alpha_g feedback
+    (the parcels' alpha_g in the gas, from the same deposits), 1 and 2 ranks agree."""
     for ranks in (1, 2):
         where = os.path.join(out, f"np{ranks}")
         run(build, where, "dem.alpha_g_feedback=false", "initial.state.v=-30.0",
@@ -97,6 +98,8 @@ def momentum_exact_across_periodic_sides(build, out):
             check(abs(end - start) <= 1e-10 * transferred,
                   f"{ranks} rank(s), {axis}: momentum change {end - start:.3e} vs exchanged "
                   f"{transferred:.3e}")
+    compare_ranks(build, os.path.join(out, "feedback"),
+                  ["initial.state.v=-20.0", "dem.variables.vx0=50.0", "dem.variables.vy0=-40.0"], 1e-11)
 
 
 def pressure_gradient_momentum_exact(build, out):
