@@ -85,6 +85,17 @@ FixGasExchange::~FixGasExchange() {
 int FixGasExchange::setmask() { return POST_FORCE; }
 
 void FixGasExchange::post_run() {
+  // LIGGGHTS calls post_run for every fix, but post_force only for those in the list its last
+  // set-up made: after a fix was added or removed (`unfix`) a `run ... pre no` calls a stale list
+  // (shifted indices), and the gas forces and heat silently stopped. Every step of a run in which
+  // the fixes act ends in count_step(), on every rank.
+  if (update->nsteps > 0 && last_step_ != update->ntimestep) {
+    const std::string msg =
+        "did not act during the run that just ended (LIGGGHTS never called it): a fix was "
+        "defined or removed since the last set-up and the run had 'pre no'; run with 'pre yes' "
+        "after changing fixes";
+    error->fix_error(FLERR, this, msg.c_str());
+  }
   // The sizes the next run's set-up compares with (`set ... diameter/mass` between runs).
   for (int i = 0; i < atom->nlocal; ++i) {
     double* sizes = refresh_state_[i] + n_state_ - kSizeColumns;
@@ -99,6 +110,9 @@ bool FixGasExchange::same_size_as_at_the_last_run(int i) const {
 }
 
 void FixGasExchange::init() {
+  // rRESPA calls post_force_respa, which these fixes do not have: they would act on nothing.
+  if (std::strstr(update->integrate_style, "respa") != nullptr)
+    error->fix_error(FLERR, this, "does not work with run_style respa (use verlet)");
   field_ = FixGasField::find(lmp, field_id_.c_str());
   if (!field_) {
     const std::string msg = "gas field fix '" + field_id_ +
@@ -476,6 +490,18 @@ double FixGasExchange::compute_vector(int k) {
       std::copy(sum, sum + m, local.begin() + first);
     }
     MPI_Allreduce(local.data(), global_sums_.data(), ncols, MPI_DOUBLE, MPI_SUM, world);
+    // Each factor finite but their product not (n_z = 1e308, T0 = 1e308): thermo would print inf
+    // and the run end with exit 0. The sums are the same on every rank, so all stop together.
+    for (int c = 0; c < ncols; ++c)
+      if (!std::isfinite(global_sums_[c])) {
+        const std::string msg = "its exchange sum " + exchange_names_[c] + " (f_" +
+                                std::string(id) + "[" + std::to_string(c + 1) +
+                                "]) is not a finite number at step " +
+                                std::to_string(update->ntimestep) +
+                                ": n_z (of the gas field fix) or the parcels' or gas state is "
+                                "too large for a double";
+        error->fix_error(FLERR, this, msg.c_str());
+      }
     global_sums_count_ = steps_accumulated_;
     global_sums_step_ = update->ntimestep;
     global_sums_natoms_ = atom->natoms;

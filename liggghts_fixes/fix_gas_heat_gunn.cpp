@@ -133,11 +133,15 @@ void FixGasHeatGunn::update_decay() {
 }
 
 void FixGasHeatGunn::begin_step() {
-  // Temp redefined since init() (`run ... pre no`): temp_fix_ may point to the deleted fix.
+  // Temp redefined since init() (`run ... pre no`): temp_fix_ may point to the deleted fix. The
+  // index also moves when a fix before it was removed.
   if (temp_index_ >= modify->nfix || modify->fix[temp_index_] != temp_fix_)
     error->fix_error(FLERR, this,
-                     "the per-atom property Temp was redefined after the set-up of this run: a "
-                     "'run' with 'pre no' must not follow it");
+                     "the per-atom property Temp was redefined, or a fix before it defined or "
+                     "removed, after the set-up of this run: a 'run' with 'pre no' must not "
+                     "follow that");
+  // A run with `pre no` has no set-up to check Temp (`set ... property/atom Temp` between runs).
+  if (update->ntimestep == update->firststep + 1) check_temperatures();
   if (update->dt != dt_) update_decay();  // setup() covers runs; fix dt/reset changes dt mid-run
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }

@@ -183,3 +183,27 @@ foreach(redefined drag pg gas)
                        LABELS fixes TIMEOUT 30
                        PASS_REGULAR_EXPRESSION "${expected}")
 endforeach()
+# Other changes the same script makes (arguments after `expected` go to liggghts_cfddem).
+function(between_runs_test name expected)
+  add_test(NAME fixes.bad_argument.${name}
+           COMMAND $<TARGET_FILE:liggghts_cfddem>
+                   -in ${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.redefined_without_setup
+                   -log none -echo none ${ARGN})
+  set_tests_properties(fixes.bad_argument.${name} PROPERTIES LABELS fixes TIMEOUT 30
+                       PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+# After an unfix, `run ... pre no` calls LIGGGHTS' stale list of fixes: the gas fixes were
+# silently left out of the step (frozen velocities and temperatures, exit 0).
+between_runs_test(unfixed_without_setup
+                  "Fix gas/drag \\(id drag\\): did not act during the run that just ended"
+                  -var redefine "unfix gas")
+# `set ... Temp` between runs has no set-up to check it: -50 K was integrated.
+between_runs_test(temp_set_without_setup
+                  "Fix gas/heat/gunn \\(id heat\\): parcel 1 \\(and maybe others\\): its Temp is not a finite temperature"
+                  -var redefine "set atom 1 property/atom Temp -50")
+# rRESPA never calls post_force: the fixes acted on nothing, without a word.
+between_runs_test(respa "Fix gas/drag \\(id drag\\): does not work with run_style respa"
+                  -var run_style "respa 2 2" -var redefine "thermo 10")
+# n_z = 1e308 made the heat sum inf in thermo, with exit 0.
+between_runs_test(sums_overflow "Fix gas/heat/gunn \\(id heat\\): its exchange sum Q \\(f_heat\\[1\\]\\) is not a finite number"
+                  -var nz 1e308 -var redefine "thermo 10")
