@@ -409,8 +409,14 @@ void CaseFile::collect_unused(const toml::node& node, const std::string& prefix,
                               std::vector<std::string>& unused) const {
   if (const toml::table* table = node.as_table()) {
     for (const auto& [name, child] : *table) {
-      const std::string key =
-          prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+      const std::string own(name.str());
+      // A quoted key with a dot ("grid.nx" = 400) is one key of that name, which no dotted
+      // path reaches: it matched the used path grid.nx and was silently ignored.
+      if (own.find('.') != std::string::npos) {
+        unused.push_back((prefix.empty() ? "" : prefix + ".") + "\"" + own + "\"");
+        continue;
+      }
+      const std::string key = prefix.empty() ? own : prefix + "." + own;
       if (used_.count(key) == 0)
         unused.push_back(key);
       else
@@ -426,8 +432,12 @@ void CaseFile::reject_unused_keys() const {
   std::vector<std::string> unused;
   collect_unused(root_, "", unused);
   if (!unused.empty())
-    throw CaseError(name_ + ": unknown key '" + unused.front() +
-                    "' (misspelt, or not used by this kind of run)");
+    throw CaseError(name_ + ": unknown key '" + unused.front() + "' (" +
+                    (unused.front().find('"') != std::string::npos
+                         ? "a quoted key with a dot is one key of that name, not a path: write "
+                           "it unquoted"
+                         : "misspelt, or not used by this kind of run") +
+                    ")");
 }
 
 }  // namespace cfd

@@ -66,6 +66,28 @@ void check_temperature_range(const CaseFile& file, const std::string& key, const
                        " K (where its NASA-7 polynomials were fitted)");
 }
 
+// A velocity beyond ~1e154 made rho (e + |u|^2 / 2) overflow, and one beyond ~1e102 the energy
+// flux u (E + p): the run then stopped on a zero time step or a NaN, naming no key. The error
+// names `key`, or with `velocity_keys` its faster velocity key.u or key.v when the internal
+// energy is finite; `what` names the state ("the state's").
+void require_finite_energy(const CaseFile& file, const std::string& key, const GasModel& gas,
+                           const GasPrimitive& state, bool velocity_keys, const std::string& what) {
+  const double R = std::visit([](const auto& g) { return g.gas_constant(); }, gas);
+  const double e =
+      std::visit([&](const auto& g) { return g.internal_energy(state.p / (state.rho * R)); }, gas);
+  const double E = state.rho * (e + 0.5 * (state.u * state.u + state.v * state.v));
+  const std::string culprit = !velocity_keys || !std::isfinite(state.rho * e) ? key
+                              : std::abs(state.u) >= std::abs(state.v)        ? key + ".u"
+                                                                              : key + ".v";
+  if (!std::isfinite(E))
+    file.fail(culprit, what + " energy rho (e + (u^2 + v^2) / 2), " + format_number(E) +
+                           ", is not a finite number");
+  const double energy_flux = std::max(std::abs(state.u), std::abs(state.v)) * (E + state.p);
+  if (!std::isfinite(energy_flux))
+    file.fail(culprit, what + " energy flux max(|u|, |v|) (E + p), " + format_number(energy_flux) +
+                           ", is not a finite number");
+}
+
 }  // namespace
 
 GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const GasModel& gas) {
@@ -93,22 +115,7 @@ GasPrimitive read_gas_state(const CaseFile& file, const std::string& key, const 
   check_temperature_range(file, key, gas, "the state's", has_T ? T : state.p / (state.rho * R));
   state.u = file.get_double(key + ".u", 0.0);
   state.v = file.get_double(key + ".v", 0.0);
-  // A velocity beyond ~1e154 made rho (e + |u|^2 / 2) overflow, and one beyond ~1e102 the energy
-  // flux u (E + p): the run then stopped on a zero time step or a NaN, naming no key. The error
-  // names the faster velocity (or the state, when its internal energy is the culprit).
-  const double e =
-      std::visit([&](const auto& g) { return g.internal_energy(state.p / (state.rho * R)); }, gas);
-  const double E = state.rho * (e + 0.5 * (state.u * state.u + state.v * state.v));
-  const std::string culprit = !std::isfinite(state.rho * e)            ? key
-                              : std::abs(state.u) >= std::abs(state.v) ? key + ".u"
-                                                                       : key + ".v";
-  if (!std::isfinite(E))
-    file.fail(culprit, "the state's energy rho (e + (u^2 + v^2) / 2), " + format_number(E) +
-                           ", is not a finite number");
-  const double energy_flux = std::max(std::abs(state.u), std::abs(state.v)) * (E + state.p);
-  if (!std::isfinite(energy_flux))
-    file.fail(culprit, "the state's energy flux max(|u|, |v|) (E + p), " +
-                           format_number(energy_flux) + ", is not a finite number");
+  require_finite_energy(file, key, gas, state, true, "the state's");
   return state;
 }
 
@@ -200,12 +207,33 @@ Numerics read_numerics(const CaseFile& file, std::vector<std::string>& warnings)
   return numerics;
 }
 
+// Its post-shock state, moving towards +x (or -x if `leftward`).
+GasPrimitive post_shock_primitive(const NormalShock& shock, bool leftward) {
+  return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0, shock.post.p};
+}
+
 // The shock of Mach `mach` (read from `mach_key`) into gas at rest at p1, T1, moving towards +x;
 // a Mach number the Rankine-Hugoniot solution cannot be found for is an error naming that key.
 NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const GasModel& gas,
                      double mach, double p1, double T1) {
   try {
-    return std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
+    const NormalShock shock =
+        std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
+    // An ambient p or T near the ends of the doubles' range (T = 1e308 K) gives inf or NaN
+    // behind the shock, which the run met only as an unphysical first cell.
+    const ShockState& post = shock.post;
+    if (!(post.rho > 0.0 && post.p > 0.0 && std::isfinite(post.rho) && std::isfinite(post.u) &&
+          std::isfinite(post.p) && std::isfinite(shock.shock_speed)))
+      file.fail(mach_key, "the post-shock state into this ambient gas (p = " + format_number(p1) +
+                              " Pa, T = " + format_number(T1) +
+                              " K) is not finite and positive (rho = " + format_number(post.rho) +
+                              ", u = " + format_number(post.u) + ", p = " + format_number(post.p) +
+                              "): the ambient state is beyond what the shock relations can take");
+    require_finite_energy(file, mach_key, gas, post_shock_primitive(shock, false), false,
+                          "the post-shock state's");
+    return shock;
+  } catch (const CaseError&) {
+    throw;
   } catch (const std::exception& error) {
     // Thermally perfect air's iteration fails where the post-shock T runs into the extrapolated
     // cp(T) far beyond the fitted range: say so, and from which Mach number on (bisection on
@@ -238,11 +266,6 @@ NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const Ga
     file.fail(mach_key, "no shock with this Mach number and ambient state for the gas model (" +
                             std::string(error.what()) + ")");
   }
-}
-
-// Its post-shock state, moving towards +x (or -x if `leftward`).
-GasPrimitive post_shock_primitive(const NormalShock& shock, bool leftward) {
-  return GasPrimitive{shock.post.rho, leftward ? -shock.post.u : shock.post.u, 0.0, shock.post.p};
 }
 
 double read_mach(const CaseFile& file, const std::string& key) {
@@ -294,6 +317,14 @@ std::function<GasPrimitive(double, double)> read_initial_state(const CaseFile& f
       file.fail("initial.x_split", "lies outside the domain (grid.x_min, grid.x_max) = (" +
                                        format_number(grid.x_min) + ", " +
                                        format_number(grid.x_max) + ")");
+    // Cells take the state at their centre: with none on one side that state is in no cell.
+    const double first_centre = grid.x_centre(0), last_centre = grid.x_centre(grid.nx - 1);
+    if (!(first_centre < x_split && last_centre >= x_split))
+      file.fail("initial.x_split", "has no cell centre on its " +
+                                       std::string(first_centre < x_split ? "right" : "left") +
+                                       " (the centres run from " + format_number(first_centre) +
+                                       " to " + format_number(last_centre) +
+                                       " m): that side's state would be in no cell");
     return [=](double x, double) { return x < x_split ? left : right; };
   }
   // A shock moving towards +x through gas at rest: post-shock state behind it (x < x_shock).

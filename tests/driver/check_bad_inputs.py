@@ -269,6 +269,20 @@ BAD_INPUTS = [
      ["unknown key 'numerics.flux_name'"]),
     ("--set into a non-table", None, [CASE, "--set", "grid.nx.cells=3"], 1,
      ["case.toml (--set grid.nx.cells=3)", "'nx' is an integer, not a table"]),
+    # A post-shock state whose energy overflows (an ambient T of 1e308) was met only as an
+    # unphysical first cell (exit 3).
+    ("shock inflow into an ambient T of 1e308", None,
+     [CASE, "--set", "boundary.x_min.type=shock_inflow", "--set", "boundary.x_min.mach=2.0",
+      "--set", "boundary.x_min.p_ambient=1.0e5", "--set", "boundary.x_min.T_ambient=1e308"], 1,
+     ["key 'boundary.x_min.mach'", "the post-shock state's energy", "is not a finite number"]),
+    # With 4 cells (centres 0.125 ... 0.875) a split at 0.9 left initial.right in no cell: the
+    # run went on with the left state everywhere.
+    ("a Riemann split with no cell on one side",
+     lambda text: replace("x_split = 0.5", "x_split = 0.9")(replace("nx = 20", "nx = 4")(text)),
+     [CASE], 1, ["key 'initial.x_split'", "has no cell centre on its right"]),
+    # A quoted key with a dot is a key of that name: it read as the used path and was ignored.
+    ("a quoted dotted key", lambda text: '"grid.nx" = 400\n' + text, [CASE], 1,
+     ["case.toml", "unknown key '\"grid.nx\"'", "a quoted key with a dot"]),
     # A table spelt [DEM] beside a [dem.variables]: "dem.script missing" did not say why.
     ("a table in the wrong case", append("[DEM]\nscript = \"in.x\"\n[dem.variables]\na = 1\n"),
      [CASE], 1, ["key 'dem.script': missing (required); the file has 'DEM.script': keys are "
