@@ -166,6 +166,7 @@ DemCoupling::DemCoupling(const DemSettings& settings, cfd::GasSolver& solver,
                              "none: a coupled run needs parcels (without [dem] the run is "
                              "gas-only)");
   check_box_against_gas_domain();
+  check_parcels_inside_the_box();
   align_decomposition();
   find_fixes();
   check_resolution();
@@ -371,6 +372,28 @@ void DemCoupling::check_box_against_gas_domain() const {
       throw std::runtime_error(message.str());
     }
   }
+}
+
+void DemCoupling::check_parcels_inside_the_box() const {
+  // Outside a non-periodic side LIGGGHTS deletes a parcel at cfddem's first `run 0`, silently
+  // (`lost ignore`): a script that created or moved its parcels out of the box ran without them.
+  const double* lo = lmp_->domain->boxlo;
+  const double* hi = lmp_->domain->boxhi;
+  long outside = 0;
+  for (int i = 0; i < lmp_->atom->nlocal; ++i) {
+    const double* x = lmp_->atom->x[i];
+    for (int dim = 0; dim < 3; ++dim)
+      if (lmp_->domain->periodicity[dim] == 0 && (x[dim] < lo[dim] || x[dim] > hi[dim])) {
+        ++outside;
+        break;
+      }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &outside, 1, MPI_LONG, MPI_SUM, solver_.comm());
+  if (outside > 0)
+    throw std::runtime_error("LIGGGHTS script '" + settings_.script + "': " +
+                             std::to_string(outside) + " of " + std::to_string(count_parcels()) +
+                             " parcels lie outside the box across a non-periodic side, where "
+                             "LIGGGHTS would delete them at the set-up");
 }
 
 void DemCoupling::check_decomposition() const {

@@ -120,6 +120,7 @@ class DemCoupling {
   void stop_if_unreachable(long unreachable) const;
   void check_decomposition() const;
   void check_box_against_gas_domain() const;
+  void check_parcels_inside_the_box() const;
   // Deposits what the parcels received over the last `substeps` DEM steps (one gas step).
   void deposit(int substeps);
   // alpha_g enters the gas equations (two-way coupling with alpha_g feedback).

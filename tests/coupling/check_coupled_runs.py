@@ -431,6 +431,10 @@ def bad_inputs(build, out):
         (["dem.variables.dt=1e-30"], "more than 1e+06 times smaller than the gas step"),
         # Only the first field's n_z entered the gas.
         (["dem.variables.second_field=1"], "more than one gas/field/external fix"),
+        # Parcels moved out of an f side before the run: LIGGGHTS deleted them all at cfddem's
+        # first `run 0`, and the run "completed" without parcels (particles.csv all NaN).
+        (["dem.variables.x_boundary=f", "dem.variables.displace=0.05"],
+         "128 of 128 parcels lie outside the box across a non-periodic side"),
         # Said only "more than one gas/drag fix": now which two, why, and what to do.
         (["dem.variables.second_drag=1"], "more than one gas/drag fix (drag, drag2): a coupled "
                                           "run deposits the exchange of one fix of each gas style"),
