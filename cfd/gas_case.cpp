@@ -14,13 +14,12 @@
 
 namespace cfd {
 
+double PorosityBox::inside(double s, double lo, double hi) const {
+  if (edge_width <= 0.0) return (s >= lo && s <= hi) ? 1.0 : 0.0;
+  return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) * (1.0 + std::tanh((hi - s) / edge_width));
+}
+
 double PorosityBox::alpha_at(double x, double y) const {
-  // Indicator of the box, smoothed by tanh over edge_width in each direction.
-  auto inside = [this](double s, double lo, double hi) {
-    if (edge_width <= 0.0) return (s >= lo && s <= hi) ? 1.0 : 0.0;
-    return 0.25 * (1.0 + std::tanh((s - lo) / edge_width)) *
-           (1.0 + std::tanh((hi - s) / edge_width));
-  };
   // alpha_g s + (1 - s), not 1 - (1 - alpha_g) s: inside the box (s = 1) exactly alpha_g, also
   // for an alpha_g below the round-off of 1.
   const double s = inside(x, x_min, x_max) * inside(y, y_min, y_max);
@@ -467,6 +466,24 @@ GasCase read_gas_case(const CaseFile& file) {
       file.fail(key, "the box contains no cell centre of the grid (dx = " +
                          format_number(grid.dx()) + ", dy = " + format_number(grid.dy()) +
                          "): it would change nothing; widen it or give it an edge_width");
+    // A smoothed box reaches its alpha_g only where both axes' depth is near 1: an edge as wide
+    // as the box, or a narrow box between cell centres with a sub-cell edge, reaches it nowhere.
+    if (box.edge_width > 0.0) {
+      double deepest_x = 0.0, deepest_y = 0.0;
+      for (int i = 0; i < grid.nx; ++i)
+        deepest_x = std::max(deepest_x, box.inside(grid.x_centre(i), box.x_min, box.x_max));
+      for (int j = 0; j < grid.ny; ++j)
+        deepest_y = std::max(deepest_y, box.inside(grid.y_centre(j), box.y_min, box.y_max));
+      const double deepest = deepest_x * deepest_y;
+      if (deepest < 0.5)
+        gas_case.warnings.push_back(
+            file.name() + ": key '" + key +
+            ".edge_width': with it no cell centre gets even half "
+            "of the box's porosity (alpha_g " +
+            format_number(box.alpha_g) + "; the lowest is " +
+            format_number(box.alpha_g * deepest + 1.0 - deepest) +
+            "): the edge is not narrow against the box, or the box lies between cell centres");
+    }
     gas_case.porosity.push_back(box);
   }
   // Overlapping boxes multiply, and the product may underflow (two of 1e-200 give 0): the solver

@@ -15,6 +15,9 @@ namespace cfd {
 struct PorosityBox {
   double x_min, x_max, y_min, y_max, alpha_g, edge_width;
   double alpha_at(double x, double y) const;
+  /// How far into the box s lies along one axis [lo, hi]: 1 inside, 0 outside, smoothed by tanh
+  /// over edge_width (alpha_at is alpha_g where the product of both axes' is 1).
+  double inside(double s, double lo, double hi) const;
 };
 
 struct GasCase {

@@ -468,6 +468,14 @@ WARNED_INPUTS = [
      ["key 'boundary.x_min': its inflow state", "is not the initial shock's post-shock state"], []),
     ("shock inflow of the initial shock", mach_2_shock_fed_by_shock_inflow(2.0), [CASE], [],
      ["warning"]),
+    # A smoothed porosity box whose edge is wider than itself reached its alpha_g nowhere
+    # (0.968 at best for 0.5), without a word; with a narrow edge, no warning.
+    ("porosity edge wider than its box",
+     append("[[porosity]]\nx_min = 0.3\nx_max = 0.4\nalpha_g = 0.5\nedge_width = 10.0\n"), [CASE],
+     ["key 'porosity[0].edge_width': with it no cell centre gets even half"], []),
+    ("porosity with a narrow edge",
+     append("[[porosity]]\nx_min = 0.3\nx_max = 0.4\nalpha_g = 0.5\nedge_width = 0.01\n"), [CASE],
+     [], ["warning"]),
     # A run cut short by time.max_steps read as completed, with no word that it ended early.
     ("max_steps before t_end", replace("t_end = 0.01", "t_end = 1.0\nmax_steps = 3"), [CASE],
      ["time.max_steps = 3 ended the run at t = ", "before time.t_end = 1.000000e+00 s"], []),
