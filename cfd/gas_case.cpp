@@ -147,8 +147,13 @@ Grid read_grid(const CaseFile& file) {
   if (!std::isfinite(grid.y_min)) file.fail("grid.y_min", "must be finite");
   if (!(grid.x_max > grid.x_min && std::isfinite(grid.x_max - grid.x_min)))
     file.fail("grid.x_max", "must be finite and > grid.x_min");
-  if (!(grid.y_max > grid.y_min && std::isfinite(grid.y_max - grid.y_min)))
+  if (!(grid.y_max > grid.y_min && std::isfinite(grid.y_max - grid.y_min))) {
+    if (!file.has("grid.y_max"))  // a 1-D run's default height: the cell size underflowed
+      file.fail("grid.x_max", "the cell size (grid.x_max - grid.x_min) / grid.nx = " +
+                                  format_number((grid.x_max - grid.x_min) / grid.nx) +
+                                  " m, a 1-D run's default height, is not a positive number");
     file.fail("grid.y_max", "must be finite and > grid.y_min");
+  }
   return grid;
 }
 

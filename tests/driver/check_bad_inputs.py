@@ -280,6 +280,11 @@ BAD_INPUTS = [
     ("a Riemann split with no cell on one side",
      lambda text: replace("x_split = 0.5", "x_split = 0.9")(replace("nx = 20", "nx = 4")(text)),
      [CASE], 1, ["key 'initial.x_split'", "has no cell centre on its right"]),
+    # A 1-D run's default height is one cell: a cell size that underflows blamed grid.y_max,
+    # which the file does not have.
+    ("a 1-D cell size that underflows", None, [CASE, "--set", "grid.x_max=5e-324", "--set",
+                                               "grid.x_min=0.0"], 1,
+     ["key 'grid.x_max'", "a 1-D run's default height, is not a positive number"]),
     # A quoted key with a dot is a key of that name: it read as the used path and was ignored.
     ("a quoted dotted key", lambda text: '"grid.nx" = 400\n' + text, [CASE], 1,
      ["case.toml", "unknown key '\"grid.nx\"'", "a quoted key with a dot"]),
