@@ -271,14 +271,27 @@ bool CaseFile::has(const std::string& key) const {
   return root_.at_path(key).node() != nullptr;
 }
 
+namespace {
+// A float or an integer (which a double may round) as a double; false for any other type.
+bool as_number(const toml::node& node, double& number) {
+  if (auto value = node.value_exact<double>()) {
+    number = *value;
+    return true;
+  }
+  if (auto value = node.value_exact<int64_t>()) {
+    number = static_cast<double>(*value);
+    return true;
+  }
+  return false;
+}
+}  // namespace
+
 double CaseFile::get_double(const std::string& key) const {
   const toml::node& node = require(key);
-  if (auto value = node.value_exact<double>()) {
-    if (!std::isfinite(*value)) fail(key, "must be a finite number");
-    return *value;
-  }
-  if (auto value = node.value_exact<int64_t>()) return static_cast<double>(*value);
-  fail(key, "expected a number, got " + type_name(node));
+  double value = 0.0;
+  if (!as_number(node, value)) fail(key, "expected a number, got " + type_name(node));
+  if (!std::isfinite(value)) fail(key, "must be a finite number");
+  return value;
 }
 
 double CaseFile::get_double(const std::string& key, double fallback) const {
@@ -358,11 +371,15 @@ std::vector<double> CaseFile::get_double_array(const std::string& key) const {
   if (array == nullptr) fail(key, "expected an array of numbers, got " + type_name(node));
   std::vector<double> values;
   for (const auto& element : *array) {
-    if (auto value = element.value<double>())
-      values.push_back(*value);
-    else
+    // Integers as for a single number: toml++'s value<double>() refused one a double cannot
+    // hold exactly (2^63 - 1) as "an element of type integer".
+    double value = 0.0;
+    if (!as_number(element, value))
       fail(key, "expected an array of numbers, found an element of type " + type_name(element) +
                     " (element " + std::to_string(values.size()) + ")");
+    if (!std::isfinite(value))
+      fail(key, "element " + std::to_string(values.size()) + " must be a finite number");
+    values.push_back(value);
   }
   return values;
 }

@@ -285,6 +285,15 @@ BAD_INPUTS = [
     ("a 1-D cell size that underflows", None, [CASE, "--set", "grid.x_max=5e-324", "--set",
                                                "grid.x_min=0.0"], 1,
      ["key 'grid.x_max'", "a 1-D run's default height, is not a positive number"]),
+    # Array elements are numbers as single values are: finite, and integers taken as doubles
+    # (2^63 - 1 was refused as "an element of type integer"; a string is named by its index).
+    ("a probe coordinate that is nan", None, [CASE, "--set", "probes.middle=[0.5, nan]"], 1,
+     ["key 'probes.middle'", "element 1 must be a finite number"]),
+    ("a probe coordinate that is a huge integer", None,
+     [CASE, "--set", "probes.middle=[0.5, 9223372036854775807]"], 1,
+     ["key 'probes.middle'", "outside the domain"]),
+    ("a probe coordinate that is a string", None, [CASE, "--set", "probes.middle=[0.5, \"y\"]"], 1,
+     ["key 'probes.middle'", "found an element of type string (element 1)"]),
     # A quoted key with a dot is a key of that name: it read as the used path and was ignored.
     ("a quoted dotted key", lambda text: '"grid.nx" = 400\n' + text, [CASE], 1,
      ["case.toml", "unknown key '\"grid.nx\"'", "a quoted key with a dot"]),
