@@ -220,24 +220,9 @@ GasPrimitive post_shock_primitive(const NormalShock& shock, bool leftward) {
 // a Mach number the Rankine-Hugoniot solution cannot be found for is an error naming that key.
 NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const GasModel& gas,
                      double mach, double p1, double T1) {
+  NormalShock shock{};
   try {
-    const NormalShock shock =
-        std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
-    // An ambient p or T near the ends of the doubles' range (T = 1e308 K) gives inf or NaN
-    // behind the shock, which the run met only as an unphysical first cell.
-    const ShockState& post = shock.post;
-    if (!(post.rho > 0.0 && post.p > 0.0 && std::isfinite(post.rho) && std::isfinite(post.u) &&
-          std::isfinite(post.p) && std::isfinite(shock.shock_speed)))
-      file.fail(mach_key, "the post-shock state into this ambient gas (p = " + format_number(p1) +
-                              " Pa, T = " + format_number(T1) +
-                              " K) is not finite and positive (rho = " + format_number(post.rho) +
-                              ", u = " + format_number(post.u) + ", p = " + format_number(post.p) +
-                              "): the ambient state is beyond what the shock relations can take");
-    require_finite_energy(file, mach_key, gas, post_shock_primitive(shock, false), false,
-                          "the post-shock state's");
-    return shock;
-  } catch (const CaseError&) {
-    throw;
+    shock = std::visit([&](const auto& g) { return moving_normal_shock(g, mach, p1, T1); }, gas);
   } catch (const std::exception& error) {
     // Thermally perfect air's iteration fails where the post-shock T runs into the extrapolated
     // cp(T) far beyond the fitted range: say so, and from which Mach number on (bisection on
@@ -270,6 +255,19 @@ NormalShock shock_of(const CaseFile& file, const std::string& mach_key, const Ga
     file.fail(mach_key, "no shock with this Mach number and ambient state for the gas model (" +
                             std::string(error.what()) + ")");
   }
+  // An ambient p or T near the ends of the doubles' range (T = 1e308 K) gives inf or NaN
+  // behind the shock, which the run met only as an unphysical first cell.
+  const ShockState& post = shock.post;
+  if (!(post.rho > 0.0 && post.p > 0.0 && std::isfinite(post.rho) && std::isfinite(post.u) &&
+        std::isfinite(post.p) && std::isfinite(shock.shock_speed)))
+    file.fail(mach_key, "the post-shock state into this ambient gas (p = " + format_number(p1) +
+                            " Pa, T = " + format_number(T1) +
+                            " K) is not finite and positive (rho = " + format_number(post.rho) +
+                            ", u = " + format_number(post.u) + ", p = " + format_number(post.p) +
+                            "): the ambient state is beyond what the shock relations can take");
+  require_finite_energy(file, mach_key, gas, post_shock_primitive(shock, false), false,
+                        "the post-shock state's");
+  return shock;
 }
 
 double read_mach(const CaseFile& file, const std::string& key) {
@@ -387,7 +385,8 @@ void warn_if_inflow_is_not_the_shock(const CaseFile& file, const GasSolverConfig
   const BoundaryCondition& inflow = config.boundary[kXMin];
   if (file.get_string("initial.type", "uniform") != "shock" || inflow.type != BoundaryType::inflow)
     return;
-  const GasPrimitive post = initial(config.grid.x_min, config.grid.y_min);
+  // The state behind the shock (left of any x_shock, also one at x_min).
+  const GasPrimitive post = initial(-std::numeric_limits<double>::infinity(), config.grid.y_min);
   const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
   if (!differs(inflow.state.rho, post.rho) && !differs(inflow.state.u, post.u) &&
       !differs(inflow.state.p, post.p) && inflow.state.v == post.v)

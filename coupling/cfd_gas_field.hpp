@@ -20,8 +20,8 @@ class CfdGasField : public cfddem::GasField {
   /// Points outside the domain across a non-periodic side are moved onto it (a parcel that has
   /// just left still sees the gas at the edge), those beyond a periodic side see the wrapped gas
   /// (StencilBuilder::onto_the_domain); a point beyond this rank's slab and halo is an error:
-  /// std::runtime_error on
-  /// one rank, a message and MPI_Abort on several (the others wait inside LIGGGHTS' step).
+  /// std::runtime_error on one rank, a message and MPI_Abort on several (the others wait inside
+  /// LIGGGHTS' step).
   void sample(int n, const double* x, cfddem::GasAtPoint* out) const override;
   const StencilBuilder& stencils() const { return stencils_; }
   /// Wall seconds spent in sample() (it runs inside LIGGGHTS' steps).

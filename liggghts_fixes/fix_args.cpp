@@ -16,17 +16,23 @@
 
 namespace cfddem {
 
+namespace {
+// " or 'gas'" for an or_else of "'gas'", nothing for none.
+std::string also_accepted(const std::string& or_else) {
+  return or_else.empty() ? "" : " or " + or_else;
+}
+}  // namespace
+
 double parse_number(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::string& keyword,
                     const char* text, const std::string& or_else) {
-  const std::string alternative = or_else.empty() ? "" : " or " + or_else;
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text, &end);
   // Decimal only: strtod also reads hexadecimal ("0x10" = 16), which no script means.
   const bool hexadecimal = std::strpbrk(text, "xX") != nullptr;
   if (end == text || *end != '\0' || hexadecimal) {
-    const std::string msg =
-        "keyword '" + keyword + "' expects a number" + alternative + ", got '" + text + "'";
+    const std::string msg = "keyword '" + keyword + "' expects a number" + also_accepted(or_else) +
+                            ", got '" + text + "'";
     error->fix_error(FLERR, fix, msg.c_str());
   }
   // strtod flags results beyond the range of a double, above and below (subnormals included).
@@ -52,7 +58,7 @@ double parse_positive(LAMMPS_NS::Error* error, LAMMPS_NS::Fix* fix, const std::s
   if (value < 0.0 || (!allow_zero && value == 0.0)) {
     const std::string msg = "keyword '" + keyword + "' expects a " +
                             (allow_zero ? "non-negative" : "positive") + " number" +
-                            (or_else.empty() ? "" : " or " + or_else) + ", got '" + text + "'";
+                            also_accepted(or_else) + ", got '" + text + "'";
     error->fix_error(FLERR, fix, msg.c_str());
   }
   return value;

@@ -95,6 +95,7 @@ void FixGasHeatGunn::init() {
 double* FixGasHeatGunn::temperature() const { return temp_fix_ ? temp_fix_->vector_atom : nullptr; }
 
 void FixGasHeatGunn::check_temperatures() {
+  temperatures_checked_at_ = update->ntimestep;
   const double* T_p = temp_fix_->vector_atom;
   const long first_bad = first_parcel_where(
       atom, world, groupbit, [T_p](int i) { return !(T_p[i] > 0.0 && T_p[i] <= DBL_MAX); });
@@ -141,7 +142,8 @@ void FixGasHeatGunn::begin_step() {
                      "removed, after the set-up of this run: a 'run' with 'pre no' must not "
                      "follow that");
   // A run with `pre no` has no set-up to check Temp (`set ... property/atom Temp` between runs).
-  if (update->ntimestep == update->firststep + 1) check_temperatures();
+  if (update->ntimestep == update->firststep + 1 && temperatures_checked_at_ != update->firststep)
+    check_temperatures();
   if (update->dt != dt_) update_decay();  // setup() covers runs; fix dt/reset changes dt mid-run
   shared_re_ = re_source_ && re_source_->refreshed_this_step() ? re_source_ : nullptr;
 }

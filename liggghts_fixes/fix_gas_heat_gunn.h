@@ -53,6 +53,8 @@ class FixGasHeatGunn : public FixGasExchange {
   // The dt of the stored decay factors; this step's re_source_ if it has refreshed (else null).
   double dt_ = 0.0;
   const FixGasDrag* shared_re_ = nullptr;
+  // The step of the last check_temperatures() (at a set-up, or at a run's first step without one).
+  long long temperatures_checked_at_ = -1;
 };
 
 }  // namespace cfddem
